@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.16)
+# C is needed: PCL pulls VTK, whose targets need MPI's C bindings (DESIGN.md, known trap).
+project(reefmap VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(REEFMAP_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(REEFMAP_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+option(REEFMAP_WITH_OPEN3D "Build the Open3D TSDF peer when libopen3d-dev is present" ON)
+
+find_program(REEFMAP_CCACHE ccache)
+if(REEFMAP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${REEFMAP_CCACHE})
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(ReefmapHelpers)
+include(ReefmapDependencies)
+
+# Where the CLI finds third_party_configs/ when REEFMAP_CONFIG_DIR is not set.
+set(REEFMAP_THIRD_PARTY_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/third_party_configs")
+set(REEFMAP_EXPERIMENT_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/experiments/configs")
+
+add_subdirectory(core)
+add_subdirectory(datasets)
+add_subdirectory(eval)
+add_subdirectory(experiments)
+add_subdirectory(apps)
+
+if(REEFMAP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(REEFMAP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,3 @@
+reefmap_add_library(core
+  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc OpenMP::OpenMP_CXX Threads::Threads
+         Ceres::ceres reefmap_octomap)

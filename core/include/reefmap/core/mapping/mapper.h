@@ -1,0 +1,96 @@
+#pragma once
+// The one interface every mapper implements (surfel, OctoMap, voxel, pixel-surfel, peers).
+//
+// A mapper is constructed with the sequence's camera and class list, receives frames in order
+// through Integrate(), and is finished once. It exports its map as plain data (MapCloud /
+// MapMesh); file writers (PLY, PCD, .ot) live in datasets/ so that core/ stays free of files.
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "reefmap/core/class_list.h"
+#include "reefmap/core/frame.h"
+#include "reefmap/core/geometry/pinhole_camera.h"
+#include "reefmap/core/status.h"
+
+namespace reefmap {
+
+// Wall time of each pipeline stage for one frame, in milliseconds, in pipeline order.
+struct StageTimings {
+  std::vector<std::pair<std::string, double>> stages_ms;
+
+  void Add(const std::string& stage, double ms) { stages_ms.emplace_back(stage, ms); }
+  double TotalMs() const {
+    double total = 0.0;
+    for (const auto& s : stages_ms) total += s.second;
+    return total;
+  }
+};
+
+// One exported map element: a surfel, a voxel centre or a surface point.
+struct MapElement {
+  Eigen::Vector3f p_W = Eigen::Vector3f::Zero();  // position, world frame, metres
+  Eigen::Vector3f n_W = Eigen::Vector3f::Zero();  // unit normal (zero when unknown)
+  float radius_m = 0.0f;     // surfel radius, or half the voxel size
+  float area_m2 = 0.0f;      // surface area the element stands for (πr², voxel face area, …)
+  std::uint16_t label = kUnknownClassId;  // fused class id
+  float confidence = 0.0f;   // probability of `label`
+  float entropy = 0.0f;      // entropy of the class distribution, nats
+  float weight = 0.0f;       // fusion weight / observation count
+  std::uint8_t r = 0, g = 0, b = 0;
+};
+
+struct MapCloud {
+  std::vector<MapElement> elements;
+};
+
+// Triangle mesh output (marching cubes, surfel discs).
+struct MapMesh {
+  std::vector<Eigen::Vector3f> vertices_W;
+  std::vector<Eigen::Vector3i> triangles;
+  std::vector<std::uint16_t> vertex_labels;  // optional, one per vertex
+  std::vector<Eigen::Matrix<std::uint8_t, 3, 1>> vertex_colours;  // optional, one per vertex
+};
+
+struct MapperStats {
+  std::size_t frames_integrated = 0;
+  std::size_t frames_rejected = 0;   // NaN pose, wrong size, … (never silently dropped)
+  std::size_t num_elements = 0;      // surfels / occupied voxels / surface points
+  std::size_t map_bytes = 0;         // memory held by the map representation
+  std::size_t bytes_per_element = 0;
+};
+
+// What Integrate() did with one frame.
+struct IntegrateResult {
+  Status status = Status::Ok();  // not ok: frame rejected (the message names frame and reason)
+  StageTimings timings;
+};
+
+class Mapper {
+ public:
+  virtual ~Mapper() = default;
+
+  // Registry name, e.g. "surfel", "octomap", "voxel".
+  virtual std::string Name() const = 0;
+
+  // Fuses one frame. A frame with a non-finite pose or images that do not match the camera
+  // is rejected (status not ok) and leaves the map unchanged.
+  virtual IntegrateResult Integrate(const Frame& frame) = 0;
+
+  // Called once after the last frame (final pruning, pose-graph optimisation, …).
+  virtual void Finish() {}
+
+  virtual MapCloud ExportCloud() const = 0;
+  // Optional surface mesh; empty when the representation has none.
+  virtual MapMesh ExportMesh() const { return {}; }
+
+  virtual MapperStats Stats() const = 0;
+};
+
+}  // namespace reefmap

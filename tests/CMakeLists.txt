@@ -1,0 +1,25 @@
+# Shared helpers for every suite (temporary folders, fixture writers, expected-vs-actual checks).
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(reefmap_test_support STATIC ${support_sources})
+target_include_directories(reefmap_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(reefmap_test_support PUBLIC reefmap::experiments GTest::gtest)
+target_compile_definitions(reefmap_test_support PUBLIC
+  REEFMAP_CLI_PATH="$<TARGET_FILE:reefmap>"
+  REEFMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# One executable per test folder, mirroring the module tree (tests/core/surfel → test_core_surfel).
+file(GLOB_RECURSE test_files CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+set(test_dirs "")
+foreach(f ${test_files})
+  get_filename_component(d ${f} DIRECTORY)
+  list(APPEND test_dirs ${d})
+endforeach()
+list(REMOVE_DUPLICATES test_dirs)
+foreach(d ${test_dirs})
+  reefmap_add_test_dir(${d} reefmap::experiments)
+endforeach()
+# CLI tests run the built binary.
+if(TARGET test_apps)
+  add_dependencies(test_apps reefmap)
+endif()
