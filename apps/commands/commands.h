@@ -1,0 +1,16 @@
+#pragma once
+// Every CLI verb registers itself here, explicitly, from main.cpp (no static registration).
+
+#include <CLI/CLI.hpp>
+
+namespace reefmap::cli {
+
+// Exit codes shared by every verb.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitInputError = 1;  // bad file, bad config, bad frame
+inline constexpr int kExitUsage = 2;       // bad command line (CLI11 reports it)
+
+// Each Register* adds one subcommand; its callback stores the verb's exit code in *exit_code.
+void RegisterInfoCommand(CLI::App& app, int* exit_code);
+
+}  // namespace reefmap::cli
