@@ -1,0 +1,154 @@
+#include "reefmap/datasets/io/image_io.h"
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "reefmap/core/frame.h"
+#include "reefmap/core/status.h"
+
+namespace reefmap {
+namespace {
+
+cv::Mat ReadRaw(const std::filesystem::path& path, int flags) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw InputError(path.string() + ": file not found");
+  }
+  cv::Mat image;
+  try {
+    image = cv::imread(path.string(), flags);
+  } catch (const cv::Exception& e) {
+    throw InputError(path.string() + ": cannot decode image (" + e.what() + ")");
+  }
+  if (image.empty()) {
+    throw InputError(path.string() + ": cannot decode image (unreadable, truncated or not PNG)");
+  }
+  return image;
+}
+
+// libpng accepts some truncated files and fills the missing rows; the IEND chunk tells.
+void CheckPngComplete(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
+  unsigned char head[8] = {};
+  in.read(reinterpret_cast<char*>(head), 8);
+  if (in.gcount() != 8 || !std::equal(head, head + 8, kSignature)) return;  // not PNG: imread decides
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size < 20) throw InputError(path.string() + ": truncated PNG (" + std::to_string(size) + " bytes)");
+  in.seekg(size - 8);
+  char tail[4] = {};
+  in.read(tail, 4);
+  if (std::string(tail, 4) != "IEND") {
+    throw InputError(path.string() + ": truncated PNG (no IEND chunk at the end of the file)");
+  }
+}
+
+void WriteAtomically(const std::filesystem::path& path, const cv::Mat& image) {
+  const std::filesystem::path tmp = path.string() + ".tmp.png";
+  bool ok = false;
+  try {
+    ok = cv::imwrite(tmp.string(), image);
+  } catch (const cv::Exception& e) {
+    throw InputError(path.string() + ": cannot write image (" + e.what() + ")");
+  }
+  if (!ok) throw InputError(path.string() + ": cannot write image");
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace
+
+cv::Mat ReadRgbImage(const std::filesystem::path& path) {
+  CheckPngComplete(path);
+  cv::Mat image = ReadRaw(path, cv::IMREAD_COLOR);
+  if (image.depth() != CV_8U) {
+    throw InputError(path.string() + ": expected an 8-bit colour image");
+  }
+  cv::Mat rgb;
+  cv::cvtColor(image, rgb, cv::COLOR_BGR2RGB);
+  return rgb;
+}
+
+cv::Mat ReadDepthPng(const std::filesystem::path& path, double depth_scale) {
+  CheckPngComplete(path);
+  cv::Mat raw = ReadRaw(path, cv::IMREAD_UNCHANGED);
+  if (raw.type() != CV_16UC1) {
+    throw InputError(path.string() + ": depth must be a 16-bit single-channel PNG (got " +
+                     std::to_string(raw.channels()) + " channel(s), " +
+                     (raw.depth() == CV_8U ? "8" : "non-16") + "-bit)");
+  }
+  // float(raw / scale) in double: the value closest to the stored depth, so that writing
+  // z = raw / scale and reading it back is bit-exact (multiplying by 1/scale is not).
+  cv::Mat depth(raw.size(), CV_32FC1);
+  for (int v = 0; v < raw.rows; ++v) {
+    const std::uint16_t* in = raw.ptr<std::uint16_t>(v);
+    float* out = depth.ptr<float>(v);
+    for (int u = 0; u < raw.cols; ++u) out[u] = static_cast<float>(in[u] / depth_scale);
+  }
+  return depth;
+}
+
+cv::Mat ReadLabelPng(const std::filesystem::path& path) {
+  CheckPngComplete(path);
+  cv::Mat raw = ReadRaw(path, cv::IMREAD_UNCHANGED);
+  if (raw.type() == CV_8UC1) {
+    cv::Mat wide;
+    raw.convertTo(wide, CV_16UC1);
+    return wide;
+  }
+  if (raw.type() != CV_16UC1) {
+    throw InputError(path.string() + ": labels must be a single-channel 16-bit (or 8-bit) PNG");
+  }
+  return raw;
+}
+
+void CheckImageSize(const cv::Mat& image, int width, int height, const std::filesystem::path& path) {
+  if (image.cols != width || image.rows != height) {
+    throw InputError(path.string() + ": image is " + std::to_string(image.cols) + "x" +
+                     std::to_string(image.rows) + ", camera expects " + std::to_string(width) +
+                     "x" + std::to_string(height));
+  }
+}
+
+void WriteRgbPng(const std::filesystem::path& path, const cv::Mat& rgb) {
+  if (rgb.type() != CV_8UC3) throw InputError(path.string() + ": rgb image must be CV_8UC3");
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  WriteAtomically(path, bgr);
+}
+
+std::size_t WriteDepthPng(const std::filesystem::path& path, const cv::Mat& depth_m,
+                          double depth_scale) {
+  if (depth_m.type() != CV_32FC1) throw InputError(path.string() + ": depth must be CV_32FC1");
+  cv::Mat raw(depth_m.size(), CV_16UC1);
+  std::size_t clipped = 0;
+  for (int v = 0; v < depth_m.rows; ++v) {
+    const float* in = depth_m.ptr<float>(v);
+    std::uint16_t* out = raw.ptr<std::uint16_t>(v);
+    for (int u = 0; u < depth_m.cols; ++u) {
+      if (!IsValidDepth(in[u])) {
+        out[u] = 0;
+        continue;
+      }
+      const double scaled = std::round(static_cast<double>(in[u]) * depth_scale);
+      if (scaled > 65535.0) {
+        out[u] = 0;
+        ++clipped;
+      } else {
+        out[u] = static_cast<std::uint16_t>(scaled);
+      }
+    }
+  }
+  WriteAtomically(path, raw);
+  return clipped;
+}
+
+void WriteLabelPng(const std::filesystem::path& path, const cv::Mat& labels) {
+  if (labels.type() != CV_16UC1) throw InputError(path.string() + ": labels must be CV_16UC1");
+  WriteAtomically(path, labels);
+}
+
+}  // namespace reefmap
