@@ -1,0 +1,102 @@
+#pragma once
+// Experiment configs: which datasets, which methods, which seeds, which metrics, which table.
+//
+//   experiment: quickstart                 # name → runs/<experiment>/
+//   include: [common.yaml]                 # optional; keys here override the included ones
+//   definitions: {octo: &octo {mapper: octomap}}   # optional, ignored: a home for anchors
+//   datasets:
+//     - name: room
+//       generate: scenes/room_small.yaml   # a generator spec (relative to this file), or
+//       # sequence: /data/rgbd_dataset_freiburg1_xyz   with optional format: tum|icl|reefmap
+//       overrides: {frames: 40}            # optional, dotted keys into the spec
+//       sweep: {noise.depth.preset: [none, kinect_v1]}   # optional matrix axes
+//       max_frames: 0                      # optional cap (0 = all)
+//   methods:
+//     - name: octomap
+//       mapper: octomap                    # registry name
+//       options: {resolution_m: 0.05}      # the mapper's options block
+//       sweep: {options.resolution_m: [0.02, 0.05]}
+//   seeds: [1, 2, 3]                       # or repeats: 3 (seeds 1..3)
+//   metrics: [geometry, semantics, runtime]
+//   table: {rows: method, metrics: [accuracy_mean_m, completeness_2cm, runtime_median_ms]}
+//
+// YAML anchors, aliases and merge keys (<<: *block) share blocks. Every unknown key is an
+// error naming the key, the file and the line. Expansion produces one RunSpec per
+// (dataset variant, method variant, seed).
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace reefmap {
+
+struct DatasetSpec {
+  std::string name;                  // folder-safe, unique after expansion
+  std::filesystem::path generate;    // generator spec file (absolute), or empty
+  std::filesystem::path sequence;    // existing sequence folder (absolute), or empty
+  std::string format = "auto";       // for `sequence`
+  YAML::Node overrides;              // map of dotted keys → values applied to the generator spec
+  std::size_t max_frames = 0;        // 0 = all frames
+};
+
+struct MethodSpec {
+  std::string name;       // folder-safe, unique after expansion
+  std::string mapper;     // registry name
+  YAML::Node options;     // the mapper's options block (may be null)
+  YAML::Node semantics;   // the semantic fusion block (may be null)
+};
+
+struct RunSpec {
+  std::string experiment;
+  DatasetSpec dataset;
+  MethodSpec method;
+  std::uint64_t seed = 1;
+  std::vector<std::string> metrics;
+
+  // Everything that determines the run's results, as YAML (written as config.resolved.yaml).
+  YAML::Node Resolved() const;
+  // Stable 16-hex-digit hash of Resolved(): a completed run with the same hash is skipped.
+  std::string Hash() const;
+  // runs/<experiment>/<dataset>/<method>/<seed>
+  std::filesystem::path RelativeFolder() const;
+};
+
+struct TableSpec {
+  std::string rows = "method";        // "method" or "dataset/method"
+  std::vector<std::string> metrics;   // columns, by metric key; empty = a default set
+};
+
+struct ExperimentConfig {
+  std::filesystem::path file;  // the config file, absolute
+  std::string experiment;
+  std::vector<DatasetSpec> datasets;  // expanded
+  std::vector<MethodSpec> methods;    // expanded
+  std::vector<std::uint64_t> seeds;
+  std::vector<std::string> metrics;
+  TableSpec table;
+
+  // The full matrix, in a stable order (dataset, method, seed).
+  std::vector<RunSpec> Runs() const;
+};
+
+// Known metric groups, in one place.
+const std::vector<std::string>& KnownMetricGroups();
+
+// Parses and expands a config; throws InputError naming file, key and line on any problem.
+// `known_mappers` lists the registry names accepted for methods[].mapper.
+ExperimentConfig LoadExperimentConfig(const std::filesystem::path& file,
+                                      const std::vector<std::string>& known_mappers);
+
+// Applies `value` at a dotted path ("noise.depth.preset") inside `root`, creating maps on the way.
+void SetDotted(YAML::Node root, const std::string& dotted_key, const YAML::Node& value);
+
+// Makes a name safe for a folder: keeps [A-Za-z0-9._=-], maps anything else to '_'.
+std::string FolderSafe(const std::string& name);
+
+// Deterministic text of a YAML node with map keys sorted (for hashing).
+std::string CanonicalYaml(const YAML::Node& node);
+
+}  // namespace reefmap

@@ -1,0 +1,40 @@
+#pragma once
+// Streams a sequence through a mapper: the loop shared by `reefmap map` and `reefmap run`.
+
+#include <string>
+#include <vector>
+
+#include "reefmap/core/mapping/mapper.h"
+#include "reefmap/datasets/sequence_reader.h"
+
+namespace reefmap {
+
+struct MapSequenceOptions {
+  std::size_t max_frames = 0;   // 0 = every frame
+  bool show_progress = true;    // progress bar on stderr
+  std::string progress_label = "mapping";
+};
+
+struct FrameRecord {
+  std::size_t index = 0;
+  double stamp = 0.0;
+  StageTimings timings;          // empty for bad or rejected frames
+};
+
+struct MapSequenceResult {
+  std::vector<FrameRecord> frames;     // integrated frames, in order
+  std::vector<std::string> problems;   // bad frames (reader) and rejected frames (mapper)
+  std::size_t bad_frames = 0;          // the reader could not load them
+  std::size_t rejected_frames = 0;     // the mapper refused them (NaN pose, wrong size, …)
+  double wall_time_s = 0.0;            // integration + Finish()
+};
+
+// Rewinds the reader, integrates frames (up to max_frames), then calls Finish().
+MapSequenceResult MapSequence(SequenceReader& reader, Mapper& mapper,
+                              const MapSequenceOptions& options = {});
+
+// timings.csv: one row per integrated frame, `frame,stamp,<stage>_ms…,total_ms`; the stage
+// columns are the union of stage names in order of first appearance. Written atomically.
+void WriteTimingsCsv(const std::string& path, const std::vector<FrameRecord>& frames);
+
+}  // namespace reefmap

@@ -1,0 +1,60 @@
+#pragma once
+// The fixed run layout runs/<experiment>/<dataset>/<method>/<seed>/ and its guarantees:
+// a run is written into a hidden staging folder and renamed into place when complete, so a
+// folder at the final path is always a complete run; its run.json records the hash of the
+// resolved config, so a re-run skips it when nothing changed and refuses to mix results of
+// different configs.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "reefmap/experiments/experiment_config.h"
+
+namespace reefmap {
+
+enum class RunState {
+  kMissing,          // not run yet
+  kComplete,         // complete, same resolved config: skip
+  kDifferentConfig,  // complete, but from a different resolved config
+};
+
+// State of `run` under `root` (e.g. "runs").
+RunState InspectRun(const std::filesystem::path& root, const RunSpec& run,
+                    std::string* hash_on_disk = nullptr);
+
+// A run being written. Files go to folder(); Commit() writes run.json and renames the staging
+// folder to the final path (replacing an older run only when `replace_existing`). Destroying an
+// uncommitted RunStaging removes what it wrote.
+class RunStaging {
+ public:
+  RunStaging(const std::filesystem::path& root, const RunSpec& run);
+  ~RunStaging();
+  RunStaging(const RunStaging&) = delete;
+  RunStaging& operator=(const RunStaging&) = delete;
+
+  const std::filesystem::path& folder() const { return staging_; }
+  const std::filesystem::path& final_folder() const { return final_; }
+  void Commit(bool replace_existing);
+
+ private:
+  std::filesystem::path staging_, final_;
+  std::string hash_;
+  bool committed_ = false;
+};
+
+// "i/N" with 1 ≤ i ≤ N; throws InputError otherwise.
+struct Shard {
+  int index = 1;
+  int count = 1;
+};
+Shard ParseShard(const std::string& text);
+
+// The runs of shard i/N: every N-th run of the stable matrix order, starting at i − 1, so the
+// union of all shards is the full matrix and no run is in two shards.
+std::vector<RunSpec> SelectShard(const std::vector<RunSpec>& runs, const Shard& shard);
+
+// Every complete run folder (one holding run.json) below `root`.
+std::vector<std::filesystem::path> FindCompleteRuns(const std::filesystem::path& root);
+
+}  // namespace reefmap

@@ -1,0 +1,450 @@
+#include "reefmap/experiments/experiment_config.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "reefmap/core/status.h"
+#include "reefmap/experiments/config_dir.h"
+
+namespace reefmap {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Where(const fs::path& file, const YAML::Node& node) {
+  const YAML::Mark m = node.Mark();
+  return m.line < 0 ? file.string() : file.string() + ":" + std::to_string(m.line + 1);
+}
+
+[[noreturn]] void Fail(const fs::path& file, const YAML::Node& node, const std::string& what) {
+  throw InputError(Where(file, node) + ": " + what);
+}
+
+YAML::Node LoadYaml(const fs::path& file) {
+  if (!fs::is_regular_file(file)) throw InputError(file.string() + ": file not found");
+  try {
+    return YAML::LoadFile(file.string());
+  } catch (const YAML::ParserException& e) {
+    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
+                     std::to_string(e.mark.column + 1) + ": malformed YAML (" + e.msg + ")");
+  }
+}
+
+// Resolves YAML merge keys (`<<: *anchor` or `<<: [*a, *b]`): yaml-cpp keeps them as plain keys.
+YAML::Node ResolveMerges(const YAML::Node& node) {
+  if (node.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (const auto& item : node) out.push_back(ResolveMerges(item));
+    return out;
+  }
+  if (!node.IsMap()) return node;
+  YAML::Node out(YAML::NodeType::Map);
+  std::vector<YAML::Node> bases;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "<<") {
+      if (kv.second.IsSequence()) {
+        for (const auto& b : kv.second) bases.push_back(ResolveMerges(b));
+      } else {
+        bases.push_back(ResolveMerges(kv.second));
+      }
+    } else {
+      out[kv.first] = ResolveMerges(kv.second);
+    }
+  }
+  for (const YAML::Node& base : bases) {
+    if (!base.IsMap()) continue;
+    for (const auto& kv : base) {
+      if (!out[kv.first.as<std::string>()]) out[kv.first] = kv.second;
+    }
+  }
+  return out;
+}
+
+void CheckKeys(const YAML::Node& map, const std::set<std::string>& allowed, const fs::path& file,
+               const std::string& context) {
+  if (!map.IsMap()) Fail(file, map, context + " must be a mapping");
+  for (const auto& kv : map) {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "<<" || allowed.count(key) != 0) continue;
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    Fail(file, kv.first, "unknown key '" + context + key + "' (allowed: " + list + ")");
+  }
+}
+
+template <typename T>
+T As(const YAML::Node& node, const fs::path& file, const std::string& what) {
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    Fail(file, node, what + " has the wrong type");
+  }
+}
+
+fs::path ResolvePath(const std::string& path, const fs::path& config_file) {
+  const fs::path p(path);
+  if (p.is_absolute()) return p;
+  const fs::path beside = config_file.parent_path() / p;
+  if (fs::exists(beside)) return fs::absolute(beside).lexically_normal();
+  const fs::path shipped = ExperimentConfigDir() / p;
+  if (fs::exists(shipped)) return fs::absolute(shipped).lexically_normal();
+  return fs::absolute(beside).lexically_normal();  // reported as missing by the caller
+}
+
+std::string ScalarText(const YAML::Node& v) {
+  return v.IsScalar() ? v.Scalar() : CanonicalYaml(v);
+}
+
+// One axis of a sweep: a dotted key and its values.
+struct Axis {
+  std::string key;
+  std::vector<YAML::Node> values;
+};
+
+std::vector<Axis> ParseSweep(const YAML::Node& sweep, const fs::path& file,
+                             const std::string& context) {
+  std::vector<Axis> axes;
+  if (!sweep) return axes;
+  if (!sweep.IsMap()) Fail(file, sweep, context + "sweep must map keys to lists");
+  for (const auto& kv : sweep) {
+    Axis a;
+    a.key = kv.first.as<std::string>();
+    if (!kv.second.IsSequence() || kv.second.size() == 0) {
+      Fail(file, kv.second, context + "sweep." + a.key + " must be a non-empty list");
+    }
+    for (const auto& v : kv.second) a.values.push_back(v);
+    axes.push_back(std::move(a));
+  }
+  return axes;
+}
+
+// Cartesian product of the axes; calls `emit(suffix, assignments)` per combination.
+void Expand(const std::vector<Axis>& axes,
+            const std::function<void(const std::string&,
+                                     const std::vector<std::pair<std::string, YAML::Node>>&)>& emit) {
+  std::vector<std::size_t> index(axes.size(), 0);
+  while (true) {
+    std::string suffix;
+    std::vector<std::pair<std::string, YAML::Node>> assignment;
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const std::string leaf = axes[a].key.substr(axes[a].key.rfind('.') + 1);
+      suffix += "+" + leaf + "=" + ScalarText(axes[a].values[index[a]]);
+      assignment.emplace_back(axes[a].key, axes[a].values[index[a]]);
+    }
+    emit(suffix, assignment);
+    std::size_t a = 0;
+    for (; a < axes.size(); ++a) {
+      if (++index[a] < axes[a].values.size()) break;
+      index[a] = 0;
+    }
+    if (a == axes.size()) return;
+  }
+}
+
+YAML::Node DeepCopy(const YAML::Node& n) { return n ? YAML::Clone(n) : YAML::Node(); }
+
+std::vector<DatasetSpec> ParseDatasets(const YAML::Node& list, const fs::path& file) {
+  if (!list || !list.IsSequence() || list.size() == 0) {
+    Fail(file, list ? list : YAML::Node(), "datasets must be a non-empty list");
+  }
+  std::vector<DatasetSpec> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node d = list[i];
+    const std::string ctx = "datasets[" + std::to_string(i) + "].";
+    CheckKeys(d, {"name", "generate", "sequence", "format", "overrides", "sweep", "max_frames"},
+              file, ctx);
+    DatasetSpec base;
+    if (!d["name"]) Fail(file, d, ctx + "name is required");
+    base.name = FolderSafe(As<std::string>(d["name"], file, ctx + "name"));
+    if (d["generate"].IsDefined() == d["sequence"].IsDefined()) {
+      Fail(file, d, ctx + "needs exactly one of 'generate' (a generator spec) or 'sequence'");
+    }
+    if (d["generate"]) {
+      base.generate = ResolvePath(As<std::string>(d["generate"], file, ctx + "generate"), file);
+      if (!fs::is_regular_file(base.generate)) {
+        Fail(file, d["generate"], ctx + "generate: spec file " + base.generate.string() + " not found");
+      }
+    } else {
+      base.sequence = ResolvePath(As<std::string>(d["sequence"], file, ctx + "sequence"), file);
+      if (!fs::is_directory(base.sequence)) {
+        Fail(file, d["sequence"], ctx + "sequence: folder " + base.sequence.string() + " not found");
+      }
+    }
+    if (d["format"]) {
+      base.format = As<std::string>(d["format"], file, ctx + "format");
+      static const std::set<std::string> kFormats = {"auto", "reefmap", "tum", "icl"};
+      if (kFormats.count(base.format) == 0) {
+        Fail(file, d["format"], ctx + "format '" + base.format + "' (expected auto, reefmap, tum or icl)");
+      }
+    }
+    if (d["max_frames"]) {
+      const long n = As<long>(d["max_frames"], file, ctx + "max_frames");
+      if (n < 0) Fail(file, d["max_frames"], ctx + "max_frames must be ≥ 0");
+      base.max_frames = static_cast<std::size_t>(n);
+    }
+    base.overrides = d["overrides"] ? DeepCopy(d["overrides"]) : YAML::Node(YAML::NodeType::Map);
+    if (!base.overrides.IsMap()) Fail(file, d["overrides"], ctx + "overrides must be a mapping");
+    if (d["sweep"] && !base.sequence.empty()) {
+      Fail(file, d["sweep"], ctx + "sweep applies to generated datasets only");
+    }
+    Expand(ParseSweep(d["sweep"], file, ctx), [&](const std::string& suffix, const auto& assign) {
+      DatasetSpec v = base;
+      v.overrides = DeepCopy(base.overrides);
+      for (const auto& [key, value] : assign) v.overrides[key] = value;
+      v.name = FolderSafe(base.name + suffix);
+      out.push_back(std::move(v));
+    });
+  }
+  return out;
+}
+
+std::vector<MethodSpec> ParseMethods(const YAML::Node& list, const fs::path& file,
+                                     const std::vector<std::string>& known_mappers) {
+  if (!list || !list.IsSequence() || list.size() == 0) {
+    Fail(file, list ? list : YAML::Node(), "methods must be a non-empty list");
+  }
+  std::vector<MethodSpec> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node m = list[i];
+    const std::string ctx = "methods[" + std::to_string(i) + "].";
+    CheckKeys(m, {"name", "mapper", "options", "semantics", "sweep"}, file, ctx);
+    MethodSpec base;
+    if (!m["mapper"]) Fail(file, m, ctx + "mapper is required");
+    base.mapper = As<std::string>(m["mapper"], file, ctx + "mapper");
+    if (std::find(known_mappers.begin(), known_mappers.end(), base.mapper) == known_mappers.end()) {
+      std::string list_text;
+      for (const auto& k : known_mappers) list_text += (list_text.empty() ? "" : ", ") + k;
+      Fail(file, m["mapper"], ctx + "mapper: unknown mapper '" + base.mapper + "' (known: " + list_text + ")");
+    }
+    base.name = FolderSafe(m["name"] ? As<std::string>(m["name"], file, ctx + "name") : base.mapper);
+    YAML::Node block(YAML::NodeType::Map);
+    block["options"] = m["options"] ? DeepCopy(m["options"]) : YAML::Node(YAML::NodeType::Map);
+    block["semantics"] = m["semantics"] ? DeepCopy(m["semantics"]) : YAML::Node(YAML::NodeType::Map);
+    for (const char* k : {"options", "semantics"}) {
+      if (!block[k].IsMap()) Fail(file, m[k], ctx + k + " must be a mapping");
+    }
+    const auto axes = ParseSweep(m["sweep"], file, ctx);
+    for (const Axis& a : axes) {
+      if (a.key.rfind("options.", 0) != 0 && a.key.rfind("semantics.", 0) != 0) {
+        Fail(file, m["sweep"], ctx + "sweep key '" + a.key + "' must start with options. or semantics.");
+      }
+    }
+    Expand(axes, [&](const std::string& suffix, const auto& assign) {
+      YAML::Node b = DeepCopy(block);
+      for (const auto& [key, value] : assign) SetDotted(b, key, value);
+      MethodSpec v = base;
+      v.options = b["options"];
+      v.semantics = b["semantics"];
+      v.name = FolderSafe(base.name + suffix);
+      out.push_back(std::move(v));
+    });
+  }
+  return out;
+}
+
+// Merges `include:` files (depth-first; the including file wins).
+YAML::Node LoadWithIncludes(const fs::path& file, std::set<fs::path>* visiting) {
+  const fs::path canonical = fs::weakly_canonical(file);
+  if (!visiting->insert(canonical).second) {
+    throw InputError(file.string() + ": include cycle");
+  }
+  YAML::Node root = ResolveMerges(LoadYaml(file));
+  if (!root.IsMap()) throw InputError(file.string() + ": expected a mapping at the top level");
+  YAML::Node merged(YAML::NodeType::Map);
+  if (const YAML::Node inc = root["include"]) {
+    std::vector<std::string> files;
+    if (inc.IsScalar()) {
+      files.push_back(inc.as<std::string>());
+    } else if (inc.IsSequence()) {
+      for (const auto& f : inc) files.push_back(As<std::string>(f, file, "include"));
+    } else {
+      Fail(file, inc, "include must be a file or a list of files");
+    }
+    for (const std::string& f : files) {
+      const fs::path path = ResolvePath(f, file);
+      if (!fs::is_regular_file(path)) Fail(file, inc, "include: " + path.string() + " not found");
+      const YAML::Node sub = LoadWithIncludes(path, visiting);
+      for (const auto& kv : sub) merged[kv.first] = kv.second;
+    }
+  }
+  for (const auto& kv : root) {
+    if (kv.first.as<std::string>() != "include") merged[kv.first] = kv.second;
+  }
+  visiting->erase(canonical);
+  return merged;
+}
+
+}  // namespace
+
+const std::vector<std::string>& KnownMetricGroups() {
+  static const std::vector<std::string> kGroups = {"geometry", "semantics", "class_area",
+                                                   "runtime", "memory", "trajectory"};
+  return kGroups;
+}
+
+void SetDotted(YAML::Node root, const std::string& dotted_key, const YAML::Node& value) {
+  const auto dot = dotted_key.find('.');
+  if (dot == std::string::npos) {
+    root[dotted_key] = value;
+    return;
+  }
+  const std::string head = dotted_key.substr(0, dot);
+  if (!root[head] || !root[head].IsMap()) root[head] = YAML::Node(YAML::NodeType::Map);
+  SetDotted(root[head], dotted_key.substr(dot + 1), value);
+}
+
+std::string FolderSafe(const std::string& name) {
+  std::string out = name;
+  for (char& c : out) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '=' || c == '-' || c == '+';
+    if (!ok) c = '_';
+  }
+  return out;
+}
+
+std::string CanonicalYaml(const YAML::Node& node) {
+  if (!node || node.IsNull()) return "~";
+  if (node.IsScalar()) return "\"" + node.Scalar() + "\"";
+  std::string out;
+  if (node.IsSequence()) {
+    out = "[";
+    for (const auto& item : node) out += CanonicalYaml(item) + ",";
+    return out + "]";
+  }
+  std::map<std::string, std::string> sorted;
+  for (const auto& kv : node) sorted[kv.first.as<std::string>()] = CanonicalYaml(kv.second);
+  out = "{";
+  for (const auto& [k, v] : sorted) out += "\"" + k + "\":" + v + ",";
+  return out + "}";
+}
+
+YAML::Node RunSpec::Resolved() const {
+  YAML::Node n;
+  n["experiment"] = experiment;
+  YAML::Node d;
+  d["name"] = dataset.name;
+  if (!dataset.generate.empty()) d["generate"] = dataset.generate.string();
+  if (!dataset.sequence.empty()) {
+    d["sequence"] = dataset.sequence.string();
+    d["format"] = dataset.format;
+  }
+  d["overrides"] = dataset.overrides ? dataset.overrides : YAML::Node(YAML::NodeType::Map);
+  d["max_frames"] = dataset.max_frames;
+  n["dataset"] = d;
+  YAML::Node m;
+  m["name"] = method.name;
+  m["mapper"] = method.mapper;
+  m["options"] = method.options ? method.options : YAML::Node(YAML::NodeType::Map);
+  m["semantics"] = method.semantics ? method.semantics : YAML::Node(YAML::NodeType::Map);
+  n["method"] = m;
+  n["seed"] = seed;
+  YAML::Node metric_list(YAML::NodeType::Sequence);
+  for (const auto& g : metrics) metric_list.push_back(g);
+  n["metrics"] = metric_list;
+  return n;
+}
+
+std::string RunSpec::Hash() const {
+  // FNV-1a over the canonical text: detects any change of the resolved config.
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : CanonicalYaml(Resolved())) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char text[17];
+  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+fs::path RunSpec::RelativeFolder() const {
+  return fs::path(experiment) / dataset.name / method.name / std::to_string(seed);
+}
+
+std::vector<RunSpec> ExperimentConfig::Runs() const {
+  std::vector<RunSpec> runs;
+  for (const DatasetSpec& d : datasets) {
+    for (const MethodSpec& m : methods) {
+      for (std::uint64_t s : seeds) runs.push_back({experiment, d, m, s, metrics});
+    }
+  }
+  return runs;
+}
+
+ExperimentConfig LoadExperimentConfig(const fs::path& file_in,
+                                      const std::vector<std::string>& known_mappers) {
+  const fs::path file = fs::absolute(file_in).lexically_normal();
+  std::set<fs::path> visiting;
+  const YAML::Node root = LoadWithIncludes(file, &visiting);
+  CheckKeys(root, {"experiment", "definitions", "datasets", "methods", "seeds", "repeats", "metrics", "table"},
+            file, "");
+  ExperimentConfig c;
+  c.file = file;
+  if (!root["experiment"]) Fail(file, root, "experiment (the experiment's name) is required");
+  c.experiment = FolderSafe(As<std::string>(root["experiment"], file, "experiment"));
+  c.datasets = ParseDatasets(root["datasets"], file);
+  c.methods = ParseMethods(root["methods"], file, known_mappers);
+
+  if (root["seeds"] && root["repeats"]) Fail(file, root["repeats"], "give seeds or repeats, not both");
+  if (root["seeds"]) {
+    if (!root["seeds"].IsSequence() || root["seeds"].size() == 0) {
+      Fail(file, root["seeds"], "seeds must be a non-empty list");
+    }
+    for (const auto& s : root["seeds"]) c.seeds.push_back(As<std::uint64_t>(s, file, "seeds[]"));
+  } else {
+    const int repeats = root["repeats"] ? As<int>(root["repeats"], file, "repeats") : 1;
+    if (repeats < 1) Fail(file, root["repeats"], "repeats must be ≥ 1");
+    for (int s = 1; s <= repeats; ++s) c.seeds.push_back(static_cast<std::uint64_t>(s));
+  }
+  if (std::set<std::uint64_t>(c.seeds.begin(), c.seeds.end()).size() != c.seeds.size()) {
+    Fail(file, root["seeds"], "seeds must be distinct");
+  }
+
+  if (root["metrics"]) {
+    if (!root["metrics"].IsSequence()) Fail(file, root["metrics"], "metrics must be a list");
+    for (const auto& m : root["metrics"]) {
+      const std::string g = As<std::string>(m, file, "metrics[]");
+      const auto& known = KnownMetricGroups();
+      if (std::find(known.begin(), known.end(), g) == known.end()) {
+        std::string list;
+        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+        Fail(file, m, "unknown metric '" + g + "' (known: " + list + ")");
+      }
+      c.metrics.push_back(g);
+    }
+  } else {
+    c.metrics = KnownMetricGroups();
+  }
+
+  if (const YAML::Node t = root["table"]) {
+    CheckKeys(t, {"rows", "metrics"}, file, "table.");
+    if (t["rows"]) {
+      c.table.rows = As<std::string>(t["rows"], file, "table.rows");
+      if (c.table.rows != "method" && c.table.rows != "dataset/method") {
+        Fail(file, t["rows"], "table.rows must be 'method' or 'dataset/method'");
+      }
+    }
+    if (t["metrics"]) c.table.metrics = As<std::vector<std::string>>(t["metrics"], file, "table.metrics");
+  }
+
+  std::set<std::string> names;
+  for (const auto& d : c.datasets) {
+    if (!names.insert("d/" + d.name).second) {
+      throw InputError(file.string() + ": two datasets are both named '" + d.name + "'");
+    }
+  }
+  for (const auto& m : c.methods) {
+    if (!names.insert("m/" + m.name).second) {
+      throw InputError(file.string() + ": two methods are both named '" + m.name +
+                       "' (give each a distinct name)");
+    }
+  }
+  return c;
+}
+
+}  // namespace reefmap

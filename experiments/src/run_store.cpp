@@ -1,0 +1,111 @@
+#include "reefmap/experiments/run_store.h"
+
+#include <algorithm>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "reefmap/core/status.h"
+
+namespace reefmap {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kRunFile = "run.json";
+
+std::string ReadHash(const fs::path& folder) {
+  std::ifstream in(folder / kRunFile);
+  if (!in) return {};
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    return j.value("config_hash", std::string());
+  } catch (const nlohmann::json::exception&) {
+    return {};
+  }
+}
+
+}  // namespace
+
+RunState InspectRun(const fs::path& root, const RunSpec& run, std::string* hash_on_disk) {
+  const fs::path folder = root / run.RelativeFolder();
+  if (!fs::exists(folder / kRunFile)) return RunState::kMissing;
+  const std::string hash = ReadHash(folder);
+  if (hash_on_disk != nullptr) *hash_on_disk = hash;
+  return hash == run.Hash() ? RunState::kComplete : RunState::kDifferentConfig;
+}
+
+RunStaging::RunStaging(const fs::path& root, const RunSpec& run)
+    : final_(root / run.RelativeFolder()), hash_(run.Hash()) {
+  std::random_device rd;
+  std::ostringstream name;
+  name << "." << final_.filename().string() << ".partial-" << std::hex << rd() << rd();
+  staging_ = final_.parent_path() / name.str();
+  fs::create_directories(staging_);
+  std::ofstream(staging_ / "config.resolved.yaml") << YAML::Dump(run.Resolved()) << "\n";
+}
+
+RunStaging::~RunStaging() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+  }
+}
+
+void RunStaging::Commit(bool replace_existing) {
+  {
+    nlohmann::json j;
+    j["config_hash"] = hash_;
+    j["status"] = "complete";
+    std::ofstream out(staging_ / kRunFile);
+    out << j.dump(2) << "\n";
+    if (!out) throw InputError((staging_ / kRunFile).string() + ": write failed");
+  }
+  if (fs::exists(final_)) {
+    if (!replace_existing) {
+      throw InputError(final_.string() + ": a run already exists here (from a different config)");
+    }
+    fs::remove_all(final_);
+  }
+  fs::rename(staging_, final_);
+  committed_ = true;
+}
+
+Shard ParseShard(const std::string& text) {
+  Shard s;
+  char slash = 0;
+  std::istringstream in(text);
+  if (!(in >> s.index >> slash >> s.count) || slash != '/' || !in.eof() || s.count < 1 ||
+      s.index < 1 || s.index > s.count) {
+    throw InputError("--shard '" + text + "': expected i/N with 1 ≤ i ≤ N (e.g. 2/8)");
+  }
+  return s;
+}
+
+std::vector<RunSpec> SelectShard(const std::vector<RunSpec>& runs, const Shard& shard) {
+  std::vector<RunSpec> out;
+  for (std::size_t k = static_cast<std::size_t>(shard.index - 1); k < runs.size();
+       k += static_cast<std::size_t>(shard.count)) {
+    out.push_back(runs[k]);
+  }
+  return out;
+}
+
+std::vector<fs::path> FindCompleteRuns(const fs::path& root) {
+  std::vector<fs::path> out;
+  if (!fs::is_directory(root)) return out;
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
+    const std::string name = it->path().filename().string();
+    if (it->is_directory() && !name.empty() && name[0] == '.') {
+      it.disable_recursion_pending();  // staging folders of unfinished runs
+      continue;
+    }
+    if (it->is_regular_file() && name == kRunFile) out.push_back(it->path().parent_path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace reefmap

@@ -1,0 +1,180 @@
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "reefmap/experiments/experiment_config.h"
+#include "reefmap/experiments/run_store.h"
+#include "support/expect_error.h"
+#include "support/temp_dir.h"
+
+namespace reefmap {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ExpectInputError;
+using testing::TempDir;
+using testing::WriteTextFile;
+
+const std::vector<std::string> kMappers = {"surfel", "octomap", "voxel"};
+
+// A config with a generated dataset whose spec file exists beside it.
+fs::path WriteConfig(const TempDir& dir, const std::string& body) {
+  WriteTextFile(dir / "scene.yaml", "scene: flat_seabed\n");
+  WriteTextFile(dir / "exp.yaml", body);
+  return dir / "exp.yaml";
+}
+
+TEST(ExperimentConfig, ExpandsSweepsIntoTheFullMatrix) {
+  TempDir dir;
+  const auto file = WriteConfig(dir, R"(
+experiment: sweep test
+datasets:
+  - name: flat
+    generate: scene.yaml
+    sweep: {noise.depth.preset: [none, kinect_v1]}
+methods:
+  - name: octo
+    mapper: octomap
+    options: {max_range_m: 5}
+    sweep: {options.resolution_m: [0.02, 0.05, 0.1]}
+  - mapper: surfel
+seeds: [3, 4]
+)");
+  const ExperimentConfig c = LoadExperimentConfig(file, kMappers);
+  EXPECT_EQ(c.experiment, "sweep_test");
+  ASSERT_EQ(c.datasets.size(), 2u);
+  ASSERT_EQ(c.methods.size(), 4u);
+  EXPECT_EQ(c.methods[0].name, "octo+resolution_m=0.02");
+  EXPECT_EQ(c.methods[0].options["resolution_m"].as<double>(), 0.02);
+  EXPECT_EQ(c.methods[0].options["max_range_m"].as<double>(), 5.0) << "sweeps keep other options";
+  EXPECT_EQ(c.methods[3].name, "surfel");
+  EXPECT_EQ(c.datasets[1].overrides["noise.depth.preset"].as<std::string>(), "kinect_v1");
+  const auto runs = c.Runs();
+  EXPECT_EQ(runs.size(), 2u * 4u * 2u);
+  std::set<std::string> folders, hashes;
+  for (const RunSpec& r : runs) {
+    folders.insert(r.RelativeFolder().string());
+    hashes.insert(r.Hash());
+  }
+  EXPECT_EQ(folders.size(), runs.size());
+  EXPECT_EQ(hashes.size(), runs.size());
+}
+
+TEST(ExperimentConfig, AnchorsMergeKeysAndIncludesShareBlocks) {
+  TempDir dir;
+  WriteTextFile(dir / "common.yaml", "seeds: [7]\nmetrics: [geometry, runtime]\n");
+  const auto file = WriteConfig(dir, R"(
+include: common.yaml
+experiment: shared
+defaults: &octo {mapper: octomap, options: {resolution_m: 0.05}}
+datasets:
+  - {name: flat, generate: scene.yaml}
+methods:
+  - <<: *octo
+    name: octo_a
+  - <<: *octo
+    name: octo_b
+    options: {resolution_m: 0.1}
+)");
+  // 'defaults' is not a known key: anchors must live inside known keys.
+  ExpectInputError([&] { LoadExperimentConfig(file, kMappers); }, {"exp.yaml:4", "unknown key 'defaults'"});
+  WriteTextFile(file, R"(
+include: common.yaml
+experiment: shared
+definitions:
+  octo: &octo {mapper: octomap, options: {resolution_m: 0.05}}
+datasets:
+  - {name: flat, generate: scene.yaml}
+methods:
+  - <<: *octo
+    name: octo_a
+  - <<: *octo
+    name: octo_b
+    options: {resolution_m: 0.1}
+)");
+  const ExperimentConfig c = LoadExperimentConfig(file, kMappers);
+  ASSERT_EQ(c.methods.size(), 2u);
+  EXPECT_EQ(c.methods[1].mapper, "octomap");
+  EXPECT_EQ(c.methods[1].options["resolution_m"].as<double>(), 0.1);
+  EXPECT_EQ(c.seeds, std::vector<std::uint64_t>{7});
+  EXPECT_EQ(c.metrics, (std::vector<std::string>{"geometry", "runtime"}));
+}
+
+TEST(ExperimentConfig, ErrorsNameKeyAndLine) {
+  TempDir dir;
+  auto file = WriteConfig(dir, "experiment: x\ndatasets:\n  - {name: a, generate: scene.yaml}\n"
+                               "methods:\n  - {mapper: octomap, resolutoin_m: 1}\n");
+  ExpectInputError([&] { LoadExperimentConfig(file, kMappers); },
+                   {"exp.yaml:5", "unknown key 'methods[0].resolutoin_m'"});
+  file = WriteConfig(dir, "experiment: x\ndatasets:\n  - {name: a, generate: scene.yaml}\n"
+                          "methods:\n  - {mapper: kinectfusion}\n");
+  ExpectInputError([&] { LoadExperimentConfig(file, kMappers); },
+                   {"exp.yaml:5", "unknown mapper 'kinectfusion'", "octomap"});
+  file = WriteConfig(dir, "experiment: x\ndatasets:\n  - {name: a, sequence: /no/such/folder}\n"
+                          "methods:\n  - {mapper: voxel}\n");
+  ExpectInputError([&] { LoadExperimentConfig(file, kMappers); },
+                   {"exp.yaml:3", "/no/such/folder", "not found"});
+  file = WriteConfig(dir, "experiment: x\ndatasets:\n  - {name: a, generate: scene.yaml}\n"
+                          "methods:\n  - {mapper: voxel}\nmetrics: [geometry, speed]\n");
+  ExpectInputError([&] { LoadExperimentConfig(file, kMappers); },
+                   {"exp.yaml:6", "unknown metric 'speed'"});
+  file = WriteConfig(dir, "experiment: x\ndatasets: [\n");
+  ExpectInputError([&] { LoadExperimentConfig(file, kMappers); }, {"exp.yaml:", "malformed YAML"});
+  file = WriteConfig(dir, "experiment: x\ndatasets:\n  - {name: a, generate: scene.yaml}\n"
+                          "methods:\n  - {mapper: voxel}\n  - {mapper: voxel}\n");
+  ExpectInputError([&] { LoadExperimentConfig(file, kMappers); }, {"both named 'voxel'"});
+}
+
+RunSpec SmallRun(std::uint64_t seed, double resolution) {
+  RunSpec r;
+  r.experiment = "e";
+  r.dataset.name = "d";
+  r.method.name = "m";
+  r.method.mapper = "voxel";
+  r.method.options["resolution_m"] = resolution;
+  r.seed = seed;
+  return r;
+}
+
+TEST(RunStore, CommittedRunsAreCompleteAndHashChecked) {
+  TempDir dir;
+  const RunSpec run = SmallRun(1, 0.05);
+  EXPECT_EQ(InspectRun(dir.path(), run), RunState::kMissing);
+  {
+    RunStaging staging(dir.path(), run);
+    WriteTextFile(staging.folder() / "metrics.json", "{}");
+    EXPECT_EQ(InspectRun(dir.path(), run), RunState::kMissing) << "staging is not a run";
+    EXPECT_TRUE(FindCompleteRuns(dir.path()).empty());
+  }  // not committed: a crash leaves nothing that looks complete
+  EXPECT_FALSE(fs::exists(dir.path() / "e" / "d" / "m" / "1"));
+  {
+    RunStaging staging(dir.path(), run);
+    staging.Commit(false);
+  }
+  EXPECT_EQ(InspectRun(dir.path(), run), RunState::kComplete);
+  EXPECT_TRUE(fs::exists(dir.path() / "e" / "d" / "m" / "1" / "config.resolved.yaml"));
+  EXPECT_EQ(InspectRun(dir.path(), SmallRun(1, 0.1)), RunState::kDifferentConfig);
+  RunStaging other(dir.path(), SmallRun(1, 0.1));
+  ExpectInputError([&] { other.Commit(false); }, {"already exists"});
+  ASSERT_EQ(FindCompleteRuns(dir.path()).size(), 1u);
+}
+
+TEST(RunStore, ShardsPartitionTheMatrix) {
+  std::vector<RunSpec> runs;
+  for (std::uint64_t s = 1; s <= 11; ++s) runs.push_back(SmallRun(s, 0.05));
+  std::multiset<std::string> seen;
+  for (int i = 1; i <= 4; ++i) {
+    for (const RunSpec& r : SelectShard(runs, ParseShard(std::to_string(i) + "/4"))) {
+      seen.insert(r.Hash());
+    }
+  }
+  std::multiset<std::string> all;
+  for (const RunSpec& r : runs) all.insert(r.Hash());
+  EXPECT_EQ(seen, all) << "union of shards = full matrix, each run once";
+  ExpectInputError([] { ParseShard("5/4"); }, {"5/4"});
+  ExpectInputError([] { ParseShard("0/4"); }, {"0/4"});
+  ExpectInputError([] { ParseShard("two/4"); }, {"two/4"});
+}
+
+}  // namespace
+}  // namespace reefmap
