@@ -34,35 +34,35 @@ YAML::Node LoadYaml(const fs::path& file) {
   }
 }
 
-// Resolves YAML merge keys (`<<: *anchor` or `<<: [*a, *b]`): yaml-cpp keeps them as plain keys.
-YAML::Node ResolveMerges(const YAML::Node& node) {
+// Resolves YAML merge keys (`<<: *anchor` or `<<: [*a, *b]`) in place: yaml-cpp keeps them as
+// plain keys. Nodes are edited rather than rebuilt so that they keep their line numbers.
+void ResolveMerges(YAML::Node node) {
   if (node.IsSequence()) {
-    YAML::Node out(YAML::NodeType::Sequence);
-    for (const auto& item : node) out.push_back(ResolveMerges(item));
-    return out;
+    for (YAML::Node item : node) ResolveMerges(item);
+    return;
   }
-  if (!node.IsMap()) return node;
-  YAML::Node out(YAML::NodeType::Map);
+  if (!node.IsMap()) return;
   std::vector<YAML::Node> bases;
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    if (key == "<<") {
-      if (kv.second.IsSequence()) {
-        for (const auto& b : kv.second) bases.push_back(ResolveMerges(b));
-      } else {
-        bases.push_back(ResolveMerges(kv.second));
-      }
+    if (kv.first.as<std::string>() != "<<") continue;
+    if (kv.second.IsSequence()) {
+      for (const auto& b : kv.second) bases.push_back(b);
     } else {
-      out[kv.first] = ResolveMerges(kv.second);
+      bases.push_back(kv.second);
     }
   }
-  for (const YAML::Node& base : bases) {
-    if (!base.IsMap()) continue;
-    for (const auto& kv : base) {
-      if (!out[kv.first.as<std::string>()]) out[kv.first] = kv.second;
+  if (!bases.empty()) {
+    node.remove("<<");
+    // Copies with plain string keys: yaml-cpp does not find keys that are alias nodes.
+    for (const YAML::Node& base : bases) {
+      if (!base.IsMap()) continue;
+      for (const auto& kv : base) {
+        const std::string key = kv.first.as<std::string>();
+        if (!node[key]) node[key] = YAML::Clone(kv.second);
+      }
     }
   }
-  return out;
+  for (auto kv : node) ResolveMerges(kv.second);
 }
 
 void CheckKeys(const YAML::Node& map, const std::set<std::string>& allowed, const fs::path& file,
@@ -253,7 +253,8 @@ YAML::Node LoadWithIncludes(const fs::path& file, std::set<fs::path>* visiting) 
   if (!visiting->insert(canonical).second) {
     throw InputError(file.string() + ": include cycle");
   }
-  YAML::Node root = ResolveMerges(LoadYaml(file));
+  YAML::Node root = LoadYaml(file);
+  ResolveMerges(root);
   if (!root.IsMap()) throw InputError(file.string() + ": expected a mapping at the top level");
   YAML::Node merged(YAML::NodeType::Map);
   if (const YAML::Node inc = root["include"]) {
