@@ -1,0 +1,42 @@
+#include "reefmap/datasets/noise/noise_presets.h"
+
+#include <map>
+
+#include "io/yaml_util.h"
+#include "reefmap/datasets/config_dir.h"
+
+namespace reefmap {
+
+DepthNoiseOptions LoadDepthNoisePreset(const std::string& name_or_file) {
+  const std::filesystem::path file = ResolvePreset("noise", name_or_file);
+  const YAML::Node root = yaml_util::LoadFile(file);
+  if (!root.IsMap()) throw InputError(file.string() + ": a depth noise preset must be a YAML map");
+  DepthNoiseOptions o;
+  const std::map<std::string, double*> numbers = {
+      {"min_depth_m", &o.min_depth_m},           {"max_depth_m", &o.max_depth_m},
+      {"max_incidence_deg", &o.max_incidence_deg}, {"axial_base_m", &o.axial_base_m},
+      {"axial_quadratic_m", &o.axial_quadratic_m}, {"axial_offset_m", &o.axial_offset_m},
+      {"axial_angle_m", &o.axial_angle_m},       {"lateral_base_px", &o.lateral_base_px},
+      {"lateral_angle_px", &o.lateral_angle_px}, {"baseline_m", &o.baseline_m},
+      {"focal_px", &o.focal_px},                 {"disparity_sigma_px", &o.disparity_sigma_px},
+      {"jitter_sigma_px", &o.jitter_sigma_px}};
+  std::set<std::string> allowed = {"model", "subpixel_levels", "sensor"};
+  for (const auto& entry : numbers) allowed.insert(entry.first);
+  const std::string context = "depth noise preset: ";
+  yaml_util::CheckKeys(root, allowed, file, context);
+  if (root["model"]) {
+    const std::string name = yaml_util::Get<std::string>(root, "model", file, context);
+    const std::optional<DepthNoiseModel> model = ParseDepthNoiseModel(name);
+    if (!model) {
+      throw InputError(yaml_util::Where(file, root["model"]) + ": " + context + "unknown model '" +
+                       name + "' (none, kinect, stereo, icl_nuim)");
+    }
+    o.model = *model;
+  }
+  for (const auto& [key, field] : numbers) *field = yaml_util::GetOr(root, key, *field, file, context);
+  o.subpixel_levels = yaml_util::GetOr(root, "subpixel_levels", o.subpixel_levels, file, context);
+  o.Validate().WithContext(file.string() + ": " + context).ThrowIfError();
+  return o;
+}
+
+}  // namespace reefmap

@@ -1,0 +1,344 @@
+#include "reefmap/datasets/render/renderer.h"
+
+#include <embree3/rtcore.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "reefmap/core/class_list.h"
+
+namespace reefmap {
+namespace {
+
+constexpr int kTile = 4;  // 4×4 pixels = one 16-ray packet
+// With a dynamic object the top-level scene holds two instances: 0 = static scene, 1 = object.
+constexpr unsigned kDynamicInstance = 1;
+
+// Per-triangle attributes the shading loop reads, copied out of the mesh. Lambertian shading
+// depends only on the face normal, so each triangle's shaded colour is precomputed for both
+// sides; the dynamic object's table is refreshed whenever its pose changes.
+struct SurfaceTable {
+  std::vector<std::uint16_t> class_ids;
+  std::vector<std::uint16_t> instance_ids;
+  std::vector<Rgb8> albedo;
+  std::vector<Eigen::Vector3f> normals;  // unit face normals in the mesh's own frame
+  std::vector<Eigen::Vector3f> normals_W;  // rotated into the world frame
+  std::vector<Rgb8> shaded_front;  // albedo · (ambient + intensity · max(0, −n·l)), seen from the front
+  std::vector<Rgb8> shaded_back;   // the same with −n, for triangles seen from behind
+};
+
+std::uint8_t ToByte(float x) {
+  return static_cast<std::uint8_t>(std::min(std::max(x, 0.0f), 1.0f) * 255.0f + 0.5f);
+}
+
+void ShadeSurfaces(const RenderOptions& o, const Eigen::Matrix3f& R_W_M, SurfaceTable* t) {
+  const Eigen::Vector3f light_W = o.light_direction_W.normalized().cast<float>();
+  const std::size_t n = t->normals.size();
+  t->normals_W.resize(n);
+  t->shaded_front.resize(n);
+  t->shaded_back.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f n_W = R_W_M * t->normals[i];
+    t->normals_W[i] = n_W;
+    const float lambert = -n_W.dot(light_W);
+    const float front = static_cast<float>(o.ambient + o.light_intensity * std::max(0.0f, lambert));
+    const float back = static_cast<float>(o.ambient + o.light_intensity * std::max(0.0f, -lambert));
+    for (int c = 0; c < 3; ++c) {
+      t->shaded_front[i][c] = ToByte(t->albedo[i][c] / 255.0f * front);
+      t->shaded_back[i][c] = ToByte(t->albedo[i][c] / 255.0f * back);
+    }
+  }
+}
+
+SurfaceTable MakeSurfaceTable(const TriangleMesh& mesh, const RenderOptions& o,
+                              const Eigen::Matrix3f& R_W_M) {
+  SurfaceTable t{mesh.class_ids, mesh.instance_ids, mesh.colors, {}, {}, {}, {}};
+  t.normals.resize(mesh.num_triangles());
+  for (std::size_t i = 0; i < mesh.num_triangles(); ++i) t.normals[i] = mesh.FaceNormal(i);
+  ShadeSurfaces(o, R_W_M, &t);
+  return t;
+}
+
+void ValidateMesh(const TriangleMesh& mesh, const std::string& what) {
+  if (mesh.empty()) throw InputError(what + ": mesh has no triangles");
+  mesh.Validate().WithContext(what + ": ").ThrowIfError();
+}
+
+RTCScene BuildTriangleScene(RTCDevice device, const TriangleMesh& mesh, RTCBuildQuality quality) {
+  RTCScene scene = rtcNewScene(device);
+  rtcSetSceneBuildQuality(scene, quality);
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  rtcSetGeometryBuildQuality(geometry, quality);
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+      mesh.num_vertices()));
+  for (std::size_t i = 0; i < mesh.num_vertices(); ++i) {
+    std::memcpy(vertices + 3 * i, mesh.vertices[i].data(), 3 * sizeof(float));
+  }
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+      mesh.num_triangles()));
+  for (std::size_t i = 0; i < mesh.num_triangles(); ++i) {
+    for (int k = 0; k < 3; ++k) indices[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
+  }
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(scene);
+  return scene;
+}
+
+void SetInstanceTransform(RTCGeometry instance, const SE3d& T) {
+  float xfm[12];  // column-major 3×4
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 3; ++r) xfm[3 * c + r] = static_cast<float>(T.matrix()(r, c));
+  }
+  rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+  rtcCommitGeometry(instance);
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  RTCDevice device = nullptr;
+  RTCScene static_scene = nullptr;
+  RTCScene dynamic_scene = nullptr;
+  RTCScene top_scene = nullptr;  // two instances; only exists with a dynamic object
+  RTCGeometry dynamic_instance = nullptr;
+  SurfaceTable static_surfaces;
+  SurfaceTable dynamic_surfaces;
+  SE3d T_W_O = SE3d::Identity();
+  std::size_t num_static_triangles = 0;
+  std::unique_ptr<std::atomic<std::uint8_t>[]> seen;
+
+  ~Impl() {
+    if (top_scene) rtcReleaseScene(top_scene);
+    if (dynamic_scene) rtcReleaseScene(dynamic_scene);
+    if (static_scene) rtcReleaseScene(static_scene);
+    if (device) rtcReleaseDevice(device);
+  }
+};
+
+Renderer::Renderer(const TriangleMesh& scene, const RenderOptions& options)
+    : options_(options), impl_(std::make_unique<Impl>()) {
+  options_.Validate().WithContext("render.").ThrowIfError();
+  ValidateMesh(scene, "render scene");
+  impl_->device = rtcNewDevice(nullptr);
+  if (impl_->device == nullptr) {
+    throw std::runtime_error("Embree: rtcNewDevice failed (error " +
+                             std::to_string(rtcGetDeviceError(nullptr)) + ")");
+  }
+  impl_->static_scene = BuildTriangleScene(impl_->device, scene, RTC_BUILD_QUALITY_HIGH);
+  impl_->static_surfaces = MakeSurfaceTable(scene, options_, Eigen::Matrix3f::Identity());
+  impl_->num_static_triangles = scene.num_triangles();
+  impl_->seen = std::make_unique<std::atomic<std::uint8_t>[]>(impl_->num_static_triangles);
+  ResetSeen();
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::SetDynamicObject(const TriangleMesh& object, const SE3d& T_W_O) {
+  ValidateMesh(object, "dynamic object");
+  Impl& m = *impl_;
+  if (m.top_scene) rtcReleaseScene(m.top_scene);
+  if (m.dynamic_scene) rtcReleaseScene(m.dynamic_scene);
+  m.dynamic_scene = BuildTriangleScene(m.device, object, RTC_BUILD_QUALITY_MEDIUM);
+  m.dynamic_surfaces = MakeSurfaceTable(object, options_, T_W_O.rotation().cast<float>());
+  m.top_scene = rtcNewScene(m.device);
+  rtcSetSceneFlags(m.top_scene, RTC_SCENE_FLAG_DYNAMIC);
+  rtcSetSceneBuildQuality(m.top_scene, RTC_BUILD_QUALITY_LOW);
+  const RTCScene children[2] = {m.static_scene, m.dynamic_scene};
+  for (unsigned id = 0; id < 2; ++id) {
+    RTCGeometry instance = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(instance, children[id]);
+    SetInstanceTransform(instance, id == kDynamicInstance ? T_W_O : SE3d::Identity());
+    rtcAttachGeometryByID(m.top_scene, instance, id);
+    if (id == kDynamicInstance) m.dynamic_instance = instance;
+    rtcReleaseGeometry(instance);  // the scene keeps its reference
+  }
+  m.T_W_O = T_W_O;
+  rtcCommitScene(m.top_scene);
+}
+
+void Renderer::SetDynamicObjectPose(const SE3d& T_W_O) {
+  Impl& m = *impl_;
+  if (!m.top_scene) {
+    throw std::logic_error("Renderer::SetDynamicObjectPose called before SetDynamicObject");
+  }
+  m.T_W_O = T_W_O;
+  ShadeSurfaces(options_, T_W_O.rotation().cast<float>(), &m.dynamic_surfaces);
+  SetInstanceTransform(m.dynamic_instance, T_W_O);
+  rtcCommitScene(m.top_scene);
+}
+
+bool Renderer::has_dynamic_object() const { return impl_->top_scene != nullptr; }
+
+std::vector<std::uint8_t> Renderer::SeenTriangles() const {
+  std::vector<std::uint8_t> out(impl_->num_static_triangles);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i] = impl_->seen[i].load(std::memory_order_relaxed);
+  }
+  return out;
+}
+
+void Renderer::ResetSeen() {
+  for (std::size_t i = 0; i < impl_->num_static_triangles; ++i) {
+    impl_->seen[i].store(0, std::memory_order_relaxed);
+  }
+}
+
+RenderedFrame Renderer::Render(const PinholeCamera& camera, const SE3d& T_W_C) {
+  camera.Validate().WithContext("camera: ").ThrowIfError();
+  if (!IsFinite(T_W_C)) throw InputError("render: camera pose T_W_C is not finite");
+  const auto start = std::chrono::steady_clock::now();
+  const Impl& m = *impl_;
+  const RenderOptions& o = options_;
+  const int W = camera.width, H = camera.height;
+
+  RenderedFrame out;
+  out.depth_m.create(H, W, CV_32FC1);
+  out.labels.create(H, W, CV_16UC1);
+  if (o.render_rgb) out.rgb.create(H, W, CV_8UC3);
+  if (o.render_instances) out.instances.create(H, W, CV_16UC1);
+  if (o.render_normals) out.normals_C.create(H, W, CV_32FC3);
+
+  const bool dynamic = m.top_scene != nullptr;
+  const RTCScene traced = dynamic ? m.top_scene : m.static_scene;
+  const Eigen::Matrix3f R_W_C = T_W_C.rotation().cast<float>();
+  const Eigen::Matrix3f R_C_W = R_W_C.transpose();
+  const Eigen::Vector3f origin_W = T_W_C.translation().cast<float>();
+  const float near = static_cast<float>(o.near_clip_m), far = static_cast<float>(o.far_clip_m);
+  const Eigen::Array3d background = o.underwater ? o.veiling_light_rgb : o.background_rgb;
+  const Rgb8 background_rgb8{ToByte(static_cast<float>(background[0])),
+                             ToByte(static_cast<float>(background[1])),
+                             ToByte(static_cast<float>(background[2]))};
+  const Eigen::Array3f attenuation = o.attenuation_rgb_per_m.cast<float>();
+  const Eigen::Array3f backscatter = o.backscatter_rgb_per_m.cast<float>();
+  const Eigen::Array3f veiling = o.veiling_light_rgb.cast<float>();
+  const bool record_seen = o.record_seen;
+  std::atomic<std::uint8_t>* seen = m.seen.get();
+
+  // Camera-frame ray components per column and row (the ray is (x_u, y_v, 1)).
+  std::vector<float> ray_x(W), ray_y(H);
+  for (int u = 0; u < W; ++u) ray_x[u] = static_cast<float>((u - camera.cx) / camera.fx);
+  for (int v = 0; v < H; ++v) ray_y[v] = static_cast<float>((v - camera.cy) / camera.fy);
+
+  const int tiles_x = (W + kTile - 1) / kTile;
+  const int tiles_y = (H + kTile - 1) / kTile;
+  std::int64_t hits = 0, backface_hits = 0, dynamic_hits = 0;
+  const int threads = o.num_threads > 0 ? o.num_threads : omp_get_max_threads();
+
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) \
+    reduction(+ : hits, backface_hits, dynamic_hits)
+  for (int ty = 0; ty < tiles_y; ++ty) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) RTCRayHit16 packet;
+    alignas(64) int valid[16];
+    for (int tx = 0; tx < tiles_x; ++tx) {
+      for (int i = 0; i < 16; ++i) {
+        const int u = tx * kTile + (i & 3), v = ty * kTile + (i >> 2);
+        const bool inside = u < W && v < H;
+        valid[i] = inside ? -1 : 0;
+        const Eigen::Vector3f dir_W =
+            inside ? Eigen::Vector3f(R_W_C * Eigen::Vector3f(ray_x[u], ray_y[v], 1.0f))
+                   : Eigen::Vector3f(R_W_C.col(2));
+        packet.ray.org_x[i] = origin_W.x();
+        packet.ray.org_y[i] = origin_W.y();
+        packet.ray.org_z[i] = origin_W.z();
+        packet.ray.dir_x[i] = dir_W.x();
+        packet.ray.dir_y[i] = dir_W.y();
+        packet.ray.dir_z[i] = dir_W.z();
+        packet.ray.tnear[i] = near;
+        packet.ray.tfar[i] = far;
+        packet.ray.time[i] = 0.0f;
+        packet.ray.mask[i] = 0xFFFFFFFFu;
+        packet.ray.id[i] = static_cast<unsigned>(i);
+        packet.ray.flags[i] = 0;
+        packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+      }
+      rtcIntersect16(valid, traced, &context, &packet);
+
+      for (int i = 0; i < 16; ++i) {
+        if (!valid[i]) continue;
+        const int u = tx * kTile + (i & 3), v = ty * kTile + (i >> 2);
+        float* depth = out.depth_m.ptr<float>(v) + u;
+        std::uint16_t* label = out.labels.ptr<std::uint16_t>(v) + u;
+        if (packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
+          *depth = 0.0f;
+          *label = kUnknownClassId;
+          if (o.render_rgb) {
+            std::memcpy(out.rgb.ptr<std::uint8_t>(v) + 3 * u, background_rgb8.data(), 3);
+          }
+          if (o.render_instances) out.instances.ptr<std::uint16_t>(v)[u] = kNoInstanceId;
+          if (o.render_normals) out.normals_C.ptr<cv::Vec3f>(v)[u] = cv::Vec3f(0, 0, 0);
+          continue;
+        }
+        const bool on_dynamic = dynamic && packet.hit.instID[0][i] == kDynamicInstance;
+        const unsigned prim = packet.hit.primID[i];
+        const SurfaceTable& surfaces = on_dynamic ? m.dynamic_surfaces : m.static_surfaces;
+        ++hits;
+        if (on_dynamic) {
+          ++dynamic_hits;
+        } else if (record_seen) {
+          seen[prim].store(1, std::memory_order_relaxed);
+        }
+        const Eigen::Vector3f dir_W(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]);
+        Eigen::Vector3f n_W = surfaces.normals_W[prim];
+        const bool back = n_W.dot(dir_W) > 0.0f;
+        if (back) {
+          ++backface_hits;
+          n_W = -n_W;
+        }
+        const float z = packet.ray.tfar[i];
+        *depth = z;
+        *label = surfaces.class_ids[prim];
+        if (o.render_instances) out.instances.ptr<std::uint16_t>(v)[u] = surfaces.instance_ids[prim];
+        if (o.render_normals) {
+          const Eigen::Vector3f n_C = R_C_W * n_W;
+          out.normals_C.ptr<cv::Vec3f>(v)[u] = cv::Vec3f(n_C.x(), n_C.y(), n_C.z());
+        }
+        if (o.render_rgb) {
+          const Rgb8& shaded = back ? surfaces.shaded_back[prim] : surfaces.shaded_front[prim];
+          std::uint8_t* px = out.rgb.ptr<std::uint8_t>(v) + 3 * u;
+          if (o.underwater) {
+            const float range = z * dir_W.norm();
+            for (int c = 0; c < 3; ++c) {
+              const float direct = shaded[c] / 255.0f * std::exp(-attenuation[c] * range);
+              const float scatter = veiling[c] * (1.0f - std::exp(-backscatter[c] * range));
+              px[c] = ToByte(direct + scatter);
+            }
+          } else {
+            std::memcpy(px, shaded.data(), 3);
+          }
+        }
+      }
+    }
+  }
+
+  out.stats.rays = static_cast<std::int64_t>(W) * H;
+  out.stats.hits = hits;
+  out.stats.backface_hits = backface_hits;
+  out.stats.dynamic_hits = dynamic_hits;
+  out.stats.time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (hits > 0 && static_cast<double>(backface_hits) > o.max_backface_fraction * hits) {
+    std::ostringstream msg;
+    msg << "render: camera is inside geometry (" << backface_hits << " of " << hits
+        << " hit rays see back faces; render.max_backface_fraction = " << o.max_backface_fraction
+        << ")";
+    throw InputError(msg.str());
+  }
+  return out;
+}
+
+}  // namespace reefmap

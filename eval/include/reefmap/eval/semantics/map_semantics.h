@@ -1,0 +1,40 @@
+#pragma once
+// Semantic quality of a map: each map element is compared with the class of its nearest
+// ground-truth triangle, per element and weighted by the area the element stands for.
+
+#include <cstddef>
+
+#include "reefmap/core/class_list.h"
+#include "reefmap/core/mapping/mapper.h"
+#include "reefmap/core/status.h"
+#include "reefmap/eval/geometry/ground_truth_surface.h"
+#include "reefmap/eval/semantics/confusion_matrix.h"
+
+namespace reefmap {
+
+struct MapSemanticsOptions {
+  // An element takes the class of its nearest ground-truth triangle only if that triangle is
+  // at most this far away, metres; farther elements are "unmatched" and counted apart.
+  double match_distance_m = 0.05;
+
+  Status Validate() const;
+};
+
+struct MapSemanticsResult {
+  std::size_t num_elements = 0;          // elements with a finite position
+  std::size_t num_invalid_elements = 0;  // non-finite position, left out
+  std::size_t num_matched = 0;           // scored elements
+  std::size_t num_unmatched = 0;         // no ground-truth surface within match_distance_m
+  double unmatched_area_m2 = 0.0;
+  // Matched to a triangle whose class is not in the ClassList (left out of the scores).
+  std::size_t num_unlisted_truth = 0;
+  ClassificationScores per_element;    // each element weighs 1
+  ClassificationScores area_weighted;  // each element weighs MapElement::area_m2
+};
+
+// Throws InputError for invalid options or an invalid class list.
+MapSemanticsResult EvaluateMapSemantics(const MapCloud& map, const GroundTruthSurface& ground_truth,
+                                        const ClassList& classes,
+                                        const MapSemanticsOptions& options);
+
+}  // namespace reefmap

@@ -1,0 +1,37 @@
+#pragma once
+// Builds a ResultsTable from the metrics.json files of many runs: each column names the JSON
+// pointer of one number (see report/metrics_report.h) and a display scale.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "reefmap/eval/table/results_table.h"
+
+namespace reefmap {
+
+struct MetricColumnSpec {
+  TableColumn column;        // header, unit, direction, decimals
+  std::string json_pointer;  // e.g. "/geometry/accuracy_m/mean"
+  double scale = 1.0;        // display = value × scale (m → cm: 100, fraction → %: 100)
+};
+
+// The columns of the mapping comparison: accuracy (mean, cm), completeness and F-score at 2 cm
+// (%), area-weighted mIoU (%), mean class-area relative error (%), median frame time (ms),
+// frames per second, map size (MiB) and peak RSS (MiB).
+std::vector<MetricColumnSpec> StandardMapColumns();
+
+// One table row's runs: its keys and, per seed, the flattened metrics of that run
+// (FlattenMetricsJson).
+struct RunGroup {
+  std::vector<std::string> keys;
+  std::vector<std::vector<std::pair<std::string, double>>> seeds;
+};
+
+// A pointer missing from a seed's metrics is a missing value (NaN) for that seed, so a column
+// that a method does not produce shows a dash rather than failing.
+ResultsTable BuildResultsTable(const std::vector<std::string>& key_headers,
+                               const std::vector<MetricColumnSpec>& columns,
+                               const std::vector<RunGroup>& groups);
+
+}  // namespace reefmap

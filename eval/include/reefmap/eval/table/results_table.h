@@ -1,0 +1,55 @@
+#pragma once
+// Results tables for papers: rows (e.g. dataset × method) × metric columns, each cell the values
+// of one metric over seeds, rendered as mean ± std with the best value per column in bold and
+// the unit in the header, as Markdown, LaTeX (booktabs) or CSV.
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "reefmap/core/status.h"
+#include "reefmap/eval/metric_types.h"
+
+namespace reefmap {
+
+struct TableColumn {
+  std::string name;  // metric name shown in the header, e.g. "accuracy"
+  std::string unit;  // shown as "name [unit]"; empty for unitless metrics
+  MetricDirection direction = MetricDirection::kLowerIsBetter;  // which value is bold
+  int decimals = 3;  // digits after the decimal point (Markdown and LaTeX; CSV keeps all)
+};
+
+struct TableRow {
+  std::vector<std::string> keys;            // one per ResultsTable::key_headers
+  std::vector<std::vector<double>> values;  // per column, the values over seeds; NaN = missing
+};
+
+struct ResultsTable {
+  std::vector<std::string> key_headers;  // leading text columns, e.g. {"dataset", "method"}
+  std::vector<TableColumn> columns;
+  std::vector<TableRow> rows;
+
+  // Row shapes match the headers and columns, decimals in [0, 12]; the message names the row.
+  Status Validate() const;
+};
+
+// One cell over seeds: NaN values are left out.
+struct CellSummary {
+  std::size_t count = 0;
+  double mean = 0.0;     // NaN when count = 0
+  double std_dev = 0.0;  // sample standard deviation (n − 1); 0 for a single value
+};
+CellSummary SummariseCell(const std::vector<double>& values);
+
+// The table as text. Markdown and LaTeX print "mean ± std" (just the mean for one seed, a dash
+// for none) rounded to the column's decimals; the best rounded mean of a column is bold in
+// every row that reaches it, when at least two rows have a value. CSV prints per metric the
+// columns "<name> [unit] mean", "… std" and "… n" at full precision, without markup.
+// Throws InputError when the table is invalid.
+std::string RenderTable(const ResultsTable& table, TableFormat format);
+
+// Writes RenderTable atomically; throws InputError naming the file when it cannot be written.
+void WriteTable(const std::filesystem::path& file, const ResultsTable& table, TableFormat format);
+
+}  // namespace reefmap

@@ -1,0 +1,87 @@
+#include "reefmap/eval/geometry/geometry_metrics.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "reefmap/eval/geometry/point_hash_grid.h"
+
+namespace reefmap {
+
+Status GeometryOptions::Validate() const {
+  if (thresholds_m.empty()) return Status::Error("thresholds_m must list at least one threshold");
+  for (std::size_t i = 0; i < thresholds_m.size(); ++i) {
+    const double t = thresholds_m[i];
+    if (!(t > 0.0) || !std::isfinite(t)) {
+      return Status::Error("thresholds_m[" + std::to_string(i) + "] must be positive, got " +
+                           std::to_string(t));
+    }
+    if (i > 0 && !(t > thresholds_m[i - 1])) {
+      return Status::Error("thresholds_m must be strictly increasing (entry " + std::to_string(i) +
+                           ")");
+    }
+  }
+  return sampling.Validate().WithContext("sampling.");
+}
+
+GeometryResult EvaluateGeometry(const MapCloud& map, const GroundTruthSurface& ground_truth,
+                                const GeometryOptions& options, std::mt19937_64& rng) {
+  options.Validate().WithContext("geometry options: ").ThrowIfError();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  GeometryResult result;
+
+  std::vector<Eigen::Vector3d> positions;
+  positions.reserve(map.elements.size());
+  for (const MapElement& e : map.elements) {
+    if (e.p_W.allFinite()) {
+      positions.push_back(e.p_W.cast<double>());
+    } else {
+      ++result.num_invalid_elements;
+    }
+  }
+  result.num_elements = positions.size();
+
+  std::vector<double> distances(positions.size());
+  const MeshDistanceQuery& query = ground_truth.query();
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(positions.size()); ++i) {
+    distances[i] = query.Closest(positions[i]).distance_m;
+  }
+
+  const SurfaceSamples samples = SampleObservedSurface(ground_truth, options.sampling, rng);
+  result.num_samples = samples.points.size();
+  result.observed_area_m2 = samples.area_m2;
+  result.sample_density_per_m2 = samples.density_per_m2;
+
+  // Distance from each sample to the map, known only up to the largest threshold.
+  const double max_threshold = options.thresholds_m.back();
+  const PointHashGrid grid(positions, max_threshold);
+  std::vector<double> sample_distances(samples.points.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(samples.points.size()); ++i) {
+    sample_distances[i] = grid.NearestDistance(samples.points[i], max_threshold);
+  }
+
+  for (double tau : options.thresholds_m) {
+    ThresholdScores s;
+    s.threshold_m = tau;
+    std::size_t close_elements = 0, covered_samples = 0;
+    for (double d : distances) close_elements += d <= tau;
+    for (double d : sample_distances) covered_samples += d <= tau;
+    s.precision = distances.empty() ? nan : static_cast<double>(close_elements) / distances.size();
+    s.completeness = sample_distances.empty()
+                         ? nan
+                         : static_cast<double>(covered_samples) / sample_distances.size();
+    if (std::isnan(s.precision) || std::isnan(s.completeness)) {
+      s.fscore = nan;
+    } else {
+      const double sum = s.precision + s.completeness;
+      s.fscore = sum > 0.0 ? 2.0 * s.precision * s.completeness / sum : 0.0;
+    }
+    result.thresholds.push_back(s);
+  }
+  result.accuracy_m = ComputeDistributionStats(std::move(distances));
+  return result;
+}
+
+}  // namespace reefmap

@@ -1,0 +1,66 @@
+#include "reefmap/eval/semantics/map_semantics.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace reefmap {
+
+Status MapSemanticsOptions::Validate() const {
+  if (!(match_distance_m > 0.0) || !std::isfinite(match_distance_m)) {
+    return Status::Error("match_distance_m must be positive, got " +
+                         std::to_string(match_distance_m));
+  }
+  return Status::Ok();
+}
+
+MapSemanticsResult EvaluateMapSemantics(const MapCloud& map, const GroundTruthSurface& ground_truth,
+                                        const ClassList& classes,
+                                        const MapSemanticsOptions& options) {
+  options.Validate().WithContext("map semantics options: ").ThrowIfError();
+  classes.Validate().WithContext("map semantics: class list: ").ThrowIfError();
+  const std::vector<int> index_of = ClassIndexTable(classes);
+  const std::size_t n = map.elements.size();
+
+  // Nearest triangle per element (parallel), then the sequential, deterministic tally.
+  std::vector<ClosestSurfacePoint> matches(n);
+  const MeshDistanceQuery& query = ground_truth.query();
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
+    const MapElement& e = map.elements[i];
+    if (e.p_W.allFinite()) matches[i] = query.Closest(e.p_W.cast<double>(), options.match_distance_m);
+  }
+
+  MapSemanticsResult result;
+  ConfusionMatrix per_element(classes.size()), area_weighted(classes.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const MapElement& e = map.elements[i];
+    if (!e.p_W.allFinite()) {
+      ++result.num_invalid_elements;
+      continue;
+    }
+    ++result.num_elements;
+    if (!matches[i].found) {
+      ++result.num_unmatched;
+      result.unmatched_area_m2 += e.area_m2;
+      continue;
+    }
+    const int truth =
+        LookupClassIndex(index_of, ground_truth.mesh().class_ids[matches[i].triangle]);
+    if (truth < 0) {
+      ++result.num_unlisted_truth;
+      continue;
+    }
+    const int predicted = LookupClassIndex(index_of, e.label);
+    const std::size_t column =
+        predicted < 0 ? per_element.no_prediction() : static_cast<std::size_t>(predicted);
+    per_element.Add(truth, column, 1.0);
+    area_weighted.Add(truth, column, e.area_m2);
+    ++result.num_matched;
+  }
+  result.per_element = ScoreConfusion(per_element);
+  result.area_weighted = ScoreConfusion(area_weighted);
+  return result;
+}
+
+}  // namespace reefmap

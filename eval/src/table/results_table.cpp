@@ -1,0 +1,254 @@
+#include "reefmap/eval/table/results_table.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include "reefmap/datasets/io/tum_files.h"
+
+namespace reefmap {
+namespace {
+
+std::string Header(const TableColumn& column) {
+  return column.unit.empty() ? column.name : column.name + " [" + column.unit + "]";
+}
+
+std::string Fixed(double value, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  double rounded = std::round(value * scale) / scale;
+  if (rounded == 0.0) rounded = 0.0;  // no "-0.00"
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, rounded);
+  return buffer;
+}
+
+std::string Full(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.10g", value);
+  return buffer;
+}
+
+// Per column, the rounded best mean, or nullopt when fewer than two rows have a value.
+std::vector<std::optional<double>> BestPerColumn(const ResultsTable& table) {
+  std::vector<std::optional<double>> best(table.columns.size());
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    const TableColumn& column = table.columns[c];
+    const double scale = std::pow(10.0, column.decimals);
+    std::size_t rows_with_value = 0;
+    for (const TableRow& row : table.rows) {
+      const CellSummary s = SummariseCell(row.values[c]);
+      if (s.count == 0) continue;
+      ++rows_with_value;
+      const double rounded = std::round(s.mean * scale);
+      const bool better = column.direction == MetricDirection::kLowerIsBetter
+                              ? rounded < best[c].value_or(rounded + 1.0)
+                              : rounded > best[c].value_or(rounded - 1.0);
+      if (better) best[c] = rounded;
+    }
+    if (rows_with_value < 2) best[c].reset();
+  }
+  return best;
+}
+
+struct Markup {
+  std::string plus_minus, missing, bold_open, bold_close;
+};
+
+// "mean ± std" of row r, column c, and whether it is the column's best.
+std::string FormatCell(const ResultsTable& table, std::size_t r, std::size_t c,
+                       const std::vector<std::optional<double>>& best, const Markup& markup) {
+  const TableColumn& column = table.columns[c];
+  const CellSummary s = SummariseCell(table.rows[r].values[c]);
+  if (s.count == 0) return markup.missing;
+  std::string text = Fixed(s.mean, column.decimals);
+  if (s.count > 1) text += markup.plus_minus + Fixed(s.std_dev, column.decimals);
+  const bool is_best =
+      best[c] && std::round(s.mean * std::pow(10.0, column.decimals)) == *best[c];
+  return is_best ? markup.bold_open + text + markup.bold_close : text;
+}
+
+std::string EscapeMarkdown(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    if (ch == '|') out += '\\';
+    out += ch;
+  }
+  return out;
+}
+
+std::string EscapeLatex(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    switch (ch) {
+      case '\\': out += "\\textbackslash{}"; break;
+      case '~': out += "\\textasciitilde{}"; break;
+      case '^': out += "\\textasciicircum{}"; break;
+      case '&': case '%': case '$': case '#': case '_': case '{': case '}':
+        out += '\\';
+        out += ch;
+        break;
+      default: out += ch;
+    }
+  }
+  return out;
+}
+
+std::string EscapeCsv(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char ch : text) {
+    if (ch == '"') out += '"';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+std::string RenderMarkdown(const ResultsTable& table) {
+  const auto best = BestPerColumn(table);
+  const Markup markup{" ± ", "–", "**", "**"};
+  std::ostringstream out;
+  out << '|';
+  for (const std::string& key : table.key_headers) out << ' ' << EscapeMarkdown(key) << " |";
+  for (const TableColumn& column : table.columns) {
+    out << ' ' << EscapeMarkdown(Header(column))
+        << (column.direction == MetricDirection::kLowerIsBetter ? " ↓" : " ↑") << " |";
+  }
+  out << "\n|";
+  for (std::size_t k = 0; k < table.key_headers.size(); ++k) out << "---|";
+  for (std::size_t c = 0; c < table.columns.size(); ++c) out << "---:|";
+  out << '\n';
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    out << '|';
+    for (const std::string& key : table.rows[r].keys) out << ' ' << EscapeMarkdown(key) << " |";
+    for (std::size_t c = 0; c < table.columns.size(); ++c) {
+      out << ' ' << FormatCell(table, r, c, best, markup) << " |";
+    }
+    out << '\n';
+  }
+  return out.str();
+}
+
+std::string RenderLatex(const ResultsTable& table) {
+  const auto best = BestPerColumn(table);
+  const Markup markup{" $\\pm$ ", "--", "\\textbf{", "}"};
+  std::ostringstream out;
+  out << "\\begin{tabular}{" << std::string(table.key_headers.size(), 'l')
+      << std::string(table.columns.size(), 'r') << "}\n\\toprule\n";
+  std::vector<std::string> cells;
+  for (const std::string& key : table.key_headers) cells.push_back(EscapeLatex(key));
+  for (const TableColumn& column : table.columns) {
+    cells.push_back(EscapeLatex(Header(column)) +
+                    (column.direction == MetricDirection::kLowerIsBetter ? " $\\downarrow$"
+                                                                         : " $\\uparrow$"));
+  }
+  const auto emit_row = [&out](const std::vector<std::string>& row) {
+    for (std::size_t i = 0; i < row.size(); ++i) out << (i ? " & " : "") << row[i];
+    out << " \\\\\n";
+  };
+  emit_row(cells);
+  out << "\\midrule\n";
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    cells.clear();
+    for (const std::string& key : table.rows[r].keys) cells.push_back(EscapeLatex(key));
+    for (std::size_t c = 0; c < table.columns.size(); ++c) {
+      cells.push_back(FormatCell(table, r, c, best, markup));
+    }
+    emit_row(cells);
+  }
+  out << "\\bottomrule\n\\end{tabular}\n";
+  return out.str();
+}
+
+std::string RenderCsv(const ResultsTable& table) {
+  std::ostringstream out;
+  std::vector<std::string> cells;
+  for (const std::string& key : table.key_headers) cells.push_back(EscapeCsv(key));
+  for (const TableColumn& column : table.columns) {
+    for (const char* suffix : {" mean", " std", " n"}) {
+      cells.push_back(EscapeCsv(Header(column) + suffix));
+    }
+  }
+  const auto emit_row = [&out](const std::vector<std::string>& row) {
+    for (std::size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << row[i];
+    out << '\n';
+  };
+  emit_row(cells);
+  for (const TableRow& row : table.rows) {
+    cells.clear();
+    for (const std::string& key : row.keys) cells.push_back(EscapeCsv(key));
+    for (const std::vector<double>& values : row.values) {
+      const CellSummary s = SummariseCell(values);
+      cells.push_back(s.count ? Full(s.mean) : "");
+      cells.push_back(s.count ? Full(s.std_dev) : "");
+      cells.push_back(std::to_string(s.count));
+    }
+    emit_row(cells);
+  }
+  return out.str();
+}
+
+}  // namespace
+
+Status ResultsTable::Validate() const {
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (columns[c].decimals < 0 || columns[c].decimals > 12) {
+      return Status::Error("columns[" + std::to_string(c) + "] (" + columns[c].name +
+                           "): decimals must be in [0, 12], got " +
+                           std::to_string(columns[c].decimals));
+    }
+  }
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (rows[r].keys.size() != key_headers.size()) {
+      return Status::Error("rows[" + std::to_string(r) + "] has " +
+                           std::to_string(rows[r].keys.size()) + " keys for " +
+                           std::to_string(key_headers.size()) + " key headers");
+    }
+    if (rows[r].values.size() != columns.size()) {
+      return Status::Error("rows[" + std::to_string(r) + "] has " +
+                           std::to_string(rows[r].values.size()) + " value lists for " +
+                           std::to_string(columns.size()) + " columns");
+    }
+  }
+  return Status::Ok();
+}
+
+CellSummary SummariseCell(const std::vector<double>& values) {
+  CellSummary s;
+  double sum = 0.0;
+  for (double v : values) {
+    if (std::isnan(v)) continue;
+    sum += v;
+    ++s.count;
+  }
+  if (s.count == 0) {
+    s.mean = std::numeric_limits<double>::quiet_NaN();
+    return s;
+  }
+  s.mean = sum / s.count;
+  if (s.count > 1) {
+    double sq = 0.0;
+    for (double v : values) {
+      if (!std::isnan(v)) sq += (v - s.mean) * (v - s.mean);
+    }
+    s.std_dev = std::sqrt(sq / (s.count - 1));
+  }
+  return s;
+}
+
+std::string RenderTable(const ResultsTable& table, TableFormat format) {
+  table.Validate().WithContext("results table: ").ThrowIfError();
+  switch (format) {
+    case TableFormat::kMarkdown: return RenderMarkdown(table);
+    case TableFormat::kLatex: return RenderLatex(table);
+    case TableFormat::kCsv: return RenderCsv(table);
+  }
+  return {};
+}
+
+void WriteTable(const std::filesystem::path& file, const ResultsTable& table, TableFormat format) {
+  WriteFileAtomically(file, RenderTable(table, format));
+}
+
+}  // namespace reefmap

@@ -1,0 +1,94 @@
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "reefmap/eval/table/results_table.h"
+#include "support/expect_error.h"
+#include "support/temp_dir.h"
+
+namespace reefmap {
+namespace {
+
+const double kNaN = std::nan("");
+
+ResultsTable SmallTable() {
+  ResultsTable table;
+  table.key_headers = {"dataset", "method"};
+  table.columns = {{"accuracy", "cm", MetricDirection::kLowerIsBetter, 2},
+                   {"completeness", "%", MetricDirection::kHigherIsBetter, 1}};
+  table.rows = {{{"room", "surfel"}, {{1.0, 1.2}, {90.0, 92.0}}},
+                {{"room", "octomap"}, {{2.0}, {95.0, 97.0, 96.0}}},
+                {{"room", "voxel_5cm"}, {{}, {kNaN, 80.0}}}};
+  return table;
+}
+
+TEST(ResultsTable, MarkdownBoldsTheBestMeanPerColumn) {
+  const std::string expected =
+      "| dataset | method | accuracy [cm] ↓ | completeness [%] ↑ |\n"
+      "|---|---|---:|---:|\n"
+      "| room | surfel | **1.10 ± 0.14** | 91.0 ± 1.4 |\n"
+      "| room | octomap | 2.00 | **96.0 ± 1.0** |\n"
+      "| room | voxel_5cm | – | 80.0 |\n";
+  EXPECT_EQ(RenderTable(SmallTable(), TableFormat::kMarkdown), expected);
+}
+
+TEST(ResultsTable, LatexUsesBooktabsAndEscapes) {
+  const std::string expected =
+      "\\begin{tabular}{llrr}\n"
+      "\\toprule\n"
+      "dataset & method & accuracy [cm] $\\downarrow$ & completeness [\\%] $\\uparrow$ \\\\\n"
+      "\\midrule\n"
+      "room & surfel & \\textbf{1.10 $\\pm$ 0.14} & 91.0 $\\pm$ 1.4 \\\\\n"
+      "room & octomap & 2.00 & \\textbf{96.0 $\\pm$ 1.0} \\\\\n"
+      "room & voxel\\_5cm & -- & 80.0 \\\\\n"
+      "\\bottomrule\n"
+      "\\end{tabular}\n";
+  EXPECT_EQ(RenderTable(SmallTable(), TableFormat::kLatex), expected);
+}
+
+TEST(ResultsTable, CsvKeepsFullPrecisionAndSeedCounts) {
+  const std::string expected =
+      "dataset,method,accuracy [cm] mean,accuracy [cm] std,accuracy [cm] n,"
+      "completeness [%] mean,completeness [%] std,completeness [%] n\n"
+      "room,surfel,1.1,0.1414213562,2,91,1.414213562,2\n"
+      "room,octomap,2,0,1,96,1,3\n"
+      "room,voxel_5cm,,,0,80,0,1\n";
+  EXPECT_EQ(RenderTable(SmallTable(), TableFormat::kCsv), expected);
+}
+
+TEST(ResultsTable, TiesAfterRoundingAreAllBoldAndASingleRowIsNot) {
+  ResultsTable table;
+  table.key_headers = {"method"};
+  table.columns = {{"iou", "", MetricDirection::kHigherIsBetter, 2}};
+  table.rows = {{{"a"}, {{0.801}}}, {{"b"}, {{0.799}}}, {{"c"}, {{0.5}}}};
+  EXPECT_EQ(RenderTable(table, TableFormat::kMarkdown),
+            "| method | iou ↑ |\n|---|---:|\n| a | **0.80** |\n| b | **0.80** |\n| c | 0.50 |\n");
+  table.rows.resize(1);
+  EXPECT_EQ(RenderTable(table, TableFormat::kMarkdown), "| method | iou ↑ |\n|---|---:|\n| a | 0.80 |\n");
+}
+
+TEST(ResultsTable, MalformedRowNamesTheRow) {
+  ResultsTable table = SmallTable();
+  table.rows[1].values.pop_back();
+  testing::ExpectInputError([&] { RenderTable(table, TableFormat::kCsv); },
+                            {"rows[1]", "1 value lists for 2 columns"});
+}
+
+TEST(ResultsTable, WriteTableIsAtomic) {
+  testing::TempDir dir;
+  const auto file = dir / "table.md";
+  WriteTable(file, SmallTable(), TableFormat::kMarkdown);
+  EXPECT_EQ(testing::ReadTextFile(file), RenderTable(SmallTable(), TableFormat::kMarkdown));
+  EXPECT_FALSE(std::filesystem::exists(file.string() + ".tmp"));
+}
+
+TEST(ResultsTable, CellSummaryUsesTheSampleStandardDeviation) {
+  const CellSummary s = SummariseCell({1.0, 2.0, 3.0, 4.0, kNaN});
+  EXPECT_EQ(s.count, 4u);
+  EXPECT_DOUBLE_EQ(s.mean, 2.5);
+  EXPECT_NEAR(s.std_dev, std::sqrt(5.0 / 3.0), 1e-12);
+}
+
+}  // namespace
+}  // namespace reefmap

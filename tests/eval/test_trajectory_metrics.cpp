@@ -1,0 +1,159 @@
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "reefmap/eval/trajectory/trajectory_metrics.h"
+#include "support/expect_error.h"
+
+namespace reefmap {
+namespace {
+
+constexpr double kDt = 1.0 / 30.0;
+
+// A winding trajectory with changing orientation, 30 Hz.
+std::vector<StampedPose> Winding(std::size_t n) {
+  std::vector<StampedPose> poses;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = i * kDt;
+    StampedPose p;
+    p.stamp = 100.0 + t;
+    p.T = MakeSE3(Eigen::AngleAxisd(0.3 * t, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                      Eigen::AngleAxisd(0.2 * std::sin(t), Eigen::Vector3d::UnitX()).toRotationMatrix(),
+                  Eigen::Vector3d(std::cos(0.5 * t), std::sin(0.7 * t), 0.3 * t));
+    poses.push_back(p);
+  }
+  return poses;
+}
+
+SE3d SomeRigidMotion() {
+  return MakeSE3(Eigen::AngleAxisd(1.1, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix(),
+                 Eigen::Vector3d(5.0, -2.0, 0.7));
+}
+
+TEST(Ate, RigidlyMovedCopyHasZeroError) {
+  const auto gt = Winding(200);
+  auto est = gt;
+  for (auto& p : est) p.T = SomeRigidMotion() * p.T;
+  const AteResult r = ComputeAte(gt, est, AteOptions{});
+  EXPECT_EQ(r.num_pairs, 200u);
+  EXPECT_LT(r.translation_error_m.rmse, 1e-9);
+  EXPECT_NEAR(r.scale, 1.0, 1e-12);
+  // The alignment undoes the motion.
+  EXPECT_TRUE((r.T_gt_est * SomeRigidMotion()).isApprox(SE3d::Identity(), 1e-9));
+}
+
+TEST(Ate, ScaledCopyNeedsSim3) {
+  const auto gt = Winding(200);
+  auto est = gt;
+  const SE3d M = SomeRigidMotion();
+  for (auto& p : est) {
+    const Eigen::Vector3d t = 2.5 * p.T.translation();
+    p.T = M * MakeSE3(p.T.linear(), t);
+  }
+  AteOptions options;
+  EXPECT_GT(ComputeAte(gt, est, options).translation_error_m.rmse, 0.1);
+  options.alignment = TrajectoryAlignment::kSim3;
+  const AteResult r = ComputeAte(gt, est, options);
+  EXPECT_LT(r.translation_error_m.rmse, 1e-9);
+  EXPECT_NEAR(r.scale, 1.0 / 2.5, 1e-9);
+}
+
+TEST(Ate, NoisyCopyHasTheRmseOfTheNoise) {
+  const auto gt = Winding(600);
+  auto est = gt;
+  std::mt19937_64 rng(2024);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  double sum_sq = 0.0;
+  for (auto& p : est) {
+    const Eigen::Vector3d e(noise(rng), noise(rng), noise(rng));
+    sum_sq += e.squaredNorm();
+    p.T.translation() += e;
+  }
+  const double noise_rmse = std::sqrt(sum_sq / est.size());
+
+  AteOptions options;
+  options.alignment = TrajectoryAlignment::kNone;
+  EXPECT_NEAR(ComputeAte(gt, est, options).translation_error_m.rmse, noise_rmse, 1e-12);
+
+  // With alignment (and after a rigid motion) the fit absorbs only a little of the noise:
+  // 6 degrees of freedom out of 3 × 600 residuals, about 0.2 %.
+  for (auto& p : est) p.T = SomeRigidMotion() * p.T;
+  options.alignment = TrajectoryAlignment::kSE3;
+  const double aligned = ComputeAte(gt, est, options).translation_error_m.rmse;
+  EXPECT_LE(aligned, noise_rmse + 1e-12);
+  EXPECT_NEAR(aligned, noise_rmse, 0.01 * noise_rmse);
+}
+
+TEST(Ate, AssociatesByStampWithinTheWindow) {
+  const auto gt = Winding(100);
+  auto est = gt;
+  for (auto& p : est) p.stamp += 0.005;  // within the 20 ms window
+  est.erase(est.begin() + 10, est.begin() + 20);
+  EXPECT_EQ(ComputeAte(gt, est, AteOptions{}).num_pairs, 90u);
+
+  for (auto& p : est) p.stamp += 1000.0;
+  testing::ExpectInputError([&] { ComputeAte(gt, est, AteOptions{}); },
+                            {"ATE", "0 associated poses", "max_time_difference_s"});
+}
+
+TEST(Ate, NonFinitePoseIsAnInputError) {
+  const auto gt = Winding(10);
+  auto est = gt;
+  est[3].T.translation().x() = NAN;
+  testing::ExpectInputError([&] { ComputeAte(gt, est, AteOptions{}); },
+                            {"estimated", "non-finite"});
+}
+
+// est_{i+1} = est_i · (gt_i⁻¹ gt_{i+1}) · E: every one-step relative pose is off by E.
+std::vector<StampedPose> WithConstantStepError(const std::vector<StampedPose>& gt, const SE3d& E) {
+  std::vector<StampedPose> est = gt;
+  for (std::size_t i = 1; i < gt.size(); ++i) {
+    est[i].T = est[i - 1].T * (Inverse(gt[i - 1].T) * gt[i].T) * E;
+  }
+  return est;
+}
+
+TEST(Rpe, ConstantPerStepErrorIsRecovered) {
+  const auto gt = Winding(120);
+  const SE3d E = MakeSE3(Eigen::AngleAxisd(0.01, Eigen::Vector3d(0, 1, 1).normalized()).toRotationMatrix(),
+                         Eigen::Vector3d(0.003, -0.004, 0.0));
+  const auto est = WithConstantStepError(gt, E);
+  const RpeResult r = ComputeRpe(gt, est, RpeOptions{});
+  EXPECT_EQ(r.num_pairs, 119u);
+  EXPECT_NEAR(r.translation_error_m.rmse, 0.005, 1e-9);
+  EXPECT_NEAR(r.translation_error_m.max, 0.005, 1e-9);
+  EXPECT_NEAR(r.rotation_error_deg.mean, 0.01 * 180.0 / M_PI, 1e-7);
+
+  // The same pairs selected by time: one frame period.
+  RpeOptions seconds;
+  seconds.delta_unit = RpeDeltaUnit::kSeconds;
+  seconds.delta = kDt;
+  const RpeResult by_time = ComputeRpe(gt, est, seconds);
+  EXPECT_EQ(by_time.num_pairs, 119u);
+  EXPECT_NEAR(by_time.translation_error_m.rmse, 0.005, 1e-9);
+}
+
+TEST(Rpe, IsBlindToAGlobalRigidMotion) {
+  const auto gt = Winding(60);
+  auto est = gt;
+  for (auto& p : est) p.T = SomeRigidMotion() * p.T;
+  RpeOptions options;
+  options.delta = 5;
+  const RpeResult r = ComputeRpe(gt, est, options);
+  EXPECT_EQ(r.num_pairs, 55u);
+  EXPECT_LT(r.translation_error_m.max, 1e-9);
+  EXPECT_LT(r.rotation_error_deg.max, 1e-6);
+}
+
+TEST(Rpe, InvalidDeltaNamesTheField) {
+  const auto gt = Winding(10);
+  RpeOptions options;
+  options.delta = 1.5;
+  testing::ExpectInputError([&] { ComputeRpe(gt, gt, options); }, {"delta", "whole number"});
+  options.delta = 50;
+  testing::ExpectInputError([&] { ComputeRpe(gt, gt, options); }, {"RPE", "no pose pair"});
+}
+
+}  // namespace
+}  // namespace reefmap
