@@ -1,0 +1,267 @@
+#include "reefmap/core/mapping/surfel_mapper.h"
+
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "reefmap/core/posegraph/surfel_deformation.h"
+#include "reefmap/core/surfel/disc_mesh.h"
+#include "reefmap/core/surfel/surfel_fusion.h"
+
+namespace reefmap {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+class Stopwatch {
+ public:
+  double LapMs() {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+    return ms;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+Status SurfelMapperOptions::Validate() const {
+  if (Status s = superpixels.Validate(); !s.ok()) return s.WithContext("superpixels.");
+  if (Status s = fusion.Validate(); !s.ok()) return s.WithContext("fusion.");
+  if (Status s = pruning.Validate(); !s.ok()) return s.WithContext("pruning.");
+  if (Status s = keyframes.Validate(); !s.ok()) return s.WithContext("keyframes.");
+  if (local_map_hops < 0) return Status::Error("local_map_hops must be >= 0");
+  if (Status s = loop_closure.Validate(); !s.ok()) return s.WithContext("loop_closure.");
+  if (Status s = optimizer.Validate(); !s.ok()) return s.WithContext("optimizer.");
+  if (!(odometry_translation_sigma_m > 0.0 && std::isfinite(odometry_translation_sigma_m))) {
+    return Status::Error("odometry_translation_sigma_m must be > 0");
+  }
+  if (!(odometry_rotation_sigma_deg > 0.0 && std::isfinite(odometry_rotation_sigma_deg))) {
+    return Status::Error("odometry_rotation_sigma_deg must be > 0");
+  }
+  if (disc_mesh_segments < 3) return Status::Error("disc_mesh_segments must be >= 3");
+  return Status::Ok();
+}
+
+SurfelMapper::SurfelMapper(const PinholeCamera& camera, const ClassList& classes,
+                           const SurfelMapperOptions& options, std::uint64_t seed)
+    : camera_(camera), classes_(classes), options_(options), rng_(seed) {
+  camera_.Validate().WithContext("camera: ").ThrowIfError();
+  options_.Validate().WithContext("surfel mapper options: ").ThrowIfError();
+  slic_ = std::make_unique<SlicSuperpixels>(options_.superpixels);
+  grey_rgb_ = cv::Mat(camera_.height, camera_.width, CV_8UC3, cv::Scalar(128, 128, 128));
+}
+
+SurfelMapper::~SurfelMapper() = default;
+
+Status SurfelMapper::CheckFrame(const Frame& frame) const {
+  const std::string name = "frame " + std::to_string(frame.index);
+  if (!frame.has_pose) return Status::Error(name + ": no pose");
+  if (!IsFinite(frame.T_W_C)) return Status::Error(name + ": pose T_W_C is not finite");
+  if (frame.T_W_C_gt && !IsFinite(*frame.T_W_C_gt)) {
+    return Status::Error(name + ": ground-truth pose T_W_C_gt is not finite");
+  }
+  return Status::Ok();
+}
+
+IntegrateResult SurfelMapper::Integrate(const Frame& frame) {
+  IntegrateResult result;
+  result.status = CheckFrame(frame);
+  if (result.status.ok()) result.status = frame.Validate(camera_);
+  if (!result.status.ok()) {
+    ++frames_rejected_;
+    return result;
+  }
+  Stopwatch watch;
+  const cv::Mat& rgb = frame.rgb.empty() ? grey_rgb_ : frame.rgb;
+  superpixels_ = slic_->Compute(rgb, frame.depth_m, camera_);
+  result.timings.Add("superpixels", watch.LapMs());
+  return Run(frame, superpixels_, std::move(result.timings));
+}
+
+IntegrateResult SurfelMapper::IntegrateSuperpixels(const Frame& frame,
+                                                   const SuperpixelImage& superpixels) {
+  IntegrateResult result;
+  result.status = CheckFrame(frame);
+  if (result.status.ok() &&
+      (superpixels.width != camera_.width || superpixels.height != camera_.height ||
+       superpixels.assignment.size() != static_cast<std::size_t>(camera_.width) * camera_.height)) {
+    result.status = Status::Error(
+        "frame " + std::to_string(frame.index) + ": superpixel image is " +
+        std::to_string(superpixels.width) + "x" + std::to_string(superpixels.height) +
+        ", camera expects " + std::to_string(camera_.width) + "x" + std::to_string(camera_.height));
+  }
+  if (!result.status.ok()) {
+    ++frames_rejected_;
+    return result;
+  }
+  superpixels_ = superpixels;
+  result.timings.Add("superpixels", 0.0);
+  return Run(frame, superpixels_, std::move(result.timings));
+}
+
+IntegrateResult SurfelMapper::Run(const Frame& frame, const SuperpixelImage& superpixels,
+                                  StageTimings timings) {
+  IntegrateResult result;
+  result.timings = std::move(timings);
+  ++frames_integrated_;
+  observations_.clear();
+  Stopwatch watch;
+  const SE3d T_W_C = Orthonormalized(correction_ * frame.T_W_C);
+
+  bool any_usable = false;
+  for (const Superpixel& sp : superpixels.superpixels) {
+    if (IsUsableSuperpixel(sp, options_.fusion)) {
+      any_usable = true;
+      break;
+    }
+  }
+  // A frame without a single usable measurement (no depth, all out of range) changes nothing:
+  // no keyframe, no fusion, no free-space carving.
+  double deformation_ms = 0.0;
+  const bool new_keyframe = any_usable && (current_keyframe_ == kNoKeyframe ||
+                                           IsNewKeyframe(graph_[current_keyframe_].T_W_K, T_W_C,
+                                                         last_overlap_ratio_, options_.keyframes));
+  if (new_keyframe) deformation_ms = AddKeyframe(frame, T_W_C);
+  const SE3d T_W_C_used = Orthonormalized(correction_ * frame.T_W_C);  // moved by a loop closure
+  last_T_W_C_ = T_W_C_used;
+  result.timings.Add("keyframe", watch.LapMs() - deformation_ms);
+  if (!any_usable) {
+    for (const char* stage : {"association", "fusion", "initialisation", "pruning"}) {
+      result.timings.Add(stage, 0.0);
+    }
+    result.timings.Add("deformation", 0.0);
+    return result;
+  }
+
+  AssociateSurfels(map_, superpixels, camera_, T_W_C_used, options_.fusion, &association_);
+  // The overlap decides about the next frame (one frame late, because association needs the local
+  // map of the keyframe decision). A keyframe's own new surfels explain its view, so after a
+  // keyframe the overlap criterion starts afresh.
+  last_overlap_ratio_ = new_keyframe ? 1.0 : association_.OverlapRatio();
+  result.timings.Add("association", watch.LapMs());
+
+  const FusionCounts counts =
+      FuseAssociatedSurfels(association_, superpixels, T_W_C_used, current_keyframe_,
+                            options_.fusion, &map_, &observations_);
+  summary_.surfels_fused += counts.fused;
+  summary_.removed_free_space += counts.removed_free_space;
+  summary_.down_weighted_free_space += counts.down_weighted;
+  result.timings.Add("fusion", watch.LapMs());
+
+  summary_.surfels_created +=
+      InitialiseSurfels(association_, superpixels, T_W_C_used, current_keyframe_, options_.fusion,
+                        &map_, &observations_);
+  result.timings.Add("initialisation", watch.LapMs());
+
+  summary_.pruned += PruneUnstableActiveSurfels(current_keyframe_, options_.pruning, &map_);
+  result.timings.Add("pruning", watch.LapMs());
+  result.timings.Add("deformation", deformation_ms);
+  return result;
+}
+
+double SurfelMapper::AddKeyframe(const Frame& frame, const SE3d& T_W_C) {
+  Keyframe keyframe;
+  keyframe.frame_index = frame.index;
+  keyframe.stamp = frame.stamp;
+  keyframe.T_W_K = T_W_C;
+  keyframe.T_W_K_odom = frame.T_W_C;
+  keyframe.T_W_K_gt = frame.T_W_C_gt ? *frame.T_W_C_gt : frame.T_W_C;
+  const KeyframeId previous = current_keyframe_;
+  current_keyframe_ = graph_.AddKeyframe(keyframe);
+  ++summary_.keyframes;
+  if (previous != kNoKeyframe) {
+    PoseGraphEdge edge;
+    edge.from = previous;
+    edge.to = current_keyframe_;
+    edge.type = EdgeType::kSequential;
+    edge.T_from_to = Inverse(graph_[previous].T_W_K_odom) * keyframe.T_W_K_odom;
+    edge.translation_sigma_m = options_.odometry_translation_sigma_m;
+    edge.rotation_sigma_rad = options_.odometry_rotation_sigma_deg * kDegToRad;
+    graph_.AddEdge(edge);
+  }
+
+  double deformation_ms = 0.0;
+  const std::vector<KeyframeId> local = graph_.LocalMap(current_keyframe_, options_.local_map_hops);
+  if (auto loop =
+          DetectGroundTruthLoop(graph_, current_keyframe_, local, options_.loop_closure, &rng_)) {
+    graph_.AddEdge(*loop);
+    ++summary_.loop_closures;
+    ++loops_since_optimisation_;
+    if (options_.optimize_on_loop_closure) {
+      Stopwatch watch;
+      OptimizeAndDeform();
+      deformation_ms = watch.LapMs();
+    }
+  }
+  UpdateLocalMap();
+  return deformation_ms;
+}
+
+void SurfelMapper::OptimizeAndDeform() {
+  std::vector<SE3d> before(graph_.size()), after(graph_.size());
+  for (KeyframeId k = 0; k < graph_.size(); ++k) before[k] = graph_[k].T_W_K;
+  summary_.last_optimisation = OptimizePoseGraph(options_.optimizer, &graph_);
+  ++summary_.optimisations;
+  loops_since_optimisation_ = 0;
+  if (!summary_.last_optimisation.solved) return;
+  for (KeyframeId k = 0; k < graph_.size(); ++k) after[k] = graph_[k].T_W_K;
+  summary_.deformed += DeformSurfels(before, after, &map_);
+  const Keyframe& latest = graph_[current_keyframe_];
+  correction_ = Orthonormalized(latest.T_W_K * Inverse(latest.T_W_K_odom));
+}
+
+void SurfelMapper::UpdateLocalMap() {
+  const ActivationChange change =
+      map_.UpdateActiveKeyframes(graph_.LocalMap(current_keyframe_, options_.local_map_hops));
+  summary_.deactivated += change.deactivated;
+  summary_.reactivated += change.reactivated;
+}
+
+void SurfelMapper::Finish() {
+  if (current_keyframe_ == kNoKeyframe) return;
+  if (options_.optimize_in_finish && loops_since_optimisation_ > 0) OptimizeAndDeform();
+  summary_.pruned += PruneUnstableSurfels(current_keyframe_, options_.pruning, &map_);
+}
+
+MapCloud SurfelMapper::ExportCloud() const {
+  MapCloud cloud;
+  cloud.elements.reserve(map_.size());
+  map_.ForEachLive([&](SurfelSlot, const Surfel& s) {
+    MapElement e;
+    e.p_W = s.p_W;
+    e.n_W = s.n_W;
+    e.radius_m = s.radius_m;
+    e.area_m2 = static_cast<float>(M_PI) * s.radius_m * s.radius_m;
+    e.weight = s.weight;
+    e.r = s.r;
+    e.g = s.g;
+    e.b = s.b;
+    cloud.elements.push_back(e);
+  });
+  return cloud;
+}
+
+MapMesh SurfelMapper::ExportMesh() const {
+  return MakeSurfelDiscMesh(ExportCloud(), options_.disc_mesh_segments);
+}
+
+MapperStats SurfelMapper::Stats() const {
+  MapperStats stats;
+  stats.frames_integrated = frames_integrated_;
+  stats.frames_rejected = frames_rejected_;
+  stats.num_elements = map_.size();
+  stats.bytes_per_element = SurfelMap::BytesPerSlot();
+  std::size_t graph_bytes = graph_.keyframes().capacity() * sizeof(Keyframe) +
+                            graph_.edges().capacity() * sizeof(PoseGraphEdge);
+  for (KeyframeId k = 0; k < graph_.size(); ++k) {
+    graph_bytes += graph_.neighbours(k).capacity() * sizeof(KeyframeId);
+  }
+  stats.map_bytes = map_.MemoryBytes() + graph_bytes;
+  return stats;
+}
+
+}  // namespace reefmap
