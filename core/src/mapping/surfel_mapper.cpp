@@ -53,6 +53,13 @@ SurfelMapper::SurfelMapper(const PinholeCamera& camera, const ClassList& classes
   options_.Validate().WithContext("surfel mapper options: ").ThrowIfError();
   slic_ = std::make_unique<SlicSuperpixels>(options_.superpixels);
   grey_rgb_ = cv::Mat(camera_.height, camera_.width, CV_8UC3, cv::Scalar(128, 128, 128));
+  if (classes_.size() >= 2) {
+    // The class list is authoritative for the class count (configs are checked against it).
+    options_.semantics.num_classes = static_cast<int>(classes_.size());
+    options_.semantics.Validate().WithContext("surfel mapper options: semantics.").ThrowIfError();
+    semantics_ = std::make_unique<SurfelSemantics>(options_.semantics, classes_);
+    map_.AddObserver(semantics_.get());
+  }
 }
 
 SurfelMapper::~SurfelMapper() = default;
@@ -107,6 +114,16 @@ IntegrateResult SurfelMapper::Run(const Frame& frame, const SuperpixelImage& sup
                                   StageTimings timings) {
   IntegrateResult result;
   result.timings = std::move(timings);
+  // Measure first: a frame with bad labels is rejected before it changes the map.
+  Stopwatch semantics_watch;
+  if (semantics_) {
+    result.status = semantics_->Measure(frame, superpixels);
+    if (!result.status.ok()) {
+      ++frames_rejected_;
+      return result;
+    }
+  }
+  double semantics_ms = semantics_watch.LapMs();
   ++frames_integrated_;
   observations_.clear();
   Stopwatch watch;
@@ -156,6 +173,10 @@ IntegrateResult SurfelMapper::Run(const Frame& frame, const SuperpixelImage& sup
       InitialiseSurfels(association_, superpixels, T_W_C_used, current_keyframe_, options_.fusion,
                         &map_, &observations_);
   result.timings.Add("initialisation", watch.LapMs());
+
+  if (semantics_) semantics_->Apply(observations_, map_);
+  semantics_ms += watch.LapMs();
+  result.timings.Add("semantics", semantics_ms);
 
   summary_.pruned += PruneUnstableActiveSurfels(current_keyframe_, options_.pruning, &map_);
   result.timings.Add("pruning", watch.LapMs());
@@ -230,8 +251,9 @@ void SurfelMapper::Finish() {
 MapCloud SurfelMapper::ExportCloud() const {
   MapCloud cloud;
   cloud.elements.reserve(map_.size());
-  map_.ForEachLive([&](SurfelSlot, const Surfel& s) {
+  map_.ForEachLive([&](SurfelSlot slot, const Surfel& s) {
     MapElement e;
+    if (semantics_) semantics_->Describe(slot, &e);
     e.p_W = s.p_W;
     e.n_W = s.n_W;
     e.radius_m = s.radius_m;
@@ -260,7 +282,7 @@ MapperStats SurfelMapper::Stats() const {
   for (KeyframeId k = 0; k < graph_.size(); ++k) {
     graph_bytes += graph_.neighbours(k).capacity() * sizeof(KeyframeId);
   }
-  stats.map_bytes = map_.MemoryBytes() + graph_bytes;
+  stats.map_bytes = map_.MemoryBytes() + graph_bytes + (semantics_ ? semantics_->MemoryBytes() : 0);
   return stats;
 }
 

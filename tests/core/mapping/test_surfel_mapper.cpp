@@ -217,7 +217,7 @@ TEST(SurfelMapper, StageTimingsAndMemoryStatsAreReported) {
     EXPECT_GE(ms, 0.0) << name;
   }
   EXPECT_EQ(names, (std::vector<std::string>{"superpixels", "keyframe", "association", "fusion",
-                                             "initialisation", "pruning", "deformation"}));
+                                             "initialisation", "semantics", "pruning", "deformation"}));
   const MapperStats stats = mapper.Stats();
   EXPECT_GE(stats.bytes_per_element, sizeof(Surfel));
   EXPECT_GE(stats.map_bytes, stats.num_elements * sizeof(Surfel));

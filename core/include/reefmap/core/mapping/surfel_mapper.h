@@ -19,6 +19,7 @@
 #include <string>
 
 #include "reefmap/core/mapping/mapper.h"
+#include "reefmap/core/mapping/surfel_semantics.h"
 #include "reefmap/core/posegraph/ground_truth_loop_detector.h"
 #include "reefmap/core/posegraph/keyframe_graph.h"
 #include "reefmap/core/posegraph/keyframe_selection.h"
@@ -47,6 +48,10 @@ struct SurfelMapperOptions {
   double odometry_translation_sigma_m = 0.01;
   double odometry_rotation_sigma_deg = 0.5;
   int disc_mesh_segments = 8;  // polygon corners per surfel in ExportMesh()
+  // Label fusion per surfel (thesis §4.4). Active when the class list has ≥ 2 classes, whose size
+  // then replaces semantics.num_classes. Frames without labels or probabilities leave the
+  // semantic state unchanged.
+  SemanticOptions semantics;
 
   // Checks every field, nested ones with their path (e.g. "fusion.max_depth_m …").
   Status Validate() const;
@@ -135,6 +140,7 @@ class SurfelMapper final : public Mapper {
   std::size_t frames_integrated_ = 0;
   std::size_t frames_rejected_ = 0;
   SurfelMapperSummary summary_;
+  std::unique_ptr<SurfelSemantics> semantics_;  // null without a class list
 };
 
 }  // namespace reefmap

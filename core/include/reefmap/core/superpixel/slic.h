@@ -16,6 +16,8 @@ class SlicSuperpixels {
  public:
   explicit SlicSuperpixels(const SlicOptions& options);
   ~SlicSuperpixels();
+  SlicSuperpixels(const SlicSuperpixels&) = delete;
+  SlicSuperpixels& operator=(const SlicSuperpixels&) = delete;
 
   // rgb: CV_8UC3 (RGB order); depth_m: CV_32FC1 metres (≤0/NaN/inf = missing).
   // Both must match camera.width × camera.height.

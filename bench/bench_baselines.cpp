@@ -1,0 +1,152 @@
+// Per-frame integration time of the baseline mappers (issue 6 speed goals) at 640×480 on the
+// same synthetic frames, at 2, 5 and 10 cm voxels, plus the map's bytes after the run.
+//
+// Scene: the height field z = 0.15 sin(2x) cos(1.5y) seen from 1.5 m above by a camera moving
+// 5 cm per frame along x with a slow yaw; depth by exact ray-surface intersection (Newton),
+// labels by the sign of the height (two classes). The TSDF mappers use truncation = 4 voxels
+// and allocate blocks from every 4th pixel (Open3D's default). The voxel baseline must stay
+// within 2× of Open3D's ScalableTSDFVolume at the same voxel size ("voxel_geometry" is the
+// like-for-like case: no labels, as Open3D has none).
+//
+// One iteration integrates the next frame into a map that keeps growing, as in a sequence.
+// Run: bench_baselines --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "reefmap/core/baselines/octomap_mapper.h"
+#include "reefmap/core/baselines/voxel_mapper.h"
+#ifdef REEFMAP_HAVE_OPEN3D
+#include "reefmap/core/baselines/open3d_tsdf_mapper.h"
+#endif
+
+namespace reefmap {
+namespace {
+
+constexpr int kFrames = 8;
+
+double Height(double x, double y) { return 0.15 * std::sin(2.0 * x) * std::cos(1.5 * y); }
+
+PinholeCamera BenchCamera() { return PinholeCamera{}; }  // 640×480, f = 525 (TUM-like)
+
+ClassList BenchClasses() {
+  return ClassList({{0, "sand", 200, 180, 120}, {1, "coral", 220, 80, 60}});
+}
+
+Frame RenderFrame(const PinholeCamera& camera, int i) {
+  Frame f;
+  f.index = std::size_t(i);
+  f.has_pose = true;
+  const Eigen::Matrix3d down = (Eigen::Matrix3d() << 1, 0, 0, 0, -1, 0, 0, 0, -1).finished();
+  f.T_W_C.linear() =
+      Eigen::AngleAxisd(0.03 * i, Eigen::Vector3d::UnitZ()).toRotationMatrix() * down;
+  f.T_W_C.translation() = Eigen::Vector3d(0.05 * i, 0.0, 1.5);
+  f.depth_m = cv::Mat(camera.height, camera.width, CV_32FC1, cv::Scalar(0.0f));
+  f.rgb = cv::Mat(camera.height, camera.width, CV_8UC3);
+  f.labels = cv::Mat(camera.height, camera.width, CV_16UC1);
+  const Eigen::Matrix3d R = f.T_W_C.rotation();
+  const Eigen::Vector3d o = f.T_W_C.translation();
+  for (int v = 0; v < camera.height; ++v) {
+    for (int u = 0; u < camera.width; ++u) {
+      const Eigen::Vector3d r = R * camera.RayZ1(u, v);  // z-depth t along r
+      double t = (o.z() - 0.0) / -r.z();
+      for (int k = 0; k < 12; ++k) {  // Newton on g(t) = o.z + t r.z − h(o.xy + t r.xy)
+        const double x = o.x() + t * r.x(), y = o.y() + t * r.y();
+        const double hx = 0.3 * std::cos(2.0 * x) * std::cos(1.5 * y);
+        const double hy = -0.225 * std::sin(2.0 * x) * std::sin(1.5 * y);
+        const double g = o.z() + t * r.z() - Height(x, y);
+        t -= g / (r.z() - hx * r.x() - hy * r.y());
+      }
+      const Eigen::Vector3d p = o + t * r;
+      const bool coral = Height(p.x(), p.y()) > 0.0;
+      f.depth_m.at<float>(v, u) = float(t);
+      f.labels.at<std::uint16_t>(v, u) = coral ? 1 : 0;
+      f.rgb.at<cv::Vec3b>(v, u) = coral ? cv::Vec3b(220, 80, 60) : cv::Vec3b(200, 180, 120);
+    }
+  }
+  return f;
+}
+
+const std::vector<Frame>& Frames() {
+  static const std::vector<Frame> frames = [] {
+    std::vector<Frame> f;
+    for (int i = 0; i < kFrames; ++i) f.push_back(RenderFrame(BenchCamera(), i));
+    return f;
+  }();
+  return frames;
+}
+
+using Factory = std::function<std::unique_ptr<Mapper>(float voxel_m)>;
+
+void RunIntegration(benchmark::State& state, const Factory& make) {
+  const float voxel_m = float(state.range(0)) / 100.0f;
+  const std::vector<Frame>& frames = Frames();
+  std::unique_ptr<Mapper> mapper = make(voxel_m);
+  std::size_t next = 0;
+  for (auto _ : state) {
+    const IntegrateResult r = mapper->Integrate(frames[next % frames.size()]);
+    if (!r.status.ok()) state.SkipWithError(r.status.message().c_str());
+    ++next;
+  }
+  const MapperStats stats = mapper->Stats();
+  state.counters["map_MB"] = double(stats.map_bytes) / (1024.0 * 1024.0);
+  state.counters["elements"] = double(stats.num_elements);
+}
+
+void BM_OctoMap(benchmark::State& state) {
+  RunIntegration(state, [](float voxel_m) {
+    OctoMapMapperOptions o;
+    o.resolution_m = voxel_m;
+    return std::make_unique<OctoMapMapper>(BenchCamera(), BenchClasses(), o);
+  });
+}
+
+VoxelMapperOptions VoxelOptions(float voxel_m) {
+  VoxelMapperOptions o;
+  o.voxel_size_m = voxel_m;
+  o.truncation_distance_m = 4.0f * voxel_m;
+  o.allocation_pixel_stride = 4;
+  return o;
+}
+
+void BM_Voxel(benchmark::State& state) {
+  RunIntegration(state, [](float voxel_m) {
+    return std::make_unique<VoxelMapper>(BenchCamera(), BenchClasses(), VoxelOptions(voxel_m));
+  });
+}
+
+void BM_VoxelGeometry(benchmark::State& state) {
+  RunIntegration(state, [](float voxel_m) {
+    return std::make_unique<VoxelMapper>(BenchCamera(), ClassList(), VoxelOptions(voxel_m));
+  });
+}
+
+// Arguments: voxel size in cm. Iterations = frames, so every repetition maps the same sequence.
+#define REEFMAP_BASELINE_BENCH(fn) \
+  BENCHMARK(fn)->Arg(2)->Arg(5)->Arg(10)->Iterations(kFrames)->Unit(benchmark::kMillisecond)->UseRealTime()
+
+REEFMAP_BASELINE_BENCH(BM_OctoMap);
+REEFMAP_BASELINE_BENCH(BM_Voxel);
+REEFMAP_BASELINE_BENCH(BM_VoxelGeometry);
+
+#ifdef REEFMAP_HAVE_OPEN3D
+void BM_Open3D(benchmark::State& state) {
+  RunIntegration(state, [](float voxel_m) {
+    Open3DTsdfMapperOptions o;
+    o.voxel_size_m = voxel_m;
+    o.truncation_distance_m = 4.0f * voxel_m;
+    return std::make_unique<Open3DTsdfMapper>(BenchCamera(), ClassList(), o);
+  });
+}
+REEFMAP_BASELINE_BENCH(BM_Open3D);
+#endif
+
+}  // namespace
+}  // namespace reefmap
+
+BENCHMARK_MAIN();

@@ -1,0 +1,52 @@
+#pragma once
+// Every mapper a config or the CLI can name, in one visible list (no static registration).
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "reefmap/core/mapping/mapper.h"
+
+namespace reefmap {
+
+// What every mapper is built from besides its options.
+struct MapperContext {
+  PinholeCamera camera;
+  ClassList classes;
+  std::uint64_t seed = 1;
+};
+
+// Where the options came from, for messages ("exp.yaml:12: methods[0].options.x …").
+struct OptionsSource {
+  std::filesystem::path file;
+  std::string context;  // key path prefix, e.g. "methods[0]."
+};
+
+struct CreatedMapper {
+  std::unique_ptr<Mapper> mapper;
+  YAML::Node resolved;  // {options: …, semantics: …} with every field, defaults included
+};
+
+struct MapperEntry {
+  std::string name;
+  std::string description;
+  std::function<CreatedMapper(const YAML::Node& options, const YAML::Node& semantics,
+                              const OptionsSource& source, const MapperContext& context)>
+      create;
+};
+
+const std::vector<MapperEntry>& MapperCatalog();
+std::vector<std::string> MapperNames();
+
+// Builds mapper `name`; unknown names, unknown keys and invalid values throw InputError naming
+// the file, key and line.
+CreatedMapper CreateMapper(const std::string& name, const YAML::Node& options,
+                           const YAML::Node& semantics, const OptionsSource& source,
+                           const MapperContext& context);
+
+}  // namespace reefmap

@@ -1,0 +1,107 @@
+#include "reefmap/experiments/mapper_registry.h"
+
+#include "options/option_bindings.h"
+#include "reefmap/core/baselines/octomap_mapper.h"
+#include "reefmap/core/baselines/voxel_mapper.h"
+#include "reefmap/core/mapping/surfel_mapper.h"
+
+namespace reefmap {
+namespace {
+
+// The semantics block binds to SemanticOptions, plus `class_of_interest: <class name>` for the
+// binary model. The class count always comes from the sequence; a config that states another
+// count is an error.
+SemanticOptions ReadSemantics(const YAML::Node& block, const OptionsSource& source,
+                              const ClassList& classes, YAML::Node* resolved) {
+  SemanticOptions options;
+  options.num_classes = static_cast<int>(classes.size());
+  YAML::Node copy = block ? YAML::Clone(block) : YAML::Node(YAML::NodeType::Map);
+  if (copy.IsMap() && copy["class_of_interest"]) {
+    const std::string name = copy["class_of_interest"].as<std::string>();
+    const auto index = classes.IndexOfName(name);
+    if (!index) {
+      std::string known;
+      for (const ClassInfo& c : classes.classes()) known += (known.empty() ? "" : ", ") + c.name;
+      throw InputError(source.file.string() + ": " + source.context +
+                       "semantics.class_of_interest: no class '" + name + "' in the sequence (" +
+                       known + ")");
+    }
+    options.binary_class_index = static_cast<int>(*index);
+    options.binary_rest_index = *index == 0 ? 1 : 0;
+    copy.remove("class_of_interest");
+  }
+  *resolved = ReadOptions(copy, source.file, source.context + "semantics.", &options,
+                          [](FieldBinder& b, SemanticOptions& o) { Bind(b, o); });
+  if (options.num_classes != static_cast<int>(classes.size())) {
+    throw InputError(source.file.string() + ": " + source.context + "semantics.num_classes is " +
+                     std::to_string(options.num_classes) + " but the sequence has " +
+                     std::to_string(classes.size()) + " classes");
+  }
+  return options;
+}
+
+template <typename Options>
+Options ReadMapperOptions(const YAML::Node& block, const OptionsSource& source, YAML::Node* resolved) {
+  Options options;
+  *resolved = ReadOptions(block, source.file, source.context + "options.", &options,
+                          [](FieldBinder& b, Options& o) { Bind(b, o); });
+  return options;
+}
+
+template <typename MapperT, typename Options>
+CreatedMapper MakeBaseline(const YAML::Node& options, const YAML::Node& semantics,
+                           const OptionsSource& source, const MapperContext& context) {
+  CreatedMapper created;
+  YAML::Node resolved_options, resolved_semantics;
+  Options o = ReadMapperOptions<Options>(options, source, &resolved_options);
+  o.semantics = ReadSemantics(semantics, source, context.classes, &resolved_semantics);
+  created.mapper = std::make_unique<MapperT>(context.camera, context.classes, o);
+  created.resolved["options"] = resolved_options;
+  created.resolved["semantics"] = resolved_semantics;
+  return created;
+}
+
+CreatedMapper MakeSurfel(const YAML::Node& options, const YAML::Node& semantics,
+                         const OptionsSource& source, const MapperContext& context) {
+  CreatedMapper created;
+  YAML::Node resolved_options, resolved_semantics;
+  SurfelMapperOptions o = ReadMapperOptions<SurfelMapperOptions>(options, source, &resolved_options);
+  o.semantics = ReadSemantics(semantics, source, context.classes, &resolved_semantics);
+  created.mapper = std::make_unique<SurfelMapper>(context.camera, context.classes, o, context.seed);
+  created.resolved["options"] = resolved_options;
+  created.resolved["semantics"] = resolved_semantics;
+  return created;
+}
+
+}  // namespace
+
+const std::vector<MapperEntry>& MapperCatalog() {
+  static const std::vector<MapperEntry> kCatalog = {
+      {"surfel", "superpixel surfels on a keyframe pose graph (thesis §4.3–4.4)", MakeSurfel},
+      {"octomap", "semantic OctoMap occupancy octree (baseline)",
+       MakeBaseline<OctoMapMapper, OctoMapMapperOptions>},
+      {"voxel", "hashed-block semantic TSDF with marching cubes (baseline)",
+       MakeBaseline<VoxelMapper, VoxelMapperOptions>},
+  };
+  return kCatalog;
+}
+
+std::vector<std::string> MapperNames() {
+  std::vector<std::string> names;
+  for (const MapperEntry& e : MapperCatalog()) names.push_back(e.name);
+  return names;
+}
+
+CreatedMapper CreateMapper(const std::string& name, const YAML::Node& options,
+                           const YAML::Node& semantics, const OptionsSource& source,
+                           const MapperContext& context) {
+  for (const MapperEntry& e : MapperCatalog()) {
+    if (e.name == name) return e.create(options, semantics, source, context);
+  }
+  std::string known;
+  for (const std::string& n : MapperNames()) known += (known.empty() ? "" : ", ") + n;
+  throw InputError(source.file.string() + ": " + source.context + "mapper: unknown mapper '" +
+                   name + "' (known: " + known + ")");
+}
+
+}  // namespace reefmap

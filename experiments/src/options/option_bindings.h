@@ -1,0 +1,35 @@
+#pragma once
+// Bind() functions naming the fields of every Options struct that configs can set
+// (see options_binding.h). One place per struct; the YAML keys are the C++ field names.
+
+#include "reefmap/core/baselines/octomap_mapper_options.h"
+#include "reefmap/core/baselines/voxel_mapper_options.h"
+#include "reefmap/core/mapping/surfel_mapper.h"
+#include "reefmap/core/semantics/semantic_options.h"
+#include "reefmap/experiments/options_binding.h"
+
+namespace reefmap {
+
+void Bind(FieldBinder& b, SlicOptions& o);
+void Bind(FieldBinder& b, SurfelFusionOptions& o);
+void Bind(FieldBinder& b, SurfelPruningOptions& o);
+void Bind(FieldBinder& b, KeyframeSelectionOptions& o);
+void Bind(FieldBinder& b, LoopClosureOptions& o);
+void Bind(FieldBinder& b, PoseGraphOptimizerOptions& o);
+void Bind(FieldBinder& b, SurfelMapperOptions& o);
+void Bind(FieldBinder& b, SemanticOptions& o);
+void Bind(FieldBinder& b, OctoMapMapperOptions& o);
+void Bind(FieldBinder& b, VoxelMapperOptions& o);
+
+// Enums whose parser returns a Status (name → value) and whose names come from `name_of`.
+template <typename E, typename NameOf, typename Parse>
+void BindEnum(FieldBinder& b, const char* field, E& value, NameOf name_of, Parse parse) {
+  b.Enum(field, value, [&](E v) { return std::string(name_of(v)); },
+         [&](const std::string& text) {
+           E parsed = value;
+           parse(text, &parsed).ThrowIfError();
+           return parsed;
+         });
+}
+
+}  // namespace reefmap
