@@ -6,14 +6,20 @@
 
 #include "commands/commands.h"
 #include "reefmap/core/status.h"
+#include "reefmap/core/version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"reefmap: GPU-free dense semantic mapping research framework"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "reefmap 0.1.0");
+  app.set_version_flag("--version", reefmap::kReefmapVersion);
 
   int exit_code = reefmap::cli::kExitOk;
   reefmap::cli::RegisterInfoCommand(app, &exit_code);
+  reefmap::cli::RegisterMapCommand(app, &exit_code);
+  reefmap::cli::RegisterRunCommand(app, &exit_code);
+  reefmap::cli::RegisterTableCommand(app, &exit_code);
+  reefmap::cli::RegisterGenerateCommand(app, &exit_code);
+  reefmap::cli::RegisterPreviewCommand(app, &exit_code);
 
   try {
     app.parse(argc, argv);

@@ -26,3 +26,11 @@ endif()
 if(TARGET reefmap_open3d_peer AND TARGET test_core_baselines)
   target_link_libraries(test_core_baselines PRIVATE reefmap_open3d_peer)
 endif()
+
+# Smoke run of the README's main job: the quickstart experiment end to end (generation, three
+# mappers, every metric, the table). About a minute on 2 cores.
+add_test(NAME smoke_quickstart_experiment
+         COMMAND sh -c "rm -rf smoke_runs && $<TARGET_FILE:reefmap> run ${PROJECT_SOURCE_DIR}/experiments/configs/quickstart.yaml --runs smoke_runs --quiet"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(smoke_quickstart_experiment PROPERTIES
+  TIMEOUT 900 PASS_REGULAR_EXPRESSION "\\| room \\| surfel \\|")

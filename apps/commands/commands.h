@@ -12,5 +12,10 @@ inline constexpr int kExitUsage = 2;       // bad command line (CLI11 reports it
 
 // Each Register* adds one subcommand; its callback stores the verb's exit code in *exit_code.
 void RegisterInfoCommand(CLI::App& app, int* exit_code);
+void RegisterMapCommand(CLI::App& app, int* exit_code);
+void RegisterRunCommand(CLI::App& app, int* exit_code);
+void RegisterTableCommand(CLI::App& app, int* exit_code);
+void RegisterGenerateCommand(CLI::App& app, int* exit_code);
+void RegisterPreviewCommand(CLI::App& app, int* exit_code);
 
 }  // namespace reefmap::cli

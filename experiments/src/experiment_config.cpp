@@ -351,10 +351,9 @@ YAML::Node RunSpec::Resolved() const {
   return n;
 }
 
-std::string RunSpec::Hash() const {
-  // FNV-1a over the canonical text: detects any change of the resolved config.
+std::string StableHash(const YAML::Node& node) {
   std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : CanonicalYaml(Resolved())) {
+  for (unsigned char c : CanonicalYaml(node)) {
     h ^= c;
     h *= 1099511628211ull;
   }
@@ -362,6 +361,8 @@ std::string RunSpec::Hash() const {
   std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(h));
   return text;
 }
+
+std::string RunSpec::Hash() const { return StableHash(Resolved()); }
 
 fs::path RunSpec::RelativeFolder() const {
   return fs::path(experiment) / dataset.name / method.name / std::to_string(seed);

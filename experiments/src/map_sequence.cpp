@@ -2,10 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <iomanip>
-#include <sstream>
-
-#include "reefmap/datasets/io/tum_files.h"
 #include "reefmap/experiments/progress.h"
 
 namespace reefmap {
@@ -34,6 +30,7 @@ MapSequenceResult MapSequence(SequenceReader& reader, Mapper& mapper,
         result.problems.push_back("rejected: " + ir.status.message());
         continue;
       }
+      if (options.on_frame) options.on_frame(r.frame);
       result.frames.push_back({r.index, r.frame.stamp, std::move(ir.timings)});
     }
   }
@@ -41,31 +38,6 @@ MapSequenceResult MapSequence(SequenceReader& reader, Mapper& mapper,
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
-}
-
-void WriteTimingsCsv(const std::string& path, const std::vector<FrameRecord>& frames) {
-  std::vector<std::string> stages;
-  for (const FrameRecord& f : frames) {
-    for (const auto& [name, ms] : f.timings.stages_ms) {
-      if (std::find(stages.begin(), stages.end(), name) == stages.end()) stages.push_back(name);
-    }
-  }
-  std::ostringstream out;
-  out << "frame,stamp";
-  for (const auto& s : stages) out << ',' << s << "_ms";
-  out << ",total_ms\n" << std::fixed;
-  for (const FrameRecord& f : frames) {
-    out << f.index << ',' << std::setprecision(6) << f.stamp << std::setprecision(4);
-    for (const auto& s : stages) {
-      double ms = 0.0;
-      for (const auto& [name, value] : f.timings.stages_ms) {
-        if (name == s) ms += value;
-      }
-      out << ',' << ms;
-    }
-    out << ',' << f.timings.TotalMs() << '\n';
-  }
-  WriteFileAtomically(path, out.str());
 }
 
 }  // namespace reefmap

@@ -37,7 +37,7 @@ void ProgressBar::Draw(bool final) {
   const int decile = static_cast<int>(fraction * 10.0);
   if (!final) {
     if (tty_ && now - last_draw_ < std::chrono::milliseconds(100)) return;
-    if (!tty_ && decile == last_decile_) return;
+    if (!tty_ && (decile == last_decile_ || done_ >= total_)) return;  // the final line says 100 %
   }
   last_draw_ = now;
   last_decile_ = decile;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <random>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -37,40 +36,21 @@ RunState InspectRun(const fs::path& root, const RunSpec& run, std::string* hash_
   return hash == run.Hash() ? RunState::kComplete : RunState::kDifferentConfig;
 }
 
-RunStaging::RunStaging(const fs::path& root, const RunSpec& run)
-    : final_(root / run.RelativeFolder()), hash_(run.Hash()) {
-  std::random_device rd;
-  std::ostringstream name;
-  name << "." << final_.filename().string() << ".partial-" << std::hex << rd() << rd();
-  staging_ = final_.parent_path() / name.str();
-  fs::create_directories(staging_);
-  std::ofstream(staging_ / "config.resolved.yaml") << YAML::Dump(run.Resolved()) << "\n";
+RunStaging::RunStaging(const fs::path& root, const RunSpec& run, bool replace_existing)
+    : staging_(root / run.RelativeFolder(), replace_existing), hash_(run.Hash()) {
+  std::ofstream(staging_.path() / "config.resolved.yaml") << YAML::Dump(run.Resolved()) << "\n";
 }
 
-RunStaging::~RunStaging() {
-  if (!committed_) {
-    std::error_code ec;
-    fs::remove_all(staging_, ec);
-  }
-}
-
-void RunStaging::Commit(bool replace_existing) {
+void RunStaging::Commit() {
+  nlohmann::json j;
+  j["config_hash"] = hash_;
+  j["status"] = "complete";
   {
-    nlohmann::json j;
-    j["config_hash"] = hash_;
-    j["status"] = "complete";
-    std::ofstream out(staging_ / kRunFile);
+    std::ofstream out(staging_.path() / kRunFile);
     out << j.dump(2) << "\n";
-    if (!out) throw InputError((staging_ / kRunFile).string() + ": write failed");
+    if (!out) throw InputError((staging_.path() / kRunFile).string() + ": write failed");
   }
-  if (fs::exists(final_)) {
-    if (!replace_existing) {
-      throw InputError(final_.string() + ": a run already exists here (from a different config)");
-    }
-    fs::remove_all(final_);
-  }
-  fs::rename(staging_, final_);
-  committed_ = true;
+  staging_.Commit();
 }
 
 Shard ParseShard(const std::string& text) {

@@ -149,13 +149,17 @@ TEST(RunStore, CommittedRunsAreCompleteAndHashChecked) {
   EXPECT_FALSE(fs::exists(dir.path() / "e" / "d" / "m" / "1"));
   {
     RunStaging staging(dir.path(), run);
-    staging.Commit(false);
+    staging.Commit();
   }
   EXPECT_EQ(InspectRun(dir.path(), run), RunState::kComplete);
   EXPECT_TRUE(fs::exists(dir.path() / "e" / "d" / "m" / "1" / "config.resolved.yaml"));
   EXPECT_EQ(InspectRun(dir.path(), SmallRun(1, 0.1)), RunState::kDifferentConfig);
-  RunStaging other(dir.path(), SmallRun(1, 0.1));
-  ExpectInputError([&] { other.Commit(false); }, {"already exists"});
+  ExpectInputError([&] { RunStaging other(dir.path(), SmallRun(1, 0.1)); }, {"already exists"});
+  {
+    RunStaging replace(dir.path(), SmallRun(1, 0.1), /*replace_existing=*/true);
+    replace.Commit();
+  }
+  EXPECT_EQ(InspectRun(dir.path(), SmallRun(1, 0.1)), RunState::kComplete);
   ASSERT_EQ(FindCompleteRuns(dir.path()).size(), 1u);
 }
 

@@ -12,13 +12,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path StagingFolderFor(const fs::path& folder) {
-  std::random_device rd;
-  std::ostringstream name;
-  name << "." << folder.filename().string() << ".partial-" << std::hex << rd();
-  return folder.parent_path() / name.str();
-}
-
 std::string FrameFileName(std::size_t index) {
   std::ostringstream s;
   s << std::setw(6) << std::setfill('0') << index << ".png";
@@ -27,25 +20,21 @@ std::string FrameFileName(std::size_t index) {
 
 }  // namespace
 
-SequenceWriter::SequenceWriter(const fs::path& folder, const SequenceMetadata& metadata,
-                               const SequenceWriterOptions& options)
-    : folder_(fs::absolute(folder).lexically_normal()), metadata_(metadata), options_(options) {
-  if (folder_.filename().empty()) folder_ = folder_.parent_path();
-  metadata_.Validate().WithContext(folder_.string() + ": sequence metadata: ").ThrowIfError();
-  if (fs::exists(folder_) && !options_.overwrite) {
-    throw InputError(folder_.string() + ": already exists (choose another folder or overwrite)");
-  }
-  fs::create_directories(folder_.parent_path());
-  staging_ = StagingFolderFor(folder_);
-  for (const char* sub : {"rgb", "depth"}) fs::create_directories(staging_ / sub);
-  summary_.folder = folder_;
+namespace {
+
+const SequenceMetadata& Validated(const SequenceMetadata& metadata, const fs::path& folder) {
+  metadata.Validate().WithContext(folder.string() + ": sequence metadata: ").ThrowIfError();
+  return metadata;
 }
 
-SequenceWriter::~SequenceWriter() {
-  if (!committed_) {
-    std::error_code ec;
-    fs::remove_all(staging_, ec);
-  }
+}  // namespace
+
+SequenceWriter::SequenceWriter(const fs::path& folder, const SequenceMetadata& metadata,
+                               const SequenceWriterOptions& options)
+    : metadata_(Validated(metadata, folder)), staging_(folder, options.overwrite) {
+  folder_ = staging_.final_path();
+  for (const char* sub : {"rgb", "depth"}) fs::create_directories(staging_.path() / sub);
+  summary_.folder = folder_;
 }
 
 void SequenceWriter::Write(const Frame& frame) {
@@ -67,19 +56,19 @@ void SequenceWriter::Write(const Frame& frame) {
     throw InputError(where + ": T_W_C_gt must be present in every frame or in none");
   }
   const std::string name = FrameFileName(index);
-  WriteRgbPng(staging_ / "rgb" / name, frame.rgb);
+  WriteRgbPng(staging_.path() / "rgb" / name, frame.rgb);
   rgb_.push_back({frame.stamp, "rgb/" + name});
   summary_.depth_pixels_clipped +=
-      WriteDepthPng(staging_ / "depth" / name, frame.depth_m, metadata_.depth_scale);
+      WriteDepthPng(staging_.path() / "depth" / name, frame.depth_m, metadata_.depth_scale);
   depth_.push_back({frame.stamp, "depth/" + name});
   if (!frame.labels.empty()) {
-    fs::create_directories(staging_ / "labels");
-    WriteLabelPng(staging_ / "labels" / name, frame.labels);
+    fs::create_directories(staging_.path() / "labels");
+    WriteLabelPng(staging_.path() / "labels" / name, frame.labels);
     labels_.push_back({frame.stamp, "labels/" + name});
   }
   if (!frame.gt_labels.empty()) {
-    fs::create_directories(staging_ / "gt_labels");
-    WriteLabelPng(staging_ / "gt_labels" / name, frame.gt_labels);
+    fs::create_directories(staging_.path() / "gt_labels");
+    WriteLabelPng(staging_.path() / "gt_labels" / name, frame.gt_labels);
     gt_labels_.push_back({frame.stamp, "gt_labels/" + name});
   }
   if (frame.has_pose) {
@@ -94,24 +83,21 @@ void SequenceWriter::Write(const Frame& frame) {
 }
 
 SequenceWriteSummary SequenceWriter::Commit() {
-  if (committed_) throw InputError(folder_.string() + ": sequence already committed");
-  WriteTumIndex(staging_ / "rgb.txt", rgb_, "color images");
-  WriteTumIndex(staging_ / "depth.txt", depth_, "depth images");
-  if (!labels_.empty()) WriteTumIndex(staging_ / "labels.txt", labels_, "segmentation labels");
+  WriteTumIndex(staging_.path() / "rgb.txt", rgb_, "color images");
+  WriteTumIndex(staging_.path() / "depth.txt", depth_, "depth images");
+  if (!labels_.empty()) WriteTumIndex(staging_.path() / "labels.txt", labels_, "segmentation labels");
   if (!gt_labels_.empty()) {
-    WriteTumIndex(staging_ / "gt_labels.txt", gt_labels_, "ground-truth labels");
+    WriteTumIndex(staging_.path() / "gt_labels.txt", gt_labels_, "ground-truth labels");
   }
-  if (!groundtruth_.empty()) WriteTumTrajectory(staging_ / "groundtruth.txt", groundtruth_);
-  if (!odometry_.empty()) WriteTumTrajectory(staging_ / "odometry.txt", odometry_);
-  if (!metadata_.scene_mesh.empty() && !fs::exists(staging_ / metadata_.scene_mesh)) {
+  if (!groundtruth_.empty()) WriteTumTrajectory(staging_.path() / "groundtruth.txt", groundtruth_);
+  if (!odometry_.empty()) WriteTumTrajectory(staging_.path() / "odometry.txt", odometry_);
+  if (!metadata_.scene_mesh.empty() && !fs::exists(staging_.path() / metadata_.scene_mesh)) {
     throw InputError(folder_.string() + ": scene_mesh '" + metadata_.scene_mesh +
                      "' was not written into the staging folder");
   }
   // sequence.yaml last: a folder with it is complete.
-  WriteFileAtomically(staging_ / "sequence.yaml", SequenceMetadataToYaml(metadata_));
-  if (fs::exists(folder_)) fs::remove_all(folder_);
-  fs::rename(staging_, folder_);
-  committed_ = true;
+  WriteFileAtomically(staging_.path() / "sequence.yaml", SequenceMetadataToYaml(metadata_));
+  staging_.Commit();
   return summary_;
 }
 

@@ -17,6 +17,7 @@
 
 #include "reefmap/core/frame.h"
 #include "reefmap/datasets/io/sequence_metadata.h"
+#include "reefmap/datasets/io/staged_folder.h"
 #include "reefmap/datasets/io/tum_files.h"
 
 namespace reefmap {
@@ -36,12 +37,9 @@ class SequenceWriter {
   // Throws InputError when metadata is invalid or <folder> exists and overwrite is off.
   SequenceWriter(const std::filesystem::path& folder, const SequenceMetadata& metadata,
                  const SequenceWriterOptions& options = {});
-  ~SequenceWriter();  // removes the staging folder unless committed
-  SequenceWriter(const SequenceWriter&) = delete;
-  SequenceWriter& operator=(const SequenceWriter&) = delete;
-
-  // Folder being written; extra files (the scene mesh) go here before Commit().
-  const std::filesystem::path& staging_folder() const { return staging_; }
+  // Folder being written; extra files (the scene mesh) go here before Commit(). Destroying an
+  // uncommitted writer removes it.
+  const std::filesystem::path& staging_folder() const { return staging_.path(); }
 
   // Appends a frame: rgb and depth are required, labels and gt_labels optional but then
   // required for every frame. Frame::T_W_C goes to groundtruth.txt, unless T_W_C_gt is set:
@@ -51,13 +49,12 @@ class SequenceWriter {
   SequenceWriteSummary Commit();
 
  private:
-  std::filesystem::path folder_, staging_;
+  std::filesystem::path folder_;
   SequenceMetadata metadata_;
-  SequenceWriterOptions options_;
+  StagedFolder staging_;
   std::vector<StampedPath> rgb_, depth_, labels_, gt_labels_;
   std::vector<StampedPose> groundtruth_, odometry_;
   SequenceWriteSummary summary_;
-  bool committed_ = false;
 };
 
 }  // namespace reefmap

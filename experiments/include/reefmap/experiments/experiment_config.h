@@ -8,8 +8,8 @@
 //     - name: room
 //       generate: scenes/room_small.yaml   # a generator spec (relative to this file), or
 //       # sequence: /data/rgbd_dataset_freiburg1_xyz   with optional format: tum|icl|reefmap
-//       overrides: {frames: 40}            # optional, dotted keys into the spec
-//       sweep: {noise.depth.preset: [none, kinect_v1]}   # optional matrix axes
+//       overrides: {trajectory.frames: 40} # optional, dotted keys into the generator spec
+//       sweep: {depth_noise.preset: [none, kinect_v1]}   # optional matrix axes
 //       max_frames: 0                      # optional cap (0 = all)
 //   methods:
 //     - name: octomap
@@ -98,5 +98,8 @@ std::string FolderSafe(const std::string& name);
 
 // Deterministic text of a YAML node with map keys sorted (for hashing).
 std::string CanonicalYaml(const YAML::Node& node);
+
+// 16 hex digits (FNV-1a 64) of CanonicalYaml(node): detects any change, not an adversary.
+std::string StableHash(const YAML::Node& node);
 
 }  // namespace reefmap

@@ -1,6 +1,7 @@
 #pragma once
 // Streams a sequence through a mapper: the loop shared by `reefmap map` and `reefmap run`.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@ struct MapSequenceOptions {
   std::size_t max_frames = 0;   // 0 = every frame
   bool show_progress = true;    // progress bar on stderr
   std::string progress_label = "mapping";
+  std::function<void(const Frame&)> on_frame;  // optional: sees every integrated frame
 };
 
 struct FrameRecord {
@@ -32,9 +34,5 @@ struct MapSequenceResult {
 // Rewinds the reader, integrates frames (up to max_frames), then calls Finish().
 MapSequenceResult MapSequence(SequenceReader& reader, Mapper& mapper,
                               const MapSequenceOptions& options = {});
-
-// timings.csv: one row per integrated frame, `frame,stamp,<stage>_ms…,total_ms`; the stage
-// columns are the union of stage names in order of first appearance. Written atomically.
-void WriteTimingsCsv(const std::string& path, const std::vector<FrameRecord>& frames);
 
 }  // namespace reefmap

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "reefmap/datasets/io/staged_folder.h"
 #include "reefmap/experiments/experiment_config.h"
 
 namespace reefmap {
@@ -23,24 +24,21 @@ enum class RunState {
 RunState InspectRun(const std::filesystem::path& root, const RunSpec& run,
                     std::string* hash_on_disk = nullptr);
 
-// A run being written. Files go to folder(); Commit() writes run.json and renames the staging
-// folder to the final path (replacing an older run only when `replace_existing`). Destroying an
-// uncommitted RunStaging removes what it wrote.
+// A run being written. Files go to folder(), which starts with config.resolved.yaml; Commit()
+// writes run.json and renames the staging folder to the final path. An existing run there is
+// replaced only when `replace_existing` was given. Destroying an uncommitted RunStaging removes
+// what it wrote.
 class RunStaging {
  public:
-  RunStaging(const std::filesystem::path& root, const RunSpec& run);
-  ~RunStaging();
-  RunStaging(const RunStaging&) = delete;
-  RunStaging& operator=(const RunStaging&) = delete;
+  RunStaging(const std::filesystem::path& root, const RunSpec& run, bool replace_existing = false);
 
-  const std::filesystem::path& folder() const { return staging_; }
-  const std::filesystem::path& final_folder() const { return final_; }
-  void Commit(bool replace_existing);
+  const std::filesystem::path& folder() const { return staging_.path(); }
+  const std::filesystem::path& final_folder() const { return staging_.final_path(); }
+  void Commit();
 
  private:
-  std::filesystem::path staging_, final_;
+  StagedFolder staging_;
   std::string hash_;
-  bool committed_ = false;
 };
 
 // "i/N" with 1 ≤ i ≤ N; throws InputError otherwise.

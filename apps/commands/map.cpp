@@ -1,0 +1,169 @@
+// reefmap map <sequence> --method <mapper> --out <dir>: one mapper over one sequence.
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands/commands.h"
+#include "reefmap/datasets/io/staged_folder.h"
+#include "reefmap/datasets/sequence_reader.h"
+#include "reefmap/eval/runtime/runtime_metrics.h"
+#include "reefmap/experiments/experiment_config.h"
+#include "reefmap/experiments/map_outputs.h"
+#include "reefmap/experiments/map_sequence.h"
+#include "reefmap/experiments/mapper_registry.h"
+
+namespace reefmap::cli {
+namespace {
+
+struct MapArgs {
+  std::string sequence;
+  std::string method = "surfel";
+  std::string config;
+  std::string out;
+  std::string format = "auto";
+  std::string pose_source = "groundtruth";
+  std::string camera;
+  std::vector<std::string> set;
+  std::size_t max_frames = 0;
+  std::uint64_t seed = 1;
+  std::string colour_by = "rgb";
+  bool per_class = false;
+  bool overwrite = false;
+  bool quiet = false;
+};
+
+// The method block: {options: …, semantics: …} from --config, then --set key=value overrides
+// with dotted keys (e.g. options.superpixels.grid_size_px=6).
+YAML::Node MethodBlock(const MapArgs& a) {
+  YAML::Node block(YAML::NodeType::Map);
+  if (!a.config.empty()) {
+    if (!std::filesystem::is_regular_file(a.config)) throw InputError(a.config + ": file not found");
+    try {
+      block = YAML::LoadFile(a.config);
+    } catch (const YAML::ParserException& e) {
+      throw InputError(a.config + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML (" +
+                       e.msg + ")");
+    }
+    if (block.IsNull()) block = YAML::Node(YAML::NodeType::Map);
+    if (!block.IsMap()) throw InputError(a.config + ": expected a mapping with options/semantics");
+    for (const auto& kv : block) {
+      const std::string key = kv.first.as<std::string>();
+      if (key != "options" && key != "semantics") {
+        throw InputError(a.config + ":" + std::to_string(kv.first.Mark().line + 1) +
+                         ": unknown key '" + key + "' (allowed: options, semantics)");
+      }
+    }
+  }
+  for (const std::string& kv : a.set) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError("--set '" + kv + "': expected key=value (e.g. options.voxel_size_m=0.02)");
+    }
+    const std::string key = kv.substr(0, eq);
+    if (key.rfind("options.", 0) != 0 && key.rfind("semantics.", 0) != 0) {
+      throw InputError("--set '" + kv + "': key must start with options. or semantics.");
+    }
+    SetDotted(block, key, YAML::Load(kv.substr(eq + 1)));
+  }
+  return block;
+}
+
+int RunMap(const MapArgs& a) {
+  SequenceReadOptions read_options;
+  read_options.format = ParseSequenceFormat(a.format);
+  read_options.pose_source = ParsePoseSource(a.pose_source);
+  read_options.camera_preset = a.camera;
+  auto reader = OpenSequence(a.sequence, read_options);
+  const SequenceInfo& info = reader->info();
+
+  const YAML::Node block = MethodBlock(a);
+  const OptionsSource source{std::filesystem::path(a.config.empty() ? std::string("--set") : a.config), ""};
+  CreatedMapper created = CreateMapper(a.method, block["options"], block["semantics"], source,
+                                       MapperContext{info.camera, info.classes, a.seed});
+  const MapOutputOptions output_options{ParseColourBy(a.colour_by), a.per_class, true, true};
+
+  StagedFolder out(a.out, a.overwrite);
+  {
+    YAML::Node resolved;
+    resolved["sequence"] = std::filesystem::absolute(a.sequence).string();
+    resolved["format"] = ToString(info.format);
+    resolved["pose_source"] = a.pose_source;
+    resolved["method"] = a.method;
+    resolved["seed"] = a.seed;
+    resolved["max_frames"] = a.max_frames;
+    resolved["options"] = created.resolved["options"];
+    resolved["semantics"] = created.resolved["semantics"];
+    std::ofstream(out.path() / "config.resolved.yaml") << YAML::Dump(resolved) << "\n";
+  }
+  MapSequenceOptions map_options;
+  map_options.max_frames = a.max_frames;
+  map_options.show_progress = !a.quiet;
+  map_options.progress_label = a.method;
+  const MapSequenceResult result = MapSequence(*reader, *created.mapper, map_options);
+
+  std::vector<StageTimings> timings;
+  for (const FrameRecord& f : result.frames) timings.push_back(f.timings);
+  WriteTimingsCsv(out.path() / "timings.csv", timings);
+  WriteMapOutputs(*created.mapper, info.classes, out.path(), output_options);
+  {
+    std::ofstream log(out.path() / "log.txt");
+    for (const std::string& p : result.problems) log << p << "\n";
+  }
+  out.Commit();
+
+  const MapperStats stats = created.mapper->Stats();
+  const RuntimeResult runtime = SummariseRuntime(timings, stats, ReadPeakRssBytes());
+  std::printf("mapped     %zu frames with %s (%zu bad, %zu rejected; see log.txt)\n",
+              result.frames.size(), a.method.c_str(), result.bad_frames, result.rejected_frames);
+  std::printf("map        %zu elements, %.2f MB (%zu bytes each)\n", stats.num_elements,
+              stats.map_bytes / 1e6, stats.bytes_per_element);
+  std::printf("per frame  median %.2f ms, p95 %.2f ms\n", runtime.frame_ms.median,
+              runtime.frame_ms.p95);
+  for (const StageRuntime& s : runtime.stages) {
+    std::printf("  %-16s median %8.3f ms  p95 %8.3f ms\n", s.stage.c_str(), s.ms.median, s.ms.p95);
+  }
+  std::printf("written    %s\n", out.final_path().string().c_str());
+  for (const std::string& p : result.problems) std::cerr << p << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void RegisterMapCommand(CLI::App& app, int* exit_code) {
+  auto a = std::make_shared<MapArgs>();
+  CLI::App* cmd = app.add_subcommand("map", "Run one mapper over one sequence and write the map");
+  cmd->add_option("sequence", a->sequence, "Sequence folder (reefmap, TUM RGB-D or ICL-NUIM)")
+      ->required();
+  cmd->add_option("--method", a->method, "Mapper: " + [] {
+        std::string names;
+        for (const auto& n : MapperNames()) names += (names.empty() ? "" : ", ") + n;
+        return names;
+      }())
+      ->capture_default_str();
+  cmd->add_option("--config", a->config, "YAML file with options: and semantics: blocks");
+  cmd->add_option("--set", a->set, "Override, e.g. --set options.voxel_size_m=0.02");
+  cmd->add_option("--out", a->out, "Output folder (written atomically)")->required();
+  cmd->add_option("--format", a->format, "Folder layout")
+      ->check(CLI::IsMember({"auto", "reefmap", "tum", "icl"}))
+      ->capture_default_str();
+  cmd->add_option("--pose-source", a->pose_source, "Trajectory giving T_W_C")
+      ->check(CLI::IsMember({"groundtruth", "odometry"}))
+      ->capture_default_str();
+  cmd->add_option("--camera", a->camera, "Camera preset or file overriding the intrinsics");
+  cmd->add_option("--max-frames", a->max_frames, "Stop after N frames (0 = all)")
+      ->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Seed of the mapper's random choices")->capture_default_str();
+  cmd->add_option("--colour-by", a->colour_by, "Colours in the exported map")
+      ->check(CLI::IsMember({"rgb", "label", "confidence", "entropy"}))
+      ->capture_default_str();
+  cmd->add_flag("--per-class", a->per_class, "Also write classes/<name>.ply per fused class");
+  cmd->add_flag("--overwrite", a->overwrite, "Replace an existing output folder");
+  cmd->add_flag("--quiet", a->quiet, "No progress bar");
+  cmd->callback([a, exit_code] { *exit_code = RunMap(*a); });
+}
+
+}  // namespace reefmap::cli

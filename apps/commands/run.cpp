@@ -1,0 +1,104 @@
+// reefmap run <experiment.yaml>: the matrix of datasets × methods × seeds, then its table.
+// reefmap table <runs folder>…: the table of complete runs (merging shards).
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands/commands.h"
+#include "reefmap/experiments/mapper_registry.h"
+#include "reefmap/experiments/runner.h"
+
+namespace reefmap::cli {
+namespace {
+
+TableFormat TableFormatFromName(const std::string& name) {
+  TableFormat format = TableFormat::kMarkdown;
+  ParseTableFormat(name, &format).ThrowIfError();
+  return format;
+}
+
+struct RunArgs {
+  std::string config;
+  std::string runs = "runs";
+  int jobs = 1;
+  std::string shard = "1/1";
+  std::string format = "md";
+  bool replace_changed = false;
+  bool quiet = false;
+};
+
+struct TableArgs {
+  std::vector<std::string> folders;
+  std::string format = "md";
+  std::string out;
+};
+
+int RunRun(const RunArgs& a) {
+  const ExperimentConfig config = LoadExperimentConfig(a.config, MapperNames());
+  RunnerOptions options;
+  options.runs_root = a.runs;
+  options.jobs = a.jobs;
+  options.shard = ParseShard(a.shard);
+  options.replace_changed = a.replace_changed;
+  options.show_progress = !a.quiet;
+  const RunnerSummary s = RunExperiment(config, options);
+  std::fprintf(stderr, "%s: %zu runs in shard %s: %zu run, %zu skipped (complete), %zu failed; %.1f s\n",
+               config.experiment.c_str(), s.total, a.shard.c_str(), s.completed, s.skipped,
+               s.failures.size(), s.seconds);
+  for (const std::string& f : s.failures) std::cerr << "failed: " << f << "\n";
+  const ResultsTable table = CollectResultsTable({options.runs_root / config.experiment});
+  std::cout << RenderTable(table, TableFormatFromName(a.format));
+  return s.failures.empty() ? kExitOk : kExitInputError;
+}
+
+int RunTable(const TableArgs& a) {
+  std::vector<std::filesystem::path> folders(a.folders.begin(), a.folders.end());
+  const ResultsTable table = CollectResultsTable(folders);
+  const TableFormat format = TableFormatFromName(a.format);
+  if (a.out.empty()) {
+    std::cout << RenderTable(table, format);
+  } else {
+    WriteTable(a.out, table, format);
+    std::fprintf(stderr, "written %s\n", a.out.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void RegisterRunCommand(CLI::App& app, int* exit_code) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run an experiment config: every dataset × method × seed, then print the table");
+  cmd->add_option("config", a->config, "Experiment YAML (see experiments/configs/)")->required();
+  cmd->add_option("--runs", a->runs, "Root of runs/<experiment>/<dataset>/<method>/<seed>/")
+      ->capture_default_str();
+  cmd->add_option("--jobs", a->jobs, "Runs in parallel")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--shard", a->shard, "Run shard i of N (e.g. a Slurm array index), as i/N")
+      ->capture_default_str();
+  cmd->add_option("--format", a->format, "Table format")
+      ->check(CLI::IsMember({"md", "tex", "csv"}))
+      ->capture_default_str();
+  cmd->add_flag("--replace-changed", a->replace_changed,
+                "Re-run complete runs whose resolved config changed (default: refuse)");
+  cmd->add_flag("--quiet", a->quiet, "No progress bars");
+  cmd->callback([a, exit_code] { *exit_code = RunRun(*a); });
+}
+
+void RegisterTableCommand(CLI::App& app, int* exit_code) {
+  auto a = std::make_shared<TableArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "table", "Table of every complete run below the folders: mean ± std over seeds, best in bold");
+  cmd->add_option("folders", a->folders, "Runs folders (e.g. runs/quickstart, or one per shard)")
+      ->required();
+  cmd->add_option("--format", a->format, "md, tex or csv")
+      ->check(CLI::IsMember({"md", "tex", "csv"}))
+      ->capture_default_str();
+  cmd->add_option("--out", a->out, "Write to this file (atomically) instead of stdout");
+  cmd->callback([a, exit_code] { *exit_code = RunTable(*a); });
+}
+
+}  // namespace reefmap::cli

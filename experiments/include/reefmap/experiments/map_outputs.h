@@ -1,0 +1,38 @@
+#pragma once
+// The files a finished map is written as, shared by `reefmap map` and `reefmap run`:
+//   map.ply          binary PLY of the map elements (x y z nx ny nz radius label confidence
+//                    entropy weight red green blue), for CloudCompare / MeshLab
+//   map.pcd          the same points for PCL
+//   map_mesh.ply     the mapper's surface mesh (surfel discs, marching cubes), if it has one
+//   map.ot + map_labels.ply   OctoMap mapper: the octree for octovis, labels beside it
+//   classes/<name>.ply        with per_class: one cloud per fused class (thesis Fig. 4.5)
+
+#include <filesystem>
+#include <string>
+
+#include "reefmap/core/class_list.h"
+#include "reefmap/core/mapping/mapper.h"
+
+namespace reefmap {
+
+// What the red/green/blue of exported elements show.
+enum class ColourBy { kRgb, kLabel, kConfidence, kEntropy };
+ColourBy ParseColourBy(const std::string& name);  // "rgb" | "label" | "confidence" | "entropy"
+std::string ToString(ColourBy colour_by);
+
+struct MapOutputOptions {
+  ColourBy colour_by = ColourBy::kRgb;
+  bool per_class = false;  // also write classes/<name>.ply
+  bool pcd = true;
+  bool mesh = true;
+};
+
+// Recolours `cloud` in place: class colours, or a blue→red ramp of confidence (0..1) or entropy
+// (0..ln K nats).
+void ColourCloud(const ClassList& classes, ColourBy colour_by, MapCloud* cloud);
+
+// Writes every output of `mapper` into `folder` (which must exist).
+void WriteMapOutputs(const Mapper& mapper, const ClassList& classes,
+                     const std::filesystem::path& folder, const MapOutputOptions& options);
+
+}  // namespace reefmap

@@ -1,0 +1,51 @@
+#pragma once
+// `reefmap run`: every (dataset, method, seed) of an experiment config, into the fixed layout
+// runs/<experiment>/<dataset>/<method>/<seed>/ holding config.resolved.yaml, metrics.json,
+// timings.csv, map.ply and log.txt. Generated datasets are rendered once per (spec, overrides,
+// seed) into runs/.cache/ and reused. Completed runs whose resolved config is unchanged are
+// skipped; each run is staged and renamed, so a crash or Ctrl-C loses only the runs in flight.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "reefmap/eval/table/results_table.h"
+#include "reefmap/experiments/experiment_config.h"
+#include "reefmap/experiments/run_store.h"
+
+namespace reefmap {
+
+struct RunnerOptions {
+  std::filesystem::path runs_root = "runs";
+  int jobs = 1;                 // runs executed in parallel
+  Shard shard;                  // this process runs shard i of N
+  bool replace_changed = false; // re-run complete runs whose resolved config differs
+  bool show_progress = true;
+};
+
+struct RunnerSummary {
+  std::size_t total = 0;      // runs in this shard
+  std::size_t skipped = 0;    // complete with the same config
+  std::size_t completed = 0;  // run now
+  std::vector<std::string> failures;  // "<run folder>: <reason>"
+  double seconds = 0.0;
+};
+
+// Throws InputError before running anything when a complete run of a different config sits in
+// a run folder and replace_changed is off.
+RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions& options);
+
+// The sequence folder a run maps: the existing sequence, or the cached generated one (rendered
+// now if missing).
+std::filesystem::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t seed,
+                                     const std::filesystem::path& runs_root, bool show_progress);
+
+// Executes one run into its folder (staged and renamed).
+void ExecuteRun(const RunSpec& run, const std::filesystem::path& sequence,
+                const std::filesystem::path& runs_root, bool replace_existing);
+
+// A results table over every complete run below the given folders, one row per
+// (dataset, method), mean ± std over seeds.
+ResultsTable CollectResultsTable(const std::vector<std::filesystem::path>& run_folders);
+
+}  // namespace reefmap

@@ -1,0 +1,101 @@
+#include "reefmap/experiments/map_outputs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "reefmap/core/baselines/octomap_mapper.h"
+#include "reefmap/datasets/map_io/octomap_io.h"
+#include "reefmap/datasets/map_io/pcd_io.h"
+#include "reefmap/datasets/map_io/ply_io.h"
+#include "reefmap/experiments/experiment_config.h"
+
+namespace reefmap {
+namespace fs = std::filesystem;
+
+ColourBy ParseColourBy(const std::string& name) {
+  if (name == "rgb") return ColourBy::kRgb;
+  if (name == "label") return ColourBy::kLabel;
+  if (name == "confidence") return ColourBy::kConfidence;
+  if (name == "entropy") return ColourBy::kEntropy;
+  throw InputError("unknown colouring '" + name + "' (expected rgb, label, confidence or entropy)");
+}
+
+std::string ToString(ColourBy colour_by) {
+  switch (colour_by) {
+    case ColourBy::kRgb: return "rgb";
+    case ColourBy::kLabel: return "label";
+    case ColourBy::kConfidence: return "confidence";
+    case ColourBy::kEntropy: return "entropy";
+  }
+  return "?";
+}
+
+namespace {
+
+// Blue (0) → green (0.5) → red (1).
+void Ramp(float t, MapElement* e) {
+  t = std::clamp(t, 0.0f, 1.0f);
+  const float r = std::clamp(2.0f * t - 1.0f, 0.0f, 1.0f);
+  const float b = std::clamp(1.0f - 2.0f * t, 0.0f, 1.0f);
+  const float g = 1.0f - r - b;
+  e->r = static_cast<std::uint8_t>(std::lround(255.0f * r));
+  e->g = static_cast<std::uint8_t>(std::lround(255.0f * g));
+  e->b = static_cast<std::uint8_t>(std::lround(255.0f * b));
+}
+
+}  // namespace
+
+void ColourCloud(const ClassList& classes, ColourBy colour_by, MapCloud* cloud) {
+  const float max_entropy = classes.size() > 1 ? std::log(static_cast<float>(classes.size())) : 1.0f;
+  for (MapElement& e : cloud->elements) {
+    switch (colour_by) {
+      case ColourBy::kRgb:
+        break;
+      case ColourBy::kLabel: {
+        const auto index = classes.IndexOfId(e.label);
+        if (index) {
+          e.r = classes[*index].r;
+          e.g = classes[*index].g;
+          e.b = classes[*index].b;
+        } else {
+          e.r = e.g = e.b = 0;  // unknown: black
+        }
+        break;
+      }
+      case ColourBy::kConfidence:
+        Ramp(e.confidence, &e);
+        break;
+      case ColourBy::kEntropy:
+        Ramp(e.entropy / max_entropy, &e);
+        break;
+    }
+  }
+}
+
+void WriteMapOutputs(const Mapper& mapper, const ClassList& classes, const fs::path& folder,
+                     const MapOutputOptions& options) {
+  MapCloud cloud = mapper.ExportCloud();
+  ColourCloud(classes, options.colour_by, &cloud);
+  WriteCloudPly(folder / "map.ply", cloud);
+  if (options.pcd) WriteCloudPcd(folder / "map.pcd", cloud);
+  if (options.mesh) {
+    const MapMesh mesh = mapper.ExportMesh();
+    if (!mesh.triangles.empty()) WriteMeshPly(folder / "map_mesh.ply", mesh);
+  }
+  if (const auto* octomap = dynamic_cast<const OctoMapMapper*>(&mapper)) {
+    WriteOctoMapWithLabels(folder / "map.ot", *octomap);
+  }
+  if (options.per_class) {
+    std::map<std::uint16_t, MapCloud> by_class;
+    for (const MapElement& e : cloud.elements) by_class[e.label].elements.push_back(e);
+    fs::create_directories(folder / "classes");
+    for (const auto& [id, part] : by_class) {
+      const auto index = classes.IndexOfId(id);
+      const std::string name = index ? classes[*index].name : "unknown";
+      WriteCloudPly(folder / "classes" / (FolderSafe(name) + ".ply"), part);
+    }
+  }
+}
+
+}  // namespace reefmap

@@ -1,0 +1,247 @@
+#include "reefmap/experiments/runner.h"
+
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <random>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "reefmap/core/mapping/surfel_mapper.h"
+#include "reefmap/datasets/sequence_reader.h"
+#include "reefmap/eval/geometry/geometry_metrics.h"
+#include "reefmap/eval/geometry/ground_truth_surface.h"
+#include "reefmap/eval/report/metrics_report.h"
+#include "reefmap/eval/runtime/runtime_metrics.h"
+#include "reefmap/eval/semantics/class_area.h"
+#include "reefmap/eval/semantics/frame_segmentation.h"
+#include "reefmap/eval/semantics/map_semantics.h"
+#include "reefmap/eval/table/metric_columns.h"
+#include "reefmap/eval/trajectory/trajectory_metrics.h"
+#include "reefmap/experiments/generate/generate_sequence.h"
+#include "reefmap/experiments/generate/generator_spec.h"
+#include "reefmap/experiments/generate/observed_surface.h"
+#include "reefmap/experiments/map_outputs.h"
+#include "reefmap/experiments/map_sequence.h"
+#include "reefmap/experiments/mapper_registry.h"
+#include "reefmap/experiments/progress.h"
+
+namespace reefmap {
+namespace fs = std::filesystem;
+
+namespace {
+
+bool Wants(const RunSpec& run, const std::string& group) {
+  return std::find(run.metrics.begin(), run.metrics.end(), group) != run.metrics.end();
+}
+
+// Keyframe trajectory of a surfel run against ground truth (after pose-graph optimisation).
+void AddTrajectoryMetrics(const Mapper& mapper, MetricsReport* report) {
+  const auto* surfel = dynamic_cast<const SurfelMapper*>(&mapper);
+  if (surfel == nullptr) return;
+  std::vector<StampedPose> estimate, truth;
+  for (const Keyframe& k : surfel->keyframe_graph().keyframes()) {
+    if (!k.T_W_K_gt) continue;
+    estimate.push_back({k.stamp, k.T_W_K});
+    truth.push_back({k.stamp, *k.T_W_K_gt});
+  }
+  if (estimate.size() < 3) return;
+  report->ate = ComputeAte(truth, estimate, AteOptions{});
+  RpeOptions rpe;
+  report->rpe = ComputeRpe(truth, estimate, rpe);
+}
+
+void WriteText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw InputError(path.string() + ": write failed");
+}
+
+}  // namespace
+
+fs::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t seed, const fs::path& runs_root,
+                        bool show_progress) {
+  if (!dataset.sequence.empty()) return dataset.sequence;
+  const GeneratorSpec spec = LoadGeneratorSpec(dataset.generate, dataset.overrides, seed);
+  const fs::path folder = runs_root / ".cache" /
+                          (dataset.name + "-seed" + std::to_string(seed) + "-" +
+                           StableHash(spec.resolved));
+  if (fs::exists(folder / "sequence.yaml")) return folder;  // committed folders are complete
+  GenerateOptions options;
+  options.overwrite = true;
+  options.show_progress = show_progress;
+  GenerateSequence(spec, folder, options);
+  return folder;
+}
+
+void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& runs_root,
+                bool replace_existing) {
+  SequenceReadOptions read_options;
+  read_options.format = ParseSequenceFormat(run.dataset.format);
+  auto reader = OpenSequence(sequence, read_options);
+  const SequenceInfo& info = reader->info();
+  const OptionsSource source{run.dataset.generate.empty() ? sequence : run.dataset.generate,
+                             "methods[" + run.method.name + "]."};
+  CreatedMapper created = CreateMapper(run.method.mapper, run.method.options, run.method.semantics,
+                                       source, MapperContext{info.camera, info.classes, run.seed});
+
+  RunStaging staging(runs_root, run, replace_existing);
+  YAML::Node resolved = run.Resolved();
+  resolved["dataset"]["sequence_folder"] = sequence.string();
+  resolved["method"]["options"] = created.resolved["options"];
+  resolved["method"]["semantics"] = created.resolved["semantics"];
+  WriteText(staging.folder() / "config.resolved.yaml", YAML::Dump(resolved) + "\n");
+
+  FrameSegmentationEvaluator segmentation(info.classes);
+  const bool evaluate_segmentation =
+      Wants(run, "semantics") && info.has_labels && info.has_gt_labels && info.classes.size() >= 2;
+  MapSequenceOptions map_options;
+  map_options.max_frames = run.dataset.max_frames;
+  map_options.show_progress = false;
+  if (evaluate_segmentation) {
+    map_options.on_frame = [&](const Frame& f) { segmentation.Add(f); };
+  }
+  const MapSequenceResult result = MapSequence(*reader, *created.mapper, map_options);
+
+  MetricsReport report;
+  report.classes = info.classes;
+  std::vector<StageTimings> timings;
+  for (const FrameRecord& f : result.frames) timings.push_back(f.timings);
+  if (Wants(run, "runtime") || Wants(run, "memory")) {
+    report.runtime = SummariseRuntime(timings, created.mapper->Stats(), ReadPeakRssBytes());
+  }
+  const MapCloud cloud = created.mapper->ExportCloud();
+  const bool has_mesh = !info.scene_mesh.empty();
+  if (has_mesh && (Wants(run, "geometry") || Wants(run, "semantics") || Wants(run, "class_area"))) {
+    // The observed part of the scene: accuracy against it, completeness of it.
+    const Scene observed = LoadObservedSurface(sequence);
+    const GroundTruthSurface truth(observed.mesh, {});
+    std::mt19937_64 rng(run.seed);
+    if (Wants(run, "geometry")) report.geometry = EvaluateGeometry(cloud, truth, GeometryOptions{}, rng);
+    if (info.classes.size() >= 2 && Wants(run, "semantics")) {
+      report.map_semantics = EvaluateMapSemantics(cloud, truth, info.classes, MapSemanticsOptions{});
+    }
+    if (info.classes.size() >= 2 && Wants(run, "class_area")) {
+      report.class_area = EvaluateClassArea(cloud, truth, info.classes);
+    }
+  }
+  if (evaluate_segmentation) report.frame_segmentation = segmentation.Result();
+  if (Wants(run, "trajectory")) AddTrajectoryMetrics(*created.mapper, &report);
+
+  WriteMetricsJson(staging.folder() / "metrics.json", report);
+  WriteTimingsCsv(staging.folder() / "timings.csv", timings);
+  MapOutputOptions outputs;
+  outputs.pcd = false;
+  outputs.mesh = false;
+  WriteMapOutputs(*created.mapper, info.classes, staging.folder(), outputs);
+  std::ostringstream log;
+  log << "sequence " << sequence.string() << "\nframes integrated " << result.frames.size()
+      << ", bad " << result.bad_frames << ", rejected " << result.rejected_frames << "\nwall time "
+      << result.wall_time_s << " s\n";
+  for (const std::string& p : result.problems) log << p << "\n";
+  WriteText(staging.folder() / "log.txt", log.str());
+  staging.Commit();
+}
+
+RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  RunnerSummary summary;
+  const std::vector<RunSpec> runs = SelectShard(config.Runs(), options.shard);
+  summary.total = runs.size();
+
+  // Decide everything before running anything: a stale run folder is an error up front.
+  std::vector<const RunSpec*> pending;
+  for (const RunSpec& run : runs) {
+    std::string on_disk;
+    switch (InspectRun(options.runs_root, run, &on_disk)) {
+      case RunState::kComplete:
+        ++summary.skipped;
+        break;
+      case RunState::kDifferentConfig:
+        if (!options.replace_changed) {
+          throw InputError((options.runs_root / run.RelativeFolder()).string() +
+                           ": holds a complete run of a different config (hash " + on_disk +
+                           ", this config " + run.Hash() +
+                           "); use --replace-changed to re-run it, or another runs folder");
+        }
+        pending.push_back(&run);
+        break;
+      case RunState::kMissing:
+        pending.push_back(&run);
+        break;
+    }
+  }
+
+  // Datasets first, serially and once each.
+  std::map<std::string, fs::path> sequences;
+  for (const RunSpec* run : pending) {
+    const std::string key = run->dataset.name + "#" + std::to_string(run->seed);
+    if (sequences.count(key) == 0) {
+      sequences[key] = PrepareDataset(run->dataset, run->seed, options.runs_root, options.show_progress);
+    }
+  }
+
+  ProgressBar progress(config.experiment, pending.size(), options.show_progress);
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < pending.size(); i = next++) {
+      const RunSpec& run = *pending[i];
+      try {
+        ExecuteRun(run, sequences.at(run.dataset.name + "#" + std::to_string(run.seed)),
+                   options.runs_root, options.replace_changed);
+        std::lock_guard<std::mutex> lock(mutex);
+        ++summary.completed;
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(mutex);
+        summary.failures.push_back(run.RelativeFolder().string() + ": " + e.what());
+      }
+      progress.Advance();
+    }
+  };
+  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(pending.size())));
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  summary.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders) {
+  std::map<std::pair<std::string, std::string>, RunGroup> groups;
+  std::set<std::string> seen;
+  for (const fs::path& root : run_folders) {
+    if (!fs::is_directory(root)) throw InputError(root.string() + ": runs folder not found");
+    for (const fs::path& folder : FindCompleteRuns(root)) {
+      YAML::Node config;
+      try {
+        config = YAML::LoadFile((folder / "config.resolved.yaml").string());
+      } catch (const YAML::Exception& e) {
+        throw InputError((folder / "config.resolved.yaml").string() + ": unreadable (" + e.what() + ")");
+      }
+      const std::string dataset = config["dataset"]["name"].as<std::string>("?");
+      const std::string method = config["method"]["name"].as<std::string>("?");
+      const std::string id = config["experiment"].as<std::string>("?") + "/" + dataset + "/" +
+                             method + "/" + config["seed"].as<std::string>("?");
+      if (!seen.insert(id).second) continue;  // the same run merged from two shard copies
+      std::ifstream in(folder / "metrics.json");
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      RunGroup& g = groups[{dataset, method}];
+      g.keys = {dataset, method};
+      g.seeds.push_back(FlattenMetricsJson(text, (folder / "metrics.json").string()));
+    }
+  }
+  std::vector<RunGroup> list;
+  for (auto& [key, g] : groups) list.push_back(std::move(g));
+  std::vector<MetricColumnSpec> columns = StandardMapColumns();
+  columns.push_back({{"keyframe ATE", "cm", MetricDirection::kLowerIsBetter, 2},
+                     "/ate/translation_error_m/rmse", 100.0});
+  return BuildResultsTable({"dataset", "method"}, columns, list);
+}
+
+}  // namespace reefmap

@@ -1,0 +1,190 @@
+// Scene spec parsing: fields, defaults, overrides, the resolved spec, and errors naming key and line.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "reefmap/experiments/experiment_config.h"
+#include "reefmap/experiments/generate/generator_spec.h"
+#include "support/expect_error.h"
+#include "support/temp_dir.h"
+
+namespace reefmap {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ExpectInputError;
+using testing::TempDir;
+using testing::WriteTextFile;
+
+const char* kSpec = R"(scene: coral_reef
+scene_options: {size_x_m: 10.0, branching_colonies: 3}
+seed: 7
+camera: {fx: 50, fy: 50, cx: 31.5, cy: 23.5, width: 64, height: 48}
+trajectory: {type: line, frames: 9, rate_hz: 5, start_m: [0, 0, 4], end_m: [4, 0, 4]}
+render: {underwater: true}
+depth_noise: {preset: kinect_v1, max_depth_m: 6.0}
+segmentation_noise: {confusion_matrix: [0.9, 0.1, 0.2, 0.8], boundary_shift_class_ids: [2], boundary_shift_px: [-1]}
+pose_drift: {yaw_sigma_rad_per_sqrt_m: 0.01}
+depth_scale: 1000
+)";
+
+GeneratorSpec Load(const TempDir& dir, const std::string& text, const YAML::Node& overrides = {},
+                   std::optional<std::uint64_t> seed = std::nullopt) {
+  WriteTextFile(dir / "spec.yaml", text);
+  return LoadGeneratorSpec(dir / "spec.yaml", overrides, seed);
+}
+
+TEST(GeneratorSpec, ReadsEveryBlockAndKeepsDefaults) {
+  TempDir dir;
+  const GeneratorSpec s = Load(dir, kSpec);
+  const auto& reef = std::get<CoralReefOptions>(s.scene);
+  EXPECT_EQ(reef.size_x_m, 10.0);
+  EXPECT_EQ(reef.branching_colonies, 3);
+  EXPECT_EQ(reef.size_y_m, CoralReefOptions{}.size_y_m);
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.camera, (PinholeCamera{50, 50, 31.5, 23.5, 64, 48}));
+  EXPECT_EQ(s.trajectory.kind, TrajectoryKind::kLine);
+  EXPECT_EQ(s.trajectory.frames, 9);
+  EXPECT_EQ(s.trajectory.timing.frame_rate_hz, 5.0);
+  EXPECT_EQ(s.trajectory.line.end_m, Eigen::Vector3d(4, 0, 4));
+  EXPECT_TRUE(s.render.underwater);
+  // The preset's values, then the block's override.
+  EXPECT_EQ(s.depth_noise.model, DepthNoiseModel::kKinect);
+  EXPECT_EQ(s.depth_noise.min_depth_m, 0.5);
+  EXPECT_EQ(s.depth_noise.max_depth_m, 6.0);
+  ASSERT_EQ(s.segmentation_noise.confusion_matrix.size(), 2u);
+  EXPECT_EQ(s.segmentation_noise.confusion_matrix[1][0], 0.2);
+  ASSERT_EQ(s.segmentation_noise.boundary_shifts.size(), 1u);
+  EXPECT_EQ(s.segmentation_noise.boundary_shifts[0].class_id, 2);
+  EXPECT_EQ(s.segmentation_noise.boundary_shifts[0].shift_px, -1);
+  ASSERT_TRUE(s.pose_drift.has_value());
+  EXPECT_EQ(s.pose_drift->yaw_sigma_rad_per_sqrt_m, 0.01);
+  EXPECT_FALSE(s.diver.has_value());
+  EXPECT_EQ(s.depth_scale, 1000.0);
+  EXPECT_EQ(s.file, fs::absolute(dir / "spec.yaml"));
+}
+
+TEST(GeneratorSpec, MinimalSpecIsAPerfectSensor) {
+  TempDir dir;
+  const GeneratorSpec s = Load(dir, "scene: flat_seabed\n");
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_EQ(s.depth_noise.model, DepthNoiseModel::kNone);
+  EXPECT_EQ(s.depth_noise.min_depth_m, 0.0);
+  EXPECT_EQ(s.depth_noise.max_incidence_deg, 90.0);
+  EXPECT_TRUE(s.segmentation_noise.confusion_matrix.empty());
+  EXPECT_FALSE(s.pose_drift.has_value());
+}
+
+TEST(GeneratorSpec, OverridesAndSeedApplyOverTheFile) {
+  TempDir dir;
+  YAML::Node overrides;
+  overrides["depth_noise.preset"] = "none";
+  overrides["trajectory.frames"] = 3;
+  overrides["scene_options.size_x_m"] = 12.5;
+  const GeneratorSpec s = Load(dir, kSpec, overrides, 42);
+  EXPECT_EQ(s.seed, 42u);
+  EXPECT_EQ(s.trajectory.frames, 3);
+  EXPECT_EQ(std::get<CoralReefOptions>(s.scene).size_x_m, 12.5);
+  EXPECT_EQ(s.depth_noise.model, DepthNoiseModel::kNone);
+  EXPECT_EQ(s.depth_noise.max_depth_m, 6.0);  // the block's own key still applies
+}
+
+TEST(GeneratorSpec, ResolvedSpecReproducesTheSpec) {
+  TempDir dir;
+  const GeneratorSpec s = Load(dir, kSpec);
+  EXPECT_EQ(s.resolved["scene_options"]["cell_m"].as<double>(), CoralReefOptions{}.cell_m);
+  EXPECT_EQ(s.resolved["depth_noise"]["axial_base_m"].as<double>(), 0.0012);
+  const GeneratorSpec again = ParseGeneratorSpec(s.resolved, dir / "spec.yaml");
+  EXPECT_EQ(CanonicalYaml(again.resolved), CanonicalYaml(s.resolved));
+  EXPECT_EQ(again.depth_noise.max_depth_m, 6.0);
+  EXPECT_EQ(again.seed, 7u);
+}
+
+TEST(GeneratorSpec, ErrorsNameTheKeyAndLine) {
+  TempDir dir;
+  ExpectInputError([&] { Load(dir, "scene: flat_seabed\nseed: 1\nframe_rate: 3\n"); },
+                   {"spec.yaml:3", "unknown key 'frame_rate'", "trajectory"});
+  ExpectInputError([&] { Load(dir, "scene: flat_seabed\nscene_options:\n  cell: 0.5\n"); },
+                   {"spec.yaml:3", "unknown key 'scene_options.cell'", "cell_m"});
+  ExpectInputError([&] { Load(dir, "seed: 1\nscene: atlantis\n"); },
+                   {"spec.yaml:2", "unknown scene 'atlantis'", "coral_reef"});
+  ExpectInputError([&] { Load(dir, "scene: flat_seabed\ntrajectory: {type: spiral}\n"); },
+                   {"spec.yaml:2", "trajectory.type", "unknown trajectory type 'spiral'", "lawnmower"});
+  ExpectInputError([&] { Load(dir, "scene: flat_seabed\ntrajectory: {type: orbit, altitude_z_m: 3}\n"); },
+                   {"unknown key 'trajectory.altitude_z_m'", "radius_m"});
+  ExpectInputError([&] { Load(dir, "scene: flat_seabed\ncamera: {width: 0}\n"); },
+                   {"spec.yaml:2", "camera.", "width and height must be positive"});
+  ExpectInputError([&] { Load(dir, "scene: flat_seabed\nscene_options: {cell_m: -1}\n"); },
+                   {"scene_options.", "cell_m"});
+  ExpectInputError([&] { Load(dir, "scene: flat_seabed\ndepth_noise: {preset: kinect_v9}\n"); },
+                   {"spec.yaml:2", "depth_noise.preset", "kinect_v9"});
+  ExpectInputError([&] { Load(dir, "scene: flat_seabed\nrender: {ambient: bright}\n"); },
+                   {"spec.yaml:2", "render.ambient has the wrong type"});
+  ExpectInputError(
+      [&] { Load(dir, "scene: flat_seabed\nsegmentation_noise: {confusion_matrix: [1, 0, 0]}\n"); },
+      {"segmentation_noise.confusion_matrix", "n²"});
+  ExpectInputError([&] { Load(dir, "scene: flat_seabed\ntrajectory: {type: tum_file}\n"); },
+                   {"trajectory.file is required"});
+  ExpectInputError([&] { LoadGeneratorSpec(dir / "missing.yaml"); }, {"missing.yaml", "not found"});
+}
+
+TEST(Trajectory, FramesGiveExactlyThatManyPosesAlongTheSamePath) {
+  for (TrajectoryKind kind : {TrajectoryKind::kLawnmower, TrajectoryKind::kOrbit,
+                              TrajectoryKind::kLine, TrajectoryKind::kLoop}) {
+    for (int frames : {2, 7, 40}) {
+      TrajectorySpec t;
+      t.kind = kind;
+      t.frames = frames;
+      const Trajectory path = MakeTrajectory(t);
+      ASSERT_EQ(path.size(), static_cast<std::size_t>(frames)) << TrajectoryKindName(kind);
+      EXPECT_NEAR(path[1].stamp - path[0].stamp, 1.0 / t.timing.frame_rate_hz, 1e-12);
+      // The path is the same one its own speed gives: same first pose.
+      TrajectorySpec own_speed;
+      own_speed.kind = kind;
+      const Trajectory own = MakeTrajectory(own_speed);
+      EXPECT_LT((path[0].T.translation() - own[0].T.translation()).norm(), 1e-9);
+    }
+  }
+  TrajectorySpec loop;
+  loop.kind = TrajectoryKind::kLoop;
+  loop.frames = 12;
+  const Trajectory closed = MakeTrajectory(loop);
+  EXPECT_LT((closed.back().T.translation() - closed.front().T.translation()).norm(), 1e-9);
+}
+
+TEST(Trajectory, TumFileIsCutToFramesAndBadLinesNameTheLine) {
+  TempDir dir;
+  WriteTextFile(dir / "poses.txt", "# t x y z qx qy qz qw\n0.0 0 0 3 1 0 0 0\n0.1 1 0 3 1 0 0 0\n"
+                                   "0.2 2 0 3 1 0 0 0\n");
+  TrajectorySpec t;
+  t.kind = TrajectoryKind::kTumFile;
+  t.tum_file = dir / "poses.txt";
+  EXPECT_EQ(MakeTrajectory(t).size(), 3u);
+  t.frames = 2;
+  EXPECT_EQ(MakeTrajectory(t).size(), 2u);
+  t.frames = 5;
+  ExpectInputError([&] { MakeTrajectory(t); }, {"trajectory.frames is 5", "only 3 poses"});
+
+  // Relative to the spec file.
+  WriteTextFile(dir / "spec.yaml", "scene: flat_seabed\ntrajectory: {type: tum_file, file: poses.txt}\n");
+  EXPECT_EQ(LoadGeneratorSpec(dir / "spec.yaml").trajectory.tum_file, dir / "poses.txt");
+
+  WriteTextFile(dir / "bad.txt", "0.0 0 0 3 1 0 0 0\n0.1 1 0 three 1 0 0 0\n");
+  t.tum_file = dir / "bad.txt";
+  t.frames = 0;
+  ExpectInputError([&] { MakeTrajectory(t); }, {"bad.txt", "2"});
+}
+
+TEST(DiverPlacement, MovesAtConstantVelocityWithItsHeading) {
+  DiverPlacement d;
+  d.start_m = {1, 2, 3};
+  d.velocity_mps = {0.5, 0, 0};
+  d.yaw_deg = 90.0;
+  const SE3d T = d.PoseAt(2.0);
+  EXPECT_LT((T.translation() - Eigen::Vector3d(2, 2, 3)).norm(), 1e-12);
+  EXPECT_LT((T.linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace reefmap
