@@ -84,13 +84,7 @@ Open3DTsdfMapper::~Open3DTsdfMapper() = default;
 
 IntegrateResult Open3DTsdfMapper::Integrate(const Frame& frame) {
   IntegrateResult result;
-  const std::string where = "frame " + std::to_string(frame.index) + ": ";
-  Status status = Status::Ok();
-  if (!frame.has_pose) status = Status::Error(where + "no pose (has_pose is false)");
-  if (status.ok() && !IsFinite(frame.T_W_C)) {
-    status = Status::Error(where + "pose T_W_C is not finite");
-  }
-  if (status.ok()) status = frame.Validate(camera_);
+  const Status status = frame.ValidateForIntegration(camera_);
   if (!status.ok()) {
     ++frames_rejected_;
     result.status = status;

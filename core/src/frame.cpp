@@ -42,4 +42,19 @@ Status Frame::Validate(const PinholeCamera& camera) const {
   return s;
 }
 
+Status Frame::ValidatePose() const {
+  const std::string where = "frame " + std::to_string(index) + ": ";
+  if (!has_pose) return Status::Error(where + "no pose (has_pose is false)");
+  if (!IsFinite(T_W_C)) return Status::Error(where + "pose T_W_C is not finite");
+  if (T_W_C_gt && !IsFinite(*T_W_C_gt)) {
+    return Status::Error(where + "ground-truth pose T_W_C_gt is not finite");
+  }
+  return Status::Ok();
+}
+
+Status Frame::ValidateForIntegration(const PinholeCamera& camera) const {
+  const Status pose = ValidatePose();
+  return pose.ok() ? Validate(camera) : pose;
+}
+
 }  // namespace reefmap

@@ -47,13 +47,7 @@ std::int32_t OctoMapMapper::SlotOf(const octomap::OcTreeKey& key) const {
 
 IntegrateResult OctoMapMapper::Integrate(const Frame& frame) {
   IntegrateResult result;
-  const std::string where = "frame " + std::to_string(frame.index) + ": ";
-  Status status = Status::Ok();
-  if (!frame.has_pose) status = Status::Error(where + "no pose (has_pose is false)");
-  if (status.ok() && !IsFinite(frame.T_W_C)) {
-    status = Status::Error(where + "pose T_W_C is not finite");
-  }
-  if (status.ok()) status = frame.Validate(camera_);
+  Status status = frame.ValidateForIntegration(camera_);
   if (status.ok()) status = semantics_.CheckFrame(frame);
   if (!status.ok()) {
     ++frames_rejected_;

@@ -64,20 +64,9 @@ SurfelMapper::SurfelMapper(const PinholeCamera& camera, const ClassList& classes
 
 SurfelMapper::~SurfelMapper() = default;
 
-Status SurfelMapper::CheckFrame(const Frame& frame) const {
-  const std::string name = "frame " + std::to_string(frame.index);
-  if (!frame.has_pose) return Status::Error(name + ": no pose");
-  if (!IsFinite(frame.T_W_C)) return Status::Error(name + ": pose T_W_C is not finite");
-  if (frame.T_W_C_gt && !IsFinite(*frame.T_W_C_gt)) {
-    return Status::Error(name + ": ground-truth pose T_W_C_gt is not finite");
-  }
-  return Status::Ok();
-}
-
 IntegrateResult SurfelMapper::Integrate(const Frame& frame) {
   IntegrateResult result;
-  result.status = CheckFrame(frame);
-  if (result.status.ok()) result.status = frame.Validate(camera_);
+  result.status = frame.ValidateForIntegration(camera_);
   if (!result.status.ok()) {
     ++frames_rejected_;
     return result;
@@ -92,7 +81,7 @@ IntegrateResult SurfelMapper::Integrate(const Frame& frame) {
 IntegrateResult SurfelMapper::IntegrateSuperpixels(const Frame& frame,
                                                    const SuperpixelImage& superpixels) {
   IntegrateResult result;
-  result.status = CheckFrame(frame);
+  result.status = frame.ValidatePose();
   if (result.status.ok() &&
       (superpixels.width != camera_.width || superpixels.height != camera_.height ||
        superpixels.assignment.size() != static_cast<std::size_t>(camera_.width) * camera_.height)) {

@@ -34,6 +34,12 @@ struct Frame {
 
   // Checks image types and sizes against the camera; the message names the frame and image.
   Status Validate(const PinholeCamera& camera) const;
+
+  // A pose is present and finite (as is T_W_C_gt when set); the message names the frame.
+  Status ValidatePose() const;
+
+  // What every mapper requires before integrating: ValidatePose() and Validate().
+  Status ValidateForIntegration(const PinholeCamera& camera) const;
 };
 
 }  // namespace reefmap

@@ -114,7 +114,6 @@ class SurfelMapper final : public Mapper {
   const SE3d& last_T_W_C() const { return last_T_W_C_; }
 
  private:
-  Status CheckFrame(const Frame& frame) const;
   IntegrateResult Run(const Frame& frame, const SuperpixelImage& superpixels, StageTimings timings);
   // Creates a keyframe for `frame` at T_W_C; returns the ms spent optimising + deforming.
   double AddKeyframe(const Frame& frame, const SE3d& T_W_C);
