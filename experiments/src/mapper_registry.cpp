@@ -61,6 +61,24 @@ CreatedMapper MakeBaseline(const YAML::Node& options, const YAML::Node& semantic
   return created;
 }
 
+#ifdef REEFMAP_HAVE_OPEN3D
+// Geometry only: a semantics block is refused rather than silently ignored.
+CreatedMapper MakeOpen3D(const YAML::Node& options, const YAML::Node& semantics,
+                         const OptionsSource& source, const MapperContext& context) {
+  if (semantics && semantics.IsMap() && semantics.size() > 0) {
+    throw InputError(source.file.string() + ": " + source.context +
+                     "semantics: open3d_tsdf fuses geometry only");
+  }
+  CreatedMapper created;
+  YAML::Node resolved_options;
+  const auto o = ReadMapperOptions<Open3DTsdfMapperOptions>(options, source, &resolved_options);
+  created.mapper = std::make_unique<Open3DTsdfMapper>(context.camera, context.classes, o);
+  created.resolved["options"] = resolved_options;
+  created.resolved["semantics"] = YAML::Node(YAML::NodeType::Map);
+  return created;
+}
+#endif
+
 CreatedMapper MakeSurfel(const YAML::Node& options, const YAML::Node& semantics,
                          const OptionsSource& source, const MapperContext& context) {
   CreatedMapper created;
@@ -82,6 +100,9 @@ const std::vector<MapperEntry>& MapperCatalog() {
        MakeBaseline<OctoMapMapper, OctoMapMapperOptions>},
       {"voxel", "hashed-block semantic TSDF with marching cubes (baseline)",
        MakeBaseline<VoxelMapper, VoxelMapperOptions>},
+#ifdef REEFMAP_HAVE_OPEN3D
+      {"open3d_tsdf", "Open3D ScalableTSDFVolume, geometry only (external reference)", MakeOpen3D},
+#endif
   };
   return kCatalog;
 }

@@ -145,4 +145,14 @@ void Bind(FieldBinder& b, VoxelMapperOptions& o) {
   b.Field("semantic_band_voxels", o.semantic_band_voxels);
 }
 
+#ifdef REEFMAP_HAVE_OPEN3D
+void Bind(FieldBinder& b, Open3DTsdfMapperOptions& o) {
+  b.Field("voxel_size_m", o.voxel_size_m);
+  b.Field("truncation_distance_m", o.truncation_distance_m);
+  b.Field("max_depth_m", o.max_depth_m);
+  b.Field("volume_unit_resolution", o.volume_unit_resolution);
+  b.Field("depth_sampling_stride", o.depth_sampling_stride);
+}
+#endif
+
 }  // namespace reefmap

@@ -7,6 +7,9 @@
 #include "reefmap/core/mapping/surfel_mapper.h"
 #include "reefmap/core/semantics/semantic_options.h"
 #include "reefmap/experiments/options_binding.h"
+#ifdef REEFMAP_HAVE_OPEN3D
+#include "reefmap/core/baselines/open3d_tsdf_mapper.h"
+#endif
 
 namespace reefmap {
 
@@ -20,6 +23,9 @@ void Bind(FieldBinder& b, SurfelMapperOptions& o);
 void Bind(FieldBinder& b, SemanticOptions& o);
 void Bind(FieldBinder& b, OctoMapMapperOptions& o);
 void Bind(FieldBinder& b, VoxelMapperOptions& o);
+#ifdef REEFMAP_HAVE_OPEN3D
+void Bind(FieldBinder& b, Open3DTsdfMapperOptions& o);
+#endif
 
 // Enums whose parser returns a Status (name → value) and whose names come from `name_of`.
 template <typename E, typename NameOf, typename Parse>
