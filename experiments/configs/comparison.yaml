@@ -1,0 +1,38 @@
+# The full comparison: the semantic surfel mapper against semantic OctoMap and the voxel TSDF
+# (and Open3D where installed) on the room, the coral reef and the sinusoidal seabed, at three
+# depth-noise levels, three resolutions for the baselines, every fusion model for the surfels,
+# three seeds. Hours on 2 cores: split it with --shard i/N and merge with `reefmap table`.
+#   ./build/reefmap run experiments/configs/comparison.yaml --jobs 2
+experiment: comparison
+definitions:
+  noise_levels: &noise_levels {depth_noise.preset: [none, kinect_v1, zed2_stereo]}
+datasets:
+  - name: room
+    generate: scenes/indoor_room.yaml
+    sweep: *noise_levels
+  - name: reef
+    generate: scenes/coral_reef.yaml
+    sweep: *noise_levels
+  - name: sinusoid
+    generate: scenes/sinusoidal_seabed.yaml
+    sweep: *noise_levels
+methods:
+  - name: surfel
+    mapper: surfel
+    sweep: {semantics.model: [binary_logodds, multiclass_logodds, bayesian, majority]}
+  - name: surfel_thesis
+    mapper: surfel
+    semantics: {model: binary_logodds, ism_log_odds: thesis_printed}
+  - name: octomap
+    mapper: octomap
+    options: {max_range_m: 8.0}
+    semantics: {model: multiclass_logodds}
+    sweep: {options.resolution_m: [0.02, 0.05, 0.1]}
+  - name: voxel
+    mapper: voxel
+    options: {max_depth_m: 8.0}
+    semantics: {model: multiclass_logodds}
+    sweep:
+      options.voxel_size_m: [0.02, 0.05, 0.1]
+seeds: [1, 2, 3]
+metrics: [geometry, semantics, class_area, runtime, memory, trajectory]

@@ -1,0 +1,52 @@
+// Every config shipped in experiments/configs/ parses: a typo in one is caught here, not by a
+// user hours into a sweep.
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "reefmap/experiments/generate/generator_spec.h"
+#include "reefmap/experiments/mapper_registry.h"
+#include "reefmap/experiments/runner.h"
+
+namespace reefmap {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kConfigs = fs::path(REEFMAP_SOURCE_DIR) / "experiments" / "configs";
+
+TEST(ShippedConfigs, EverySceneSpecLoads) {
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(kConfigs / "scenes")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    EXPECT_NO_THROW(LoadGeneratorSpec(e.path()));
+    ++n;
+  }
+  EXPECT_GE(n, 8u);
+}
+
+TEST(ShippedConfigs, EveryExperimentLoadsAndExpands) {
+  for (const char* name : {"quickstart.yaml", "comparison.yaml"}) {
+    SCOPED_TRACE(name);
+    const ExperimentConfig c = LoadExperimentConfig(kConfigs / name, MapperNames());
+    EXPECT_FALSE(c.Runs().empty());
+    // Dataset overrides must be keys the generator spec knows, method options keys the
+    // mapper knows.
+    for (const DatasetSpec& d : c.datasets) {
+      if (!d.generate.empty()) EXPECT_NO_THROW(LoadGeneratorSpec(d.generate, d.overrides, 1));
+    }
+    const ClassList classes({{0, "a"}, {1, "b"}});
+    for (const MethodSpec& m : c.methods) {
+      SCOPED_TRACE(m.name);
+      EXPECT_NO_THROW(CreateMapper(m.mapper, m.options, m.semantics, {kConfigs / name, ""},
+                                   MapperContext{PinholeCamera{}, classes, 1}));
+    }
+  }
+  const ExperimentConfig comparison = LoadExperimentConfig(kConfigs / "comparison.yaml", MapperNames());
+  EXPECT_EQ(comparison.datasets.size(), 9u);  // 3 scenes × 3 noise levels
+  EXPECT_EQ(comparison.methods.size(), 11u);  // 4 fusion models + thesis preset + 3 + 3 resolutions
+}
+
+}  // namespace
+}  // namespace reefmap
