@@ -15,6 +15,7 @@
 #include "reefmap/experiments/map_outputs.h"
 #include "reefmap/experiments/map_sequence.h"
 #include "reefmap/experiments/mapper_registry.h"
+#include "reefmap/experiments/segmentation_source.h"
 
 namespace reefmap::cli {
 namespace {
@@ -52,9 +53,9 @@ YAML::Node MethodBlock(const MapArgs& a) {
     if (!block.IsMap()) throw InputError(a.config + ": expected a mapping with options/semantics");
     for (const auto& kv : block) {
       const std::string key = kv.first.as<std::string>();
-      if (key != "options" && key != "semantics") {
+      if (key != "options" && key != "semantics" && key != "segmentation") {
         throw InputError(a.config + ":" + std::to_string(kv.first.Mark().line + 1) +
-                         ": unknown key '" + key + "' (allowed: options, semantics)");
+                         ": unknown key '" + key + "' (allowed: options, semantics, segmentation)");
       }
     }
   }
@@ -64,8 +65,9 @@ YAML::Node MethodBlock(const MapArgs& a) {
       throw InputError("--set '" + kv + "': expected key=value (e.g. options.voxel_size_m=0.02)");
     }
     const std::string key = kv.substr(0, eq);
-    if (key.rfind("options.", 0) != 0 && key.rfind("semantics.", 0) != 0) {
-      throw InputError("--set '" + kv + "': key must start with options. or semantics.");
+    if (key.rfind("options.", 0) != 0 && key.rfind("semantics.", 0) != 0 &&
+        key.rfind("segmentation.", 0) != 0) {
+      throw InputError("--set '" + kv + "': key must start with options., semantics. or segmentation.");
     }
     SetDotted(block, key, YAML::Load(kv.substr(eq + 1)));
   }
@@ -84,6 +86,9 @@ int RunMap(const MapArgs& a) {
   const OptionsSource source{std::filesystem::path(a.config.empty() ? std::string("--set") : a.config), ""};
   CreatedMapper created = CreateMapper(a.method, block["options"], block["semantics"], source,
                                        MapperContext{info.camera, info.classes, a.seed});
+  YAML::Node resolved_segmentation;
+  const SegmentationSourceOptions segmentation = ReadSegmentationSource(
+      block["segmentation"], source, info.classes, &resolved_segmentation);
   const MapOutputOptions output_options{ParseColourBy(a.colour_by), a.per_class, true, true};
 
   StagedFolder out(a.out, a.overwrite);
@@ -97,12 +102,14 @@ int RunMap(const MapArgs& a) {
     resolved["max_frames"] = a.max_frames;
     resolved["options"] = created.resolved["options"];
     resolved["semantics"] = created.resolved["semantics"];
+    resolved["segmentation"] = resolved_segmentation;
     std::ofstream(out.path() / "config.resolved.yaml") << YAML::Dump(resolved) << "\n";
   }
   MapSequenceOptions map_options;
   map_options.max_frames = a.max_frames;
   map_options.show_progress = !a.quiet;
   map_options.progress_label = a.method;
+  map_options.prepare_frame = [&](Frame* f) { return ApplySegmentationSource(segmentation, f); };
   const MapSequenceResult result = MapSequence(*reader, *created.mapper, map_options);
 
   std::vector<StageTimings> timings;
@@ -144,7 +151,8 @@ void RegisterMapCommand(CLI::App& app, int* exit_code) {
         return names;
       }())
       ->capture_default_str();
-  cmd->add_option("--config", a->config, "YAML file with options: and semantics: blocks");
+  cmd->add_option("--config", a->config,
+                  "YAML file with options:, semantics: and segmentation: blocks");
   cmd->add_option("--set", a->set, "Override, e.g. --set options.voxel_size_m=0.02");
   cmd->add_option("--out", a->out, "Output folder (written atomically)")->required();
   cmd->add_option("--format", a->format, "Folder layout")

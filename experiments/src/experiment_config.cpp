@@ -212,7 +212,7 @@ std::vector<MethodSpec> ParseMethods(const YAML::Node& list, const fs::path& fil
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node m = list[i];
     const std::string ctx = "methods[" + std::to_string(i) + "].";
-    CheckKeys(m, {"name", "mapper", "options", "semantics", "sweep"}, file, ctx);
+    CheckKeys(m, {"name", "mapper", "options", "semantics", "segmentation", "sweep"}, file, ctx);
     MethodSpec base;
     if (!m["mapper"]) Fail(file, m, ctx + "mapper is required");
     base.mapper = As<std::string>(m["mapper"], file, ctx + "mapper");
@@ -225,13 +225,17 @@ std::vector<MethodSpec> ParseMethods(const YAML::Node& list, const fs::path& fil
     YAML::Node block(YAML::NodeType::Map);
     block["options"] = m["options"] ? DeepCopy(m["options"]) : YAML::Node(YAML::NodeType::Map);
     block["semantics"] = m["semantics"] ? DeepCopy(m["semantics"]) : YAML::Node(YAML::NodeType::Map);
-    for (const char* k : {"options", "semantics"}) {
+    block["segmentation"] =
+        m["segmentation"] ? DeepCopy(m["segmentation"]) : YAML::Node(YAML::NodeType::Map);
+    for (const char* k : {"options", "semantics", "segmentation"}) {
       if (!block[k].IsMap()) Fail(file, m[k], ctx + k + " must be a mapping");
     }
     const auto axes = ParseSweep(m["sweep"], file, ctx);
     for (const Axis& a : axes) {
-      if (a.key.rfind("options.", 0) != 0 && a.key.rfind("semantics.", 0) != 0) {
-        Fail(file, m["sweep"], ctx + "sweep key '" + a.key + "' must start with options. or semantics.");
+      if (a.key.rfind("options.", 0) != 0 && a.key.rfind("semantics.", 0) != 0 &&
+          a.key.rfind("segmentation.", 0) != 0) {
+        Fail(file, m["sweep"], ctx + "sweep key '" + a.key +
+                                   "' must start with options., semantics. or segmentation.");
       }
     }
     Expand(axes, [&](const std::string& suffix, const auto& assign) {
@@ -240,6 +244,7 @@ std::vector<MethodSpec> ParseMethods(const YAML::Node& list, const fs::path& fil
       MethodSpec v = base;
       v.options = b["options"];
       v.semantics = b["semantics"];
+      v.segmentation = b["segmentation"];
       v.name = FolderSafe(base.name + suffix);
       out.push_back(std::move(v));
     });
@@ -343,6 +348,10 @@ YAML::Node RunSpec::Resolved() const {
   m["mapper"] = method.mapper;
   m["options"] = method.options ? method.options : YAML::Node(YAML::NodeType::Map);
   m["semantics"] = method.semantics ? method.semantics : YAML::Node(YAML::NodeType::Map);
+  // Only a non-default segmentation enters the hash, so runs made before the key existed resume.
+  if (method.segmentation && method.segmentation.IsMap() && method.segmentation.size() > 0) {
+    m["segmentation"] = method.segmentation;
+  }
   n["method"] = m;
   n["seed"] = seed;
   YAML::Node metric_list(YAML::NodeType::Sequence);

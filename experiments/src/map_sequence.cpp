@@ -24,6 +24,14 @@ MapSequenceResult MapSequence(SequenceReader& reader, Mapper& mapper,
         result.problems.push_back("bad frame: " + r.reason);
         continue;
       }
+      if (options.prepare_frame) {
+        const Status prepared = options.prepare_frame(&r.frame);
+        if (!prepared.ok()) {
+          ++result.rejected_frames;
+          result.problems.push_back("rejected: " + prepared.message());
+          continue;
+        }
+      }
       IntegrateResult ir = mapper.Integrate(r.frame);
       if (!ir.status.ok()) {
         ++result.rejected_frames;

@@ -28,6 +28,7 @@
 #include "reefmap/experiments/map_sequence.h"
 #include "reefmap/experiments/mapper_registry.h"
 #include "reefmap/experiments/progress.h"
+#include "reefmap/experiments/segmentation_source.h"
 
 namespace reefmap {
 namespace fs = std::filesystem;
@@ -93,14 +94,22 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   resolved["dataset"]["sequence_folder"] = sequence.string();
   resolved["method"]["options"] = created.resolved["options"];
   resolved["method"]["semantics"] = created.resolved["semantics"];
+  YAML::Node resolved_segmentation;
+  const SegmentationSourceOptions segmentation_source =
+      ReadSegmentationSource(run.method.segmentation, source, info.classes, &resolved_segmentation);
+  resolved["method"]["segmentation"] = resolved_segmentation;
   WriteText(staging.folder() / "config.resolved.yaml", YAML::Dump(resolved) + "\n");
 
   FrameSegmentationEvaluator segmentation(info.classes);
-  const bool evaluate_segmentation =
-      Wants(run, "semantics") && info.has_labels && info.has_gt_labels && info.classes.size() >= 2;
+  const bool has_input_labels = segmentation_source.source == SegmentationSource::kSequence
+                                    ? info.has_labels
+                                    : segmentation_source.source != SegmentationSource::kNone;
+  const bool evaluate_segmentation = Wants(run, "semantics") && has_input_labels &&
+                                     info.has_gt_labels && info.classes.size() >= 2;
   MapSequenceOptions map_options;
   map_options.max_frames = run.dataset.max_frames;
   map_options.show_progress = false;
+  map_options.prepare_frame = [&](Frame* f) { return ApplySegmentationSource(segmentation_source, f); };
   if (evaluate_segmentation) {
     map_options.on_frame = [&](const Frame& f) { segmentation.Add(f); };
   }

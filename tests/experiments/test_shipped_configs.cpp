@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include "reefmap/datasets/scenes/scene_classes.h"
 #include "reefmap/experiments/generate/generator_spec.h"
 #include "reefmap/experiments/mapper_registry.h"
 #include "reefmap/experiments/runner.h"
+#include "reefmap/experiments/segmentation_source.h"
 
 namespace reefmap {
 namespace {
@@ -27,20 +29,29 @@ TEST(ShippedConfigs, EverySceneSpecLoads) {
 }
 
 TEST(ShippedConfigs, EveryExperimentLoadsAndExpands) {
-  for (const char* name : {"quickstart.yaml", "comparison.yaml"}) {
+  for (const char* name : {"quickstart.yaml", "comparison.yaml", "thesis_fig45.yaml"}) {
     SCOPED_TRACE(name);
     const ExperimentConfig c = LoadExperimentConfig(kConfigs / name, MapperNames());
     EXPECT_FALSE(c.Runs().empty());
     // Dataset overrides must be keys the generator spec knows, method options keys the
     // mapper knows.
     for (const DatasetSpec& d : c.datasets) {
-      if (!d.generate.empty()) EXPECT_NO_THROW(LoadGeneratorSpec(d.generate, d.overrides, 1));
+      if (!d.generate.empty()) {
+        EXPECT_NO_THROW(LoadGeneratorSpec(d.generate, d.overrides, 1));
+      }
     }
-    const ClassList classes({{0, "a"}, {1, "b"}});
+    // Every class the shipped scenes use, so that class names in configs resolve.
+    namespace sc = scene_classes;
+    const ClassList classes = sc::ListOf({sc::kSand, sc::kRock, sc::kCoralBranching,
+                                          sc::kCoralMound, sc::kCoralTable, sc::kDiver, sc::kFloor,
+                                          sc::kWall, sc::kFurniture, sc::kBlueObject,
+                                          sc::kOtherObject});
     for (const MethodSpec& m : c.methods) {
       SCOPED_TRACE(m.name);
       EXPECT_NO_THROW(CreateMapper(m.mapper, m.options, m.semantics, {kConfigs / name, ""},
                                    MapperContext{PinholeCamera{}, classes, 1}));
+      YAML::Node resolved;
+      EXPECT_NO_THROW(ReadSegmentationSource(m.segmentation, {kConfigs / name, ""}, classes, &resolved));
     }
   }
   const ExperimentConfig comparison = LoadExperimentConfig(kConfigs / "comparison.yaml", MapperNames());

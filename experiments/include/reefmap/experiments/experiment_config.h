@@ -16,6 +16,7 @@
 //       mapper: octomap                    # registry name
 //       options: {resolution_m: 0.05}      # the mapper's options block
 //       sweep: {options.resolution_m: [0.02, 0.05]}
+//       segmentation: {source: colour_threshold, object_class: blue_object, background_class: floor}
 //   seeds: [1, 2, 3]                       # or repeats: 3 (seeds 1..3)
 //   metrics: [geometry, semantics, runtime]
 //   table: {rows: method, metrics: [accuracy_mean_m, completeness_2cm, runtime_median_ms]}
@@ -47,6 +48,7 @@ struct MethodSpec {
   std::string mapper;     // registry name
   YAML::Node options;     // the mapper's options block (may be null)
   YAML::Node semantics;   // the semantic fusion block (may be null)
+  YAML::Node segmentation;  // where the labels come from (segmentation_source.h; may be null)
 };
 
 struct RunSpec {

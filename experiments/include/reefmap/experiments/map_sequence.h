@@ -14,6 +14,9 @@ struct MapSequenceOptions {
   std::size_t max_frames = 0;   // 0 = every frame
   bool show_progress = true;    // progress bar on stderr
   std::string progress_label = "mapping";
+  // Optional: adjusts each frame before integration (e.g. its segmentation source); an error
+  // rejects the frame.
+  std::function<Status(Frame*)> prepare_frame;
   std::function<void(const Frame&)> on_frame;  // optional: sees every integrated frame
 };
 
