@@ -1,6 +1,7 @@
 // Compiled only into reefmap_open3d_peer (when CMake found Open3D), not into reefmap_core.
 
 #include "reefmap/core/baselines/open3d_tsdf_mapper.h"
+#include "reefmap/core/mapping/stage_clock.h"
 
 #include <algorithm>
 #include <chrono>
@@ -19,11 +20,7 @@
 namespace reefmap {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using Clock = StageClock;
 
 std::uint8_t ToByte(double c) { return std::uint8_t(std::lround(std::clamp(c, 0.0, 1.0) * 255.0)); }
 

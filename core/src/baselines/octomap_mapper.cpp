@@ -1,4 +1,5 @@
 #include "reefmap/core/baselines/octomap_mapper.h"
+#include "reefmap/core/mapping/stage_clock.h"
 
 #include <chrono>
 #include <cmath>
@@ -8,11 +9,7 @@
 namespace reefmap {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using Clock = StageClock;
 
 const OctoMapMapperOptions& CheckedOptions(const OctoMapMapperOptions& options,
                                            const PinholeCamera& camera) {

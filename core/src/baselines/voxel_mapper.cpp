@@ -1,4 +1,5 @@
 #include "reefmap/core/baselines/voxel_mapper.h"
+#include "reefmap/core/mapping/stage_clock.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,11 +11,7 @@
 namespace reefmap {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using Clock = StageClock;
 
 const VoxelMapperOptions& CheckedOptions(const VoxelMapperOptions& options,
                                          const PinholeCamera& camera) {

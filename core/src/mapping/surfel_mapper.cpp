@@ -1,4 +1,5 @@
 #include "reefmap/core/mapping/surfel_mapper.h"
+#include "reefmap/core/mapping/stage_clock.h"
 
 #include <chrono>
 #include <cmath>
@@ -13,18 +14,6 @@ namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
 
-class Stopwatch {
- public:
-  double LapMs() {
-    const auto now = std::chrono::steady_clock::now();
-    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
-    last_ = now;
-    return ms;
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
 
 }  // namespace
 

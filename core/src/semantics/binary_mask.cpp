@@ -1,4 +1,5 @@
 #include "reefmap/core/semantics/binary_mask.h"
+#include "semantics/class_id_pair.h"
 
 #include <algorithm>
 #include <string>
@@ -12,15 +13,7 @@ Status BinaryMaskOptions::Validate() const {
     return Status::Error("black_max_value: " + std::to_string(black_max_value) +
                          " is outside 0..254");
   }
-  if (object_class_id == kUnknownClassId || background_class_id == kUnknownClassId) {
-    return Status::Error("object_class_id/background_class_id: " +
-                         std::to_string(kUnknownClassId) + " is reserved for unknown pixels");
-  }
-  if (object_class_id == background_class_id) {
-    return Status::Error("background_class_id: must differ from object_class_id (" +
-                         std::to_string(object_class_id) + ")");
-  }
-  return Status::Ok();
+  return ValidateClassIdPair(object_class_id, background_class_id);
 }
 
 Status LabelsFromBinaryMask(const cv::Mat& mask, const BinaryMaskOptions& options,

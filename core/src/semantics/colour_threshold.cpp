@@ -1,4 +1,5 @@
 #include "reefmap/core/semantics/colour_threshold.h"
+#include "semantics/class_id_pair.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,15 +30,7 @@ Status ColourThresholdOptions::Validate() const {
     return Status::Error("value_min/value_max: " + std::to_string(value_min) + ".." +
                          std::to_string(value_max) + " is not a range within [0, 1]");
   }
-  if (object_class_id == kUnknownClassId || background_class_id == kUnknownClassId) {
-    return Status::Error("object_class_id/background_class_id: " +
-                         std::to_string(kUnknownClassId) + " is reserved for unknown pixels");
-  }
-  if (object_class_id == background_class_id) {
-    return Status::Error("background_class_id: must differ from object_class_id (" +
-                         std::to_string(object_class_id) + ")");
-  }
-  return Status::Ok();
+  return ValidateClassIdPair(object_class_id, background_class_id);
 }
 
 Status SegmentByColourThreshold(const cv::Mat& rgb, const ColourThresholdOptions& options,
