@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   reefmap::cli::RegisterTableCommand(app, &exit_code);
   reefmap::cli::RegisterGenerateCommand(app, &exit_code);
   reefmap::cli::RegisterPreviewCommand(app, &exit_code);
+  reefmap::cli::RegisterFigureCommand(app, &exit_code);
+  reefmap::cli::RegisterSimulateCommand(app, &exit_code);
 
   try {
     app.parse(argc, argv);

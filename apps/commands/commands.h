@@ -17,5 +17,7 @@ void RegisterRunCommand(CLI::App& app, int* exit_code);
 void RegisterTableCommand(CLI::App& app, int* exit_code);
 void RegisterGenerateCommand(CLI::App& app, int* exit_code);
 void RegisterPreviewCommand(CLI::App& app, int* exit_code);
+void RegisterFigureCommand(CLI::App& app, int* exit_code);
+void RegisterSimulateCommand(CLI::App& app, int* exit_code);
 
 }  // namespace reefmap::cli

@@ -42,9 +42,24 @@ void CheckImages(const cv::Mat& labels, const cv::Mat& depth_m, const PinholeCam
 
 }  // namespace
 
+const char* ToString(CentreLinePixels pixels) {
+  return pixels == CentreLinePixels::kAll ? "all" : "diver_mask";
+}
+
+Status ParseCentreLinePixels(const std::string& name, CentreLinePixels* pixels) {
+  for (CentreLinePixels p : {CentreLinePixels::kAll, CentreLinePixels::kDiverMask}) {
+    if (name == ToString(p)) {
+      *pixels = p;
+      return Status::Ok();
+    }
+  }
+  return Status::Error("unknown centre_line_pixels '" + name + "' (all, diver_mask)");
+}
+
 int CentreLineMean(const cv::Mat& depth_m, const PinholeCamera& camera, const SE3d& T_W_C,
                    const BoundingBox& box, double max_depth_m, double surface_to_centre_m,
-                   Eigen::Vector3d* mean_W) {
+                   Eigen::Vector3d* mean_W, const cv::Mat* mask_labels,
+                   std::uint16_t mask_class_id) {
   if (box.empty()) return 0;
   const int uc = (box.x_min + box.x_max) / 2;
   const int vc = (box.y_min + box.y_max) / 2;
@@ -53,6 +68,7 @@ int CentreLineMean(const cv::Mat& depth_m, const PinholeCamera& camera, const SE
   auto add = [&](int u, int v) {
     const float z = depth_m.at<float>(v, u);
     if (!(z > 0.0f) || !(z <= max_depth_m)) return;
+    if (mask_labels && mask_labels->at<std::uint16_t>(v, u) != mask_class_id) return;
     sum += camera.BackProject(u, v, z);
     ++n;
   };
@@ -126,7 +142,13 @@ DiverDetection DetectDiver(const cv::Mat& labels, const cv::Mat& depth_m,
   if (det.box.empty()) std::swap(det.box.x_min, det.box.x_max);
   if (det.box.empty()) std::swap(det.box.y_min, det.box.y_max);
   det.num_points = CentreLineMean(depth_m, camera, T_W_C, det.box, options.max_depth_m,
-                                  options.surface_to_centre_m, &det.p_W);
+                                  options.surface_to_centre_m, &det.p_W,
+                                  // A false positive's "mask" is its whole box.
+                                  options.centre_line_pixels == CentreLinePixels::kDiverMask &&
+                                          !det.false_positive
+                                      ? &labels
+                                      : nullptr,
+                                  options.diver_class_id);
   det.has_measurement = det.num_points > 0;
   return det;
 }

@@ -25,6 +25,22 @@ Status ParseTrackerPreset(const std::string& name, TrackerPreset* preset) {
   return Status::Error("unknown tracker preset '" + name + "' (expected thesis or tuned)");
 }
 
+const char* ToString(ProcessNoiseModel model) {
+  return model == ProcessNoiseModel::kDiagonal ? "diagonal" : "white_noise_acceleration";
+}
+
+Status ParseProcessNoiseModel(const std::string& name, ProcessNoiseModel* model) {
+  for (ProcessNoiseModel m :
+       {ProcessNoiseModel::kDiagonal, ProcessNoiseModel::kWhiteNoiseAcceleration}) {
+    if (name == ToString(m)) {
+      *model = m;
+      return Status::Ok();
+    }
+  }
+  return Status::Error("unknown process_noise '" + name +
+                       "' (expected diagonal or white_noise_acceleration)");
+}
+
 DiverTrackerOptions DiverTrackerOptions::ForPreset(TrackerPreset preset) {
   DiverTrackerOptions o;
   if (preset == TrackerPreset::kThesis) {

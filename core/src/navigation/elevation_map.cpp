@@ -18,21 +18,21 @@ std::int64_t FloorMod(std::int64_t a, std::int64_t n) {
 
 }  // namespace
 
-const char* ToString(DepthNoiseModel model) {
+const char* ToString(PointNoiseModel model) {
   switch (model) {
-    case DepthNoiseModel::kKinect:
+    case PointNoiseModel::kKinect:
       return "kinect";
-    case DepthNoiseModel::kStereo:
+    case PointNoiseModel::kStereo:
       return "stereo";
-    case DepthNoiseModel::kConstant:
+    case PointNoiseModel::kConstant:
       return "constant";
   }
   return "unknown";
 }
 
-Status ParseDepthNoiseModel(const std::string& name, DepthNoiseModel* model) {
-  for (DepthNoiseModel m :
-       {DepthNoiseModel::kKinect, DepthNoiseModel::kStereo, DepthNoiseModel::kConstant}) {
+Status ParsePointNoiseModel(const std::string& name, PointNoiseModel* model) {
+  for (PointNoiseModel m :
+       {PointNoiseModel::kKinect, PointNoiseModel::kStereo, PointNoiseModel::kConstant}) {
     if (name == ToString(m)) {
       *model = m;
       return Status::Ok();
@@ -42,19 +42,19 @@ Status ParseDepthNoiseModel(const std::string& name, DepthNoiseModel* model) {
                        "' (expected kinect, stereo or constant)");
 }
 
-DepthNoiseOptions DepthNoiseOptions::Kinect() {
-  DepthNoiseOptions o;
-  o.model = DepthNoiseModel::kKinect;
+PointNoiseOptions PointNoiseOptions::Kinect() {
+  PointNoiseOptions o;
+  o.model = PointNoiseModel::kKinect;
   return o;
 }
 
-DepthNoiseOptions DepthNoiseOptions::Stereo() {
-  DepthNoiseOptions o;
-  o.model = DepthNoiseModel::kStereo;
+PointNoiseOptions PointNoiseOptions::Stereo() {
+  PointNoiseOptions o;
+  o.model = PointNoiseModel::kStereo;
   return o;
 }
 
-Status DepthNoiseOptions::Validate() const {
+Status PointNoiseOptions::Validate() const {
   if (!(std::isfinite(kinect_a_m) && kinect_a_m >= 0.0))
     return Status::Error("kinect_a_m must be finite and >= 0");
   if (!(std::isfinite(kinect_b_per_m) && kinect_b_per_m >= 0.0))
@@ -70,26 +70,26 @@ Status DepthNoiseOptions::Validate() const {
   return Status::Ok();
 }
 
-double DepthNoiseOptions::DepthSigma(double z_m) const {
+double PointNoiseOptions::DepthSigma(double z_m) const {
   switch (model) {
-    case DepthNoiseModel::kKinect:
+    case PointNoiseModel::kKinect:
       return kinect_a_m + kinect_b_per_m * (z_m - kinect_c_m) * (z_m - kinect_c_m);
-    case DepthNoiseModel::kStereo:
+    case PointNoiseModel::kStereo:
       return z_m * z_m * stereo_disparity_sigma_px / (stereo_focal_px * stereo_baseline_m);
-    case DepthNoiseModel::kConstant:
+    case PointNoiseModel::kConstant:
       return constant_sigma_m;
   }
   return constant_sigma_m;
 }
 
-double DepthNoiseOptions::LateralSigma(double z_m) const {
+double PointNoiseOptions::LateralSigma(double z_m) const {
   switch (model) {
-    case DepthNoiseModel::kKinect:
+    case PointNoiseModel::kKinect:
       return kinect_lateral_factor * z_m;
     // One pixel of a stereo pair subtends z / f metres; the lateral error is well below it.
-    case DepthNoiseModel::kStereo:
+    case PointNoiseModel::kStereo:
       return z_m / stereo_focal_px;
-    case DepthNoiseModel::kConstant:
+    case PointNoiseModel::kConstant:
       return 0.0;
   }
   return 0.0;

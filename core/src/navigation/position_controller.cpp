@@ -17,13 +17,33 @@ Status PositionControllerOptions::Validate() const {
   return Status::Ok();
 }
 
+const char* ToString(ThrustSign sign) {
+  return sign == ThrustSign::kEquation36 ? "equation_3_6" : "horizontal_force";
+}
+
+Status ParseThrustSign(const std::string& name, ThrustSign* sign) {
+  for (ThrustSign s : {ThrustSign::kEquation36, ThrustSign::kHorizontalForce}) {
+    if (name == ToString(s)) {
+      *sign = s;
+      return Status::Ok();
+    }
+  }
+  return Status::Error("unknown thrust_sign '" + name + "' (equation_3_6, horizontal_force)");
+}
+
 Eigen::Matrix3d DesiredAttitude(const Eigen::Vector3d& force_W, double thrust_N,
                                 const Eigen::Matrix3d& R_W_B,
                                 const PositionControllerOptions& options) {
   const double f_norm = force_W.norm();
   if (f_norm < options.min_force_N) return R_W_B;
-  const double sign = thrust_N < 0.0 ? -1.0 : 1.0;
-  Eigen::Vector3d b1 = sign * force_W / f_norm;  // eq. 3.6
+  double sign = thrust_N < 0.0 ? -1.0 : 1.0;  // eq. 3.6
+  if (options.thrust_sign == ThrustSign::kHorizontalForce) {
+    const Eigen::Vector2d f_h = force_W.head<2>();
+    const Eigen::Vector2d b1_h = R_W_B.col(0).head<2>();
+    // Nearly vertical f (or a vertical nose): the horizontal sign is noise; keep eq. 3.6's.
+    if (f_h.norm() > 0.1 * f_norm && b1_h.norm() > 1e-3) sign = f_h.dot(b1_h) < 0.0 ? -1.0 : 1.0;
+  }
+  Eigen::Vector3d b1 = sign * force_W / f_norm;
   const double c = std::cos(options.roll_rad), s = std::sin(options.roll_rad);
   const double horizontal = b1.head<2>().norm();
   if (std::atan2(std::abs(b1.z()), horizontal) > options.max_pitch_rad) {

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -116,6 +117,8 @@ struct Renderer::Impl {
   SurfaceTable dynamic_surfaces;
   SE3d T_W_O = SE3d::Identity();
   std::size_t num_static_triangles = 0;
+  double static_top_z = 0.0;     // bounding-box top of the static scene
+  double static_bottom_z = 0.0;  // bounding-box bottom
   std::unique_ptr<std::atomic<std::uint8_t>[]> seen;
 
   ~Impl() {
@@ -138,6 +141,13 @@ Renderer::Renderer(const TriangleMesh& scene, const RenderOptions& options)
   impl_->static_scene = BuildTriangleScene(impl_->device, scene, RTC_BUILD_QUALITY_HIGH);
   impl_->static_surfaces = MakeSurfaceTable(scene, options_, Eigen::Matrix3f::Identity());
   impl_->num_static_triangles = scene.num_triangles();
+  float z_min = std::numeric_limits<float>::infinity(), z_max = -z_min;
+  for (const auto& v : scene.vertices) {
+    z_min = std::min(z_min, v.z());
+    z_max = std::max(z_max, v.z());
+  }
+  impl_->static_bottom_z = z_min;
+  impl_->static_top_z = z_max;
   impl_->seen = std::make_unique<std::atomic<std::uint8_t>[]>(impl_->num_static_triangles);
   ResetSeen();
 }
@@ -176,6 +186,53 @@ void Renderer::SetDynamicObjectPose(const SE3d& T_W_O) {
   ShadeSurfaces(options_, T_W_O.rotation().cast<float>(), &m.dynamic_surfaces);
   SetInstanceTransform(m.dynamic_instance, T_W_O);
   rtcCommitScene(m.top_scene);
+}
+
+bool Renderer::IntersectStatic(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+                               double max_t, double* t) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  rh.ray.org_x = static_cast<float>(origin_W.x());
+  rh.ray.org_y = static_cast<float>(origin_W.y());
+  rh.ray.org_z = static_cast<float>(origin_W.z());
+  rh.ray.dir_x = static_cast<float>(direction_W.x());
+  rh.ray.dir_y = static_cast<float>(direction_W.y());
+  rh.ray.dir_z = static_cast<float>(direction_W.z());
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = static_cast<float>(max_t);
+  rh.ray.time = 0.0f;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->static_scene, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  *t = rh.ray.tfar;
+  return true;
+}
+
+double Renderer::TopSurfaceHeight(double x_m, double y_m) const {
+  const double top = impl_->static_top_z + 1.0;
+  const double span = top - impl_->static_bottom_z + 1.0;
+  // Embree's triangle test is not watertight: a vertical ray exactly through an edge shared by
+  // two triangles (a heightfield's grid lines) can miss both. Retry a few rays 0.1 mm away,
+  // which is far below any mesh's resolution; only when all miss is there no surface.
+  constexpr double kJitter = 1e-4;
+  const double offsets[5][2] = {{0.0, 0.0},
+                                {kJitter, 0.61 * kJitter},
+                                {-0.73 * kJitter, kJitter},
+                                {-kJitter, -0.37 * kJitter},
+                                {0.29 * kJitter, -kJitter}};
+  for (const auto& d : offsets) {
+    double t = 0.0;
+    if (IntersectStatic(Eigen::Vector3d(x_m + d[0], y_m + d[1], top), -Eigen::Vector3d::UnitZ(),
+                        span, &t)) {
+      return top - t;
+    }
+  }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 bool Renderer::has_dynamic_object() const { return impl_->top_scene != nullptr; }

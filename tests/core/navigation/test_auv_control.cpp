@@ -97,6 +97,7 @@ TEST(PositionController, DesiredAttitudeIsARotationWithTheSignsOfEqs36To39) {
     PositionControllerOptions o;
     o.heading_aligned_roll_reference = aligned;
     o.max_pitch_rad = M_PI / 2;  // no tilt limit: b₁ must equal ±f/‖f‖ exactly
+    o.thrust_sign = ThrustSign::kEquation36;  // the sign is sgn(thrust) as given
     for (int i = 0; i < 500; ++i) {
       const Eigen::Vector3d f(n(rng), n(rng), n(rng));
       const double thrust = n(rng);
@@ -119,10 +120,40 @@ TEST(PositionController, DesiredAttitudeIsARotationWithTheSignsOfEqs36To39) {
   }
 }
 
+TEST(PositionController, HorizontalForceSignBacksOffWithoutTurningRound) {
+  // Nose pitched 0.5 rad down, heading +x; f backwards and strongly down: f·b₁ > 0.
+  const Eigen::Matrix3d R_cur = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Vector3d f(-1.0, 0.0, -3.0);
+  const double thrust = (R_cur.transpose() * f).x();
+  ASSERT_GT(thrust, 0.0);
+  PositionControllerOptions thesis;
+  thesis.thrust_sign = ThrustSign::kEquation36;
+  thesis.max_pitch_rad = M_PI / 2;
+  PositionControllerOptions horizontal = thesis;
+  horizontal.thrust_sign = ThrustSign::kHorizontalForce;
+  // Eq. 3.6: b₁ along f, i.e. heading −x (turned round).
+  EXPECT_LT(DesiredAttitude(f, thrust, R_cur, thesis).col(0).x(), 0.0);
+  // Horizontal sign: f_h·b₁,h < 0, so b₁ = −f/‖f‖: heading still +x, nose up, reverse thrust.
+  const Eigen::Matrix3d R = DesiredAttitude(f, thrust, R_cur, horizontal);
+  EXPECT_LT((R.col(0) + f.normalized()).norm(), 1e-12);
+  EXPECT_NEAR(R.col(1).z(), 0.0, 1e-12);
+  // A (nearly) vertical force falls back to eq. 3.6.
+  const Eigen::Vector3d vertical(0.01, 0.0, -3.0);
+  EXPECT_LT((DesiredAttitude(vertical, (R_cur.transpose() * vertical).x(), R_cur, horizontal) -
+             DesiredAttitude(vertical, (R_cur.transpose() * vertical).x(), R_cur, thesis))
+                .norm(),
+            1e-12);
+  ThrustSign parsed;
+  EXPECT_TRUE(ParseThrustSign("equation_3_6", &parsed).ok());
+  EXPECT_EQ(parsed, ThrustSign::kEquation36);
+  EXPECT_FALSE(ParseThrustSign("up", &parsed).ok());
+}
+
 TEST(PositionController, LiteralEq37AndNegativeThrustFlipB1) {
   PositionControllerOptions literal;
   literal.heading_aligned_roll_reference = false;
   literal.max_pitch_rad = M_PI / 2;
+  literal.thrust_sign = ThrustSign::kEquation36;
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   EXPECT_LT((DesiredAttitude(Eigen::Vector3d(2, 0, 0), 1.0, I, literal) - I).norm(), 1e-12);
   // Negative thrust flips b₁ against f; with the literal eq. 3.7 b₃ then points down.
@@ -130,8 +161,9 @@ TEST(PositionController, LiteralEq37AndNegativeThrustFlipB1) {
   EXPECT_LT((Rn.col(0) - Eigen::Vector3d(-1, 0, 0)).norm(), 1e-12);
   EXPECT_LT((Rn.col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);
   // The heading-aligned reference keeps it upright.
-  const Eigen::Matrix3d Ra =
-      DesiredAttitude(Eigen::Vector3d(2, 0, 0), -1.0, I, PositionControllerOptions{});
+  PositionControllerOptions upright;
+  upright.thrust_sign = ThrustSign::kEquation36;
+  const Eigen::Matrix3d Ra = DesiredAttitude(Eigen::Vector3d(2, 0, 0), -1.0, I, upright);
   EXPECT_LT((Ra.col(0) - Eigen::Vector3d(-1, 0, 0)).norm(), 1e-12);
   EXPECT_LT((Ra.col(2) - Eigen::Vector3d(0, 0, 1)).norm(), 1e-12);
   // Pitch: a force forward and up gives b₁ up, b₃ tilted back, b₂ still along y.

@@ -66,6 +66,32 @@ TEST(DiverDetector, BoxAndCentreLineMeanMatchEquation31) {
   EXPECT_LT((s.p_W - (ref + 0.5 * ray)).norm(), 1e-9);
 }
 
+TEST(DiverDetector, DiverMaskDropsBackgroundOnTheCentreLinesTheThesisKeepsIt) {
+  // An L-shaped diver: its box's centre lines cross background (depth 8 m, e.g. the seabed).
+  cv::Mat labels(120, 160, CV_16UC1, cv::Scalar(0));
+  cv::Mat depth(120, 160, CV_32FC1, cv::Scalar(8.0f));
+  labels(cv::Rect(40, 30, 10, 41)).setTo(1);  // vertical bar, u 40..49, v 30..70
+  labels(cv::Rect(40, 61, 41, 10)).setTo(1);  // horizontal bar, u 40..80, v 61..70
+  depth.setTo(3.0f, labels == 1);
+  const PinholeCamera cam = SmallCamera();
+  std::mt19937_64 rng(1);
+  DiverDetectorOptions thesis;
+  thesis.centre_line_pixels = CentreLinePixels::kAll;
+  const DiverDetection all = DetectDiver(labels, depth, cam, SE3d::Identity(), thesis, &rng);
+  const DiverDetection mask =
+      DetectDiver(labels, depth, cam, SE3d::Identity(), DiverDetectorOptions{}, &rng);
+  ASSERT_TRUE(all.has_measurement && mask.has_measurement);
+  // Box u 40..80, v 30..70: centre lines u = 60 (diver only on v 61..70) and v = 50 (u 40..49).
+  EXPECT_EQ(all.num_points, 41 + 41 - 1);
+  EXPECT_EQ(mask.num_points, 10 + 10);
+  EXPECT_NEAR(mask.p_W.z(), 3.0, 1e-6);      // only diver depths
+  EXPECT_GT(all.p_W.z(), 3.0 + 0.5 * 5.0);   // mostly background: pulled towards 8 m
+  CentreLinePixels parsed;
+  EXPECT_TRUE(ParseCentreLinePixels("all", &parsed).ok());
+  EXPECT_EQ(parsed, CentreLinePixels::kAll);
+  EXPECT_FALSE(ParseCentreLinePixels("median", &parsed).ok());
+}
+
 TEST(DiverDetector, TooFewPixelsIsNoDetection) {
   cv::Mat labels, depth;
   MakeImages(10, 10, 14, 14, &labels, &depth);  // 25 pixels

@@ -72,7 +72,7 @@ TEST(ElevationMap, VarianceStaysWithinBounds) {
 
 TEST(ElevationMap, IntegrateUsesSensorVarianceModel) {
   ElevationMapOptions o = SmallMap();
-  o.noise = DepthNoiseOptions::Kinect();
+  o.noise = PointNoiseOptions::Kinect();
   ElevationMap map(o);
   // Camera 2 m above the origin looking straight down: world z variance = σz(2)².
   const SE3d T_W_S = MakeSE3(Eigen::Vector3d(1, -1, -1).asDiagonal(), Eigen::Vector3d(0, 0, 2));
@@ -161,16 +161,16 @@ TEST(ElevationMap, OptionsValidateNameTheField) {
   o = ElevationMapOptions();
   o.max_variance_m2 = o.min_variance_m2 / 2;
   EXPECT_NE(o.Validate().message().find("max_variance_m2"), std::string::npos);
-  DepthNoiseModel m;
-  EXPECT_TRUE(ParseDepthNoiseModel("kinect", &m).ok());
-  EXPECT_EQ(m, DepthNoiseModel::kKinect);
-  EXPECT_TRUE(ParseDepthNoiseModel(ToString(DepthNoiseModel::kStereo), &m).ok());
-  EXPECT_EQ(m, DepthNoiseModel::kStereo);
-  EXPECT_FALSE(ParseDepthNoiseModel("lidar", &m).ok());
+  PointNoiseModel m;
+  EXPECT_TRUE(ParsePointNoiseModel("kinect", &m).ok());
+  EXPECT_EQ(m, PointNoiseModel::kKinect);
+  EXPECT_TRUE(ParsePointNoiseModel(ToString(PointNoiseModel::kStereo), &m).ok());
+  EXPECT_EQ(m, PointNoiseModel::kStereo);
+  EXPECT_FALSE(ParsePointNoiseModel("lidar", &m).ok());
 }
 
 TEST(ElevationMap, StereoNoiseGrowsQuadraticallyWithDepth) {
-  const DepthNoiseOptions stereo = DepthNoiseOptions::Stereo();
+  const PointNoiseOptions stereo = PointNoiseOptions::Stereo();
   EXPECT_NEAR(stereo.DepthSigma(2.0) / stereo.DepthSigma(1.0), 4.0, 1e-12);
   EXPECT_NEAR(stereo.DepthSigma(1.0), 0.2 / (350.0 * 0.12), 1e-15);
 }

@@ -25,7 +25,7 @@ DiverMissionOptions ShortMission() {
 
 AnalyticSensorsOptions Sensors() {
   AnalyticSensorsOptions s;
-  s.depth_noise = DepthNoiseOptions::Stereo();
+  s.depth_noise = PointNoiseOptions::Stereo();
   s.downward_stride_px = 16;  // 300 rays per frame keep the suite fast
   return s;
 }

@@ -22,7 +22,7 @@ struct AnalyticSensorsOptions {
   int downward_stride_px = 8;     // sample every n-th pixel of the downward camera
   double max_range_m = 8.0;       // downward rays end here, metres
   double march_step_m = 0.1;      // ray-marching step before bisection, metres
-  DepthNoiseOptions depth_noise;  // σ(z) of the downward points
+  PointNoiseOptions depth_noise;  // σ(z) of the downward points
   bool add_depth_noise = true;    // false: exact terrain points
   Eigen::Vector3d diver_semi_axes_m{0.9, 0.35, 0.25};  // diver ellipsoid, body x/y/z, metres
   std::uint16_t diver_class_id = 1;                    // label of diver pixels

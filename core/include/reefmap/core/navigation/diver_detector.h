@@ -5,8 +5,12 @@
 // diver class in a (rendered) label image, with configurable box noise, misses and false
 // positives. The position measurement is eq. 3.1: the mean of the 3-D points of all valid depth
 // pixels on the box's two centre lines (u = (x_min + x_max)/2 or v = (y_min + y_max)/2, inside
-// the box), transformed to the world frame. Like the thesis, the centre lines may also hit
-// background behind the diver; those points are averaged in too.
+// the box), transformed to the world frame. As published (centre_line_pixels = kAll), the centre
+// lines also hit the background behind the diver and those points are averaged in: harmless in
+// open water (no return), but with a rendered seabed behind the diver the mean is pulled metres
+// towards the terrain. The default kDiverMask keeps only pixels labelled as diver, as a detector
+// with an instance mask (e.g. Mask R-CNN) would; with open water behind the diver both agree.
+// A simulated false positive has no diver pixels, so its whole box serves as its mask.
 //
 // Eq. 3.1 measures the diver's visible surface, not its centre: seen from behind, a diver
 // ~1.8 m long (fins included) is measured ~0.7 m short of its centre. surface_to_centre_m
@@ -16,12 +20,21 @@
 #include <cstdint>
 #include <opencv2/core.hpp>
 #include <random>
+#include <string>
 
 #include "reefmap/core/geometry/pinhole_camera.h"
 #include "reefmap/core/geometry/se3.h"
 #include "reefmap/core/status.h"
 
 namespace reefmap {
+
+// Which centre-line pixels eq. 3.1 averages.
+enum class CentreLinePixels {
+  kAll,        // every valid depth pixel on the centre lines (thesis)
+  kDiverMask,  // only those labelled diver_class_id (default)
+};
+const char* ToString(CentreLinePixels pixels);  // "all" | "diver_mask"
+Status ParseCentreLinePixels(const std::string& name, CentreLinePixels* pixels);
 
 struct DiverDetectorOptions {
   std::uint16_t diver_class_id = 1;         // label id of diver pixels in the label image
@@ -34,6 +47,7 @@ struct DiverDetectorOptions {
   int false_positive_max_size_px = 60;
   double max_depth_m = 20.0;         // depth beyond this is treated as missing, metres
   double surface_to_centre_m = 0.0;  // shift of X̄ along the viewing ray, metres (0: eq. 3.1)
+  CentreLinePixels centre_line_pixels = CentreLinePixels::kDiverMask;  // kAll: eq. 3.1 as published
 
   Status Validate() const;
 };
@@ -61,9 +75,11 @@ DiverDetection DetectDiver(const cv::Mat& labels, const cv::Mat& depth_m,
 
 // Eq. 3.1 alone: mean world point of the valid depth pixels on the box's two centre lines.
 // The mean is then moved surface_to_centre_m further along the ray from the camera through it.
-// Returns the number of points N (0: no measurement, *mean_W untouched).
+// With `mask_labels` (CV_16UC1, or null for every pixel) only pixels labelled `mask_class_id`
+// count. Returns the number of points N (0: no measurement, *mean_W untouched).
 int CentreLineMean(const cv::Mat& depth_m, const PinholeCamera& camera, const SE3d& T_W_C,
                    const BoundingBox& box, double max_depth_m, double surface_to_centre_m,
-                   Eigen::Vector3d* mean_W);
+                   Eigen::Vector3d* mean_W, const cv::Mat* mask_labels = nullptr,
+                   std::uint16_t mask_class_id = 0);
 
 }  // namespace reefmap

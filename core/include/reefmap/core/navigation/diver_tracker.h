@@ -46,6 +46,8 @@ enum class ProcessNoiseModel {
   kDiagonal,                // Q = process_noise_diagonal · I₆ (thesis)
   kWhiteNoiseAcceleration,  // Q = q·[dt³/3 I, dt²/2 I; dt²/2 I, dt I]
 };
+const char* ToString(ProcessNoiseModel model);  // "diagonal" | "white_noise_acceleration"
+Status ParseProcessNoiseModel(const std::string& name, ProcessNoiseModel* model);
 
 struct DiverTrackerOptions {
   double dt_s = 0.05;  // filter period δt of A in eq. 3.2, seconds (thesis: 0.05)

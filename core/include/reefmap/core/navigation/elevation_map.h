@@ -25,17 +25,18 @@
 
 namespace reefmap {
 
-// Range-dependent depth noise of the sensor that feeds the map.
-enum class DepthNoiseModel {
+// Range-dependent noise of the points that feed the map (named apart from the renderer's
+// DepthNoiseOptions in datasets/noise, which corrupts depth images).
+enum class PointNoiseModel {
   kKinect,  // σz = a + b·(z − c)², σlateral = l·z (Nguyen et al. 2012, Fankhauser et al. 2014)
   kStereo,    // σz = z²·σd / (f·B): disparity noise σd px, focal length f px, baseline B m
   kConstant,  // σz = constant_sigma_m, no lateral noise
 };
-const char* ToString(DepthNoiseModel model);  // "kinect" | "stereo" | "constant"
-Status ParseDepthNoiseModel(const std::string& name, DepthNoiseModel* model);
+const char* ToString(PointNoiseModel model);  // "kinect" | "stereo" | "constant"
+Status ParsePointNoiseModel(const std::string& name, PointNoiseModel* model);
 
-struct DepthNoiseOptions {
-  DepthNoiseModel model = DepthNoiseModel::kStereo;  // which σ(z) model to use
+struct PointNoiseOptions {
+  PointNoiseModel model = PointNoiseModel::kStereo;  // which σ(z) model to use
   double kinect_a_m = 0.0012;                        // Kinect σz constant term, metres
   double kinect_b_per_m = 0.0019;                    // Kinect σz quadratic coefficient, 1/m
   double kinect_c_m = 0.4;                           // Kinect σz quadratic centre, metres
@@ -46,8 +47,8 @@ struct DepthNoiseOptions {
   double constant_sigma_m = 0.02;          // σz of the constant model, metres
 
   // Presets: Kinect (Fankhauser's parameters) and a ZED2-like stereo camera.
-  static DepthNoiseOptions Kinect();
-  static DepthNoiseOptions Stereo();
+  static PointNoiseOptions Kinect();
+  static PointNoiseOptions Stereo();
 
   Status Validate() const;
   // Standard deviations along the ray (depth) and across it at z-depth z_m.
@@ -58,7 +59,7 @@ struct DepthNoiseOptions {
 struct ElevationMapOptions {
   double resolution_m = 0.1;      // cell edge length, metres
   double length_m = 12.0;         // window edge length, metres (rounded to whole cells)
-  DepthNoiseOptions noise;        // sensor variance model giving σp² of each point (eq. 2.3)
+  PointNoiseOptions noise;        // sensor variance model giving σp² of each point (eq. 2.3)
   double mahalanobis_gate = 2.5;  // |p̃ − ĥ| / σh above which a point is not fused (Fankhauser)
   double min_variance_m2 = 1e-6;  // lower bound on a cell's variance, m² (keeps the cell adaptive)
   double max_variance_m2 = 1.0;   // upper bound on a cell's variance, m²

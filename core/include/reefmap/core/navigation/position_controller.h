@@ -16,13 +16,28 @@
 // Tilt limit (an actuator limit, like PX4's tilt limit; not in the thesis): b₁'s elevation above
 // the horizontal is clamped to ±max_pitch_rad before eqs. 3.7–3.9, so a large depth error does
 // not point the vehicle (and its forward camera) straight up or down.
+// Thrust sign: eq. 3.6 takes sgn(thrust) of eq. 3.5. When the vehicle must back off from the
+// diver while descending, f points backwards and down; its downward part keeps f·b₁ > 0 with the
+// nose pitched down, so eq. 3.6 turns the nose round to face backwards, the forward camera loses
+// the diver and the vehicle circles (seen at the coral reef's drop-off). With
+// ThrustSign::kHorizontalForce (default) the sign comes from the horizontal parts only,
+// sgn(f_h · b₁,h) (eq. 3.6's sign when f is nearly vertical): backing off is reverse thrust with
+// the nose, and the camera, still towards the diver. kEquation36 is the thesis' rule.
 
 #include <Eigen/Core>
+#include <string>
 
 #include "reefmap/core/navigation/auv_model.h"
 #include "reefmap/core/status.h"
 
 namespace reefmap {
+
+enum class ThrustSign {
+  kEquation36,      // sgn(f · b₁,current) (thesis)
+  kHorizontalForce, // sgn(f_h · b₁,current,h); eq. 3.6 when f is nearly vertical (default)
+};
+const char* ToString(ThrustSign sign);  // "equation_3_6" | "horizontal_force"
+Status ParseThrustSign(const std::string& name, ThrustSign* sign);
 
 struct PositionControllerOptions {
   Eigen::Vector3d kp_Npm{2.0, 2.0, 4.0};       // Kp of eq. 3.4 per world axis, N/m
@@ -31,6 +46,7 @@ struct PositionControllerOptions {
   double max_pitch_rad = 0.5;                  // |elevation of b₁| limit, rad (π/2: no limit)
   bool heading_aligned_roll_reference = true;  // rotate eq. 3.7's b₂ to b₁'s heading (see above)
   double min_force_N = 1e-6;                   // below this ‖f‖ the attitude is held
+  ThrustSign thrust_sign = ThrustSign::kHorizontalForce;  // sign of b₁ in eq. 3.6 (see above)
 
   Status Validate() const;
 };

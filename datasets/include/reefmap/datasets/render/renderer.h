@@ -36,6 +36,17 @@ class Renderer {
   // the camera is inside geometry (see RenderOptions::max_backface_fraction).
   RenderedFrame Render(const PinholeCamera& camera, const SE3d& T_W_C);
 
+  // First hit of the ray origin + t·direction (world frame, direction need not be unit) with
+  // the static scene for t in (0, max_t]; the dynamic object is ignored. Returns false on a
+  // miss; *t is in units of ‖direction‖. Thread-safe (read-only on the committed scene).
+  bool IntersectStatic(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+                       double max_t, double* t) const;
+
+  // Height z of the static scene's topmost surface at world (x, y) — a vertical ray from above
+  // the scene's bounding box — or NaN where nothing is below. The terrain of the navigation
+  // missions (core/navigation/terrain.h); thread-safe.
+  double TopSurfaceHeight(double x_m, double y_m) const;
+
   // Per static-scene triangle: 1 if any ray of any Render() since construction or the last
   // ResetSeen() hit it (requires RenderOptions::record_seen).
   std::vector<std::uint8_t> SeenTriangles() const;
