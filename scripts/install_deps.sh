@@ -20,7 +20,6 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev
-  python3 python3-matplotlib python3-numpy
 )
 if [ "${REEFMAP_NO_OPEN3D:-0}" != "1" ]; then
   packages+=(libopen3d-dev)
