@@ -250,7 +250,9 @@ ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders) {
   std::vector<MetricColumnSpec> columns = StandardMapColumns();
   columns.push_back({{"keyframe ATE", "cm", MetricDirection::kLowerIsBetter, 2},
                      "/ate/translation_error_m/rmse", 100.0});
-  return BuildResultsTable({"dataset", "method"}, columns, list);
+  ResultsTable table = BuildResultsTable({"dataset", "method"}, columns, list);
+  table.group_key_count = 1;  // bold: the best method per dataset
+  return table;
 }
 
 }  // namespace reefmap

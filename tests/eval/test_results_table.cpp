@@ -33,6 +33,32 @@ TEST(ResultsTable, MarkdownBoldsTheBestMeanPerColumn) {
   EXPECT_EQ(RenderTable(SmallTable(), TableFormat::kMarkdown), expected);
 }
 
+TEST(ResultsTable, BestIsBoldPerDatasetGroupNotAcrossDatasets) {
+  ResultsTable table;
+  table.key_headers = {"dataset", "method"};
+  table.columns = {{"accuracy", "cm", MetricDirection::kLowerIsBetter, 1}};
+  // The reef is harder for everyone: per dataset, each has its own winner.
+  table.rows = {{{"room", "surfel"}, {{1.0}}},
+                {{"room", "octomap"}, {{2.0}}},
+                {{"reef", "surfel"}, {{4.0}}},
+                {{"reef", "octomap"}, {{3.0}}},
+                {{"flat", "surfel"}, {{5.0}}}};  // alone in its group: not bold
+  table.group_key_count = 1;
+  EXPECT_EQ(RenderTable(table, TableFormat::kMarkdown),
+            "| dataset | method | accuracy [cm] ↓ |\n"
+            "|---|---|---:|\n"
+            "| room | surfel | **1.0** |\n"
+            "| room | octomap | 2.0 |\n"
+            "| reef | surfel | 4.0 |\n"
+            "| reef | octomap | **3.0** |\n"
+            "| flat | surfel | 5.0 |\n");
+  // One group over the whole table: only the overall best.
+  table.group_key_count = 0;
+  const std::string whole = RenderTable(table, TableFormat::kMarkdown);
+  EXPECT_NE(whole.find("**1.0**"), std::string::npos);
+  EXPECT_EQ(whole.find("**3.0**"), std::string::npos);
+}
+
 TEST(ResultsTable, LatexUsesBooktabsAndEscapes) {
   const std::string expected =
       "\\begin{tabular}{llrr}\n"

@@ -1,5 +1,6 @@
 #include "reefmap/eval/table/results_table.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -30,43 +31,82 @@ std::string Full(double value) {
   return buffer;
 }
 
-// Per column, the rounded best mean, or nullopt when fewer than two rows have a value.
-std::vector<std::optional<double>> BestPerColumn(const ResultsTable& table) {
-  std::vector<std::optional<double>> best(table.columns.size());
+// The group of each row: rows sharing their first group_key_count keys, numbered in order of
+// first appearance.
+std::vector<std::size_t> RowGroups(const ResultsTable& table) {
+  std::vector<std::vector<std::string>> seen;
+  std::vector<std::size_t> group(table.rows.size());
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const std::vector<std::string>& keys = table.rows[r].keys;
+    const std::vector<std::string> prefix(
+        keys.begin(), keys.begin() + std::min(table.group_key_count, keys.size()));
+    const auto it = std::find(seen.begin(), seen.end(), prefix);
+    group[r] = static_cast<std::size_t>(it - seen.begin());
+    if (it == seen.end()) seen.push_back(prefix);
+  }
+  return group;
+}
+
+// best[g][c]: the rounded best mean of column c in row group g, or nullopt when fewer than two
+// rows of the group have a value.
+using BestValues = std::vector<std::vector<std::optional<double>>>;
+
+BestValues BestPerGroupAndColumn(const ResultsTable& table, const std::vector<std::size_t>& group) {
+  const std::size_t groups =
+      group.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
+  BestValues best(groups, std::vector<std::optional<double>>(table.columns.size()));
   for (std::size_t c = 0; c < table.columns.size(); ++c) {
     const TableColumn& column = table.columns[c];
     const double scale = std::pow(10.0, column.decimals);
-    std::size_t rows_with_value = 0;
-    for (const TableRow& row : table.rows) {
-      const CellSummary s = SummariseCell(row.values[c]);
+    std::vector<std::size_t> rows_with_value(groups, 0);
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+      const CellSummary s = SummariseCell(table.rows[r].values[c]);
       if (s.count == 0) continue;
-      ++rows_with_value;
+      std::optional<double>& b = best[group[r]][c];
+      ++rows_with_value[group[r]];
       const double rounded = std::round(s.mean * scale);
       const bool better = column.direction == MetricDirection::kLowerIsBetter
-                              ? rounded < best[c].value_or(rounded + 1.0)
-                              : rounded > best[c].value_or(rounded - 1.0);
-      if (better) best[c] = rounded;
+                              ? rounded < b.value_or(rounded + 1.0)
+                              : rounded > b.value_or(rounded - 1.0);
+      if (better) b = rounded;
     }
-    if (rows_with_value < 2) best[c].reset();
+    for (std::size_t g = 0; g < groups; ++g) {
+      if (rows_with_value[g] < 2) best[g][c].reset();
+    }
   }
   return best;
+}
+
+// Which cells are bold: bold[r][c].
+std::vector<std::vector<bool>> BoldCells(const ResultsTable& table) {
+  const std::vector<std::size_t> group = RowGroups(table);
+  const BestValues best = BestPerGroupAndColumn(table, group);
+  std::vector<std::vector<bool>> bold(table.rows.size(),
+                                      std::vector<bool>(table.columns.size(), false));
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    for (std::size_t c = 0; c < table.columns.size(); ++c) {
+      const CellSummary s = SummariseCell(table.rows[r].values[c]);
+      const std::optional<double>& b = best[group[r]][c];
+      bold[r][c] = s.count > 0 && b &&
+                   std::round(s.mean * std::pow(10.0, table.columns[c].decimals)) == *b;
+    }
+  }
+  return bold;
 }
 
 struct Markup {
   std::string plus_minus, missing, bold_open, bold_close;
 };
 
-// "mean ± std" of row r, column c, and whether it is the column's best.
+// "mean ± std" of row r, column c, bold when it is its group's best.
 std::string FormatCell(const ResultsTable& table, std::size_t r, std::size_t c,
-                       const std::vector<std::optional<double>>& best, const Markup& markup) {
+                       const std::vector<std::vector<bool>>& bold, const Markup& markup) {
   const TableColumn& column = table.columns[c];
   const CellSummary s = SummariseCell(table.rows[r].values[c]);
   if (s.count == 0) return markup.missing;
   std::string text = Fixed(s.mean, column.decimals);
   if (s.count > 1) text += markup.plus_minus + Fixed(s.std_dev, column.decimals);
-  const bool is_best =
-      best[c] && std::round(s.mean * std::pow(10.0, column.decimals)) == *best[c];
-  return is_best ? markup.bold_open + text + markup.bold_close : text;
+  return bold[r][c] ? markup.bold_open + text + markup.bold_close : text;
 }
 
 std::string EscapeMarkdown(const std::string& text) {
@@ -106,7 +146,7 @@ std::string EscapeCsv(const std::string& text) {
 }
 
 std::string RenderMarkdown(const ResultsTable& table) {
-  const auto best = BestPerColumn(table);
+  const auto bold = BoldCells(table);
   const Markup markup{" ± ", "–", "**", "**"};
   std::ostringstream out;
   out << '|';
@@ -123,7 +163,7 @@ std::string RenderMarkdown(const ResultsTable& table) {
     out << '|';
     for (const std::string& key : table.rows[r].keys) out << ' ' << EscapeMarkdown(key) << " |";
     for (std::size_t c = 0; c < table.columns.size(); ++c) {
-      out << ' ' << FormatCell(table, r, c, best, markup) << " |";
+      out << ' ' << FormatCell(table, r, c, bold, markup) << " |";
     }
     out << '\n';
   }
@@ -131,7 +171,7 @@ std::string RenderMarkdown(const ResultsTable& table) {
 }
 
 std::string RenderLatex(const ResultsTable& table) {
-  const auto best = BestPerColumn(table);
+  const auto bold = BoldCells(table);
   const Markup markup{" $\\pm$ ", "--", "\\textbf{", "}"};
   std::ostringstream out;
   out << "\\begin{tabular}{" << std::string(table.key_headers.size(), 'l')
@@ -153,7 +193,7 @@ std::string RenderLatex(const ResultsTable& table) {
     cells.clear();
     for (const std::string& key : table.rows[r].keys) cells.push_back(EscapeLatex(key));
     for (std::size_t c = 0; c < table.columns.size(); ++c) {
-      cells.push_back(FormatCell(table, r, c, best, markup));
+      cells.push_back(FormatCell(table, r, c, bold, markup));
     }
     emit_row(cells);
   }

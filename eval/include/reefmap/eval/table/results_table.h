@@ -29,6 +29,10 @@ struct ResultsTable {
   std::vector<std::string> key_headers;  // leading text columns, e.g. {"dataset", "method"}
   std::vector<TableColumn> columns;
   std::vector<TableRow> rows;
+  // Rows whose first group_key_count keys are equal form a group (e.g. 1: one dataset), and the
+  // best value is bold within each group: methods compete on the same data, not across
+  // datasets. 0: the whole table is one group.
+  std::size_t group_key_count = 0;
 
   // Row shapes match the headers and columns, decimals in [0, 12]; the message names the row.
   Status Validate() const;
@@ -43,8 +47,9 @@ struct CellSummary {
 CellSummary SummariseCell(const std::vector<double>& values);
 
 // The table as text. Markdown and LaTeX print "mean ± std" (just the mean for one seed, a dash
-// for none) rounded to the column's decimals; the best rounded mean of a column is bold in
-// every row that reaches it, when at least two rows have a value. CSV prints per metric the
+// for none) rounded to the column's decimals; the best rounded mean of a column within a row
+// group (group_key_count) is bold in every row of the group that reaches it, when at least two
+// rows of the group have a value. CSV prints per metric the
 // columns "<name> [unit] mean", "… std" and "… n" at full precision, without markup.
 // Throws InputError when the table is invalid.
 std::string RenderTable(const ResultsTable& table, TableFormat format);
