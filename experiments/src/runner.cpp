@@ -134,7 +134,7 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
       report.map_semantics = EvaluateMapSemantics(cloud, truth, info.classes, MapSemanticsOptions{});
     }
     if (info.classes.size() >= 2 && Wants(run, "class_area")) {
-      report.class_area = EvaluateClassArea(cloud, truth, info.classes);
+      report.class_area = EvaluateClassArea(cloud, truth, info.classes, ClassAreaOptions{}, rng);
     }
   }
   if (evaluate_segmentation) report.frame_segmentation = segmentation.Result();

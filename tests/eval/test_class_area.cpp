@@ -49,5 +49,43 @@ TEST(ClassArea, HandMadeCase) {
   EXPECT_NEAR(r.mean_relative_error, (0.1 + 0.25) / 2.0, 1e-6);
 }
 
+// Overlapping surfels: Σπr² counts the overlap twice, coverage does not. A 1 m² coral square
+// tiled by surfels 10 cm apart with 10 cm radii (each disc 0.0314 m², three times its cell),
+// the left half labelled coral, the right half rock.
+TEST(ClassArea, CoverageDoesNotDoubleCountOverlappingDiscs) {
+  TriangleMesh mesh;
+  AddSquare(&mesh, 0.0f, 0.0f, 0.0f, 1.0f, 1);
+  const GroundTruthSurface gt(mesh, {1, 1});
+  const ClassList classes({{1, "coral"}, {2, "rock"}});
+  MapCloud map;
+  testing::AddElementGrid(&map, 0.05f, 0.05f, 0.0f, 0.9f, 0.1f, 1);  // 10 × 10 centres
+  for (MapElement& e : map.elements) {
+    e.radius_m = 0.1f;
+    e.area_m2 = static_cast<float>(M_PI * 0.01);
+    if (e.p_W.x() > 0.5f) e.label = 2;
+  }
+  const ClassAreaResult sum = EvaluateClassArea(map, gt, classes);
+  EXPECT_NEAR(sum.map_labelled_area_m2, 100 * M_PI * 0.01, 1e-4);  // 3.14 m² on a 1 m² square
+  std::mt19937_64 rng(2);
+  const ClassAreaResult cover = EvaluateClassArea(map, gt, classes, ClassAreaOptions{}, rng);
+  EXPECT_NEAR(cover.map_labelled_area_m2, 1.0, 1e-9);  // every sample covered, once
+  // Nearest disc decides: the boundary between the label halves lies at x = 0.5.
+  EXPECT_NEAR(cover.classes[0].map_area_m2, 0.5, 0.01);
+  EXPECT_NEAR(cover.classes[1].map_area_m2, 0.5, 0.01);
+  EXPECT_NEAR(cover.classes[0].gt_area_m2, 1.0, 1e-6);
+  EXPECT_NEAR(cover.classes[0].relative_error, 0.5, 0.01);
+  // Only part of the square mapped: coverage is that part.
+  MapCloud half;
+  for (const MapElement& e : map.elements)
+    if (e.p_W.x() < 0.5f) half.elements.push_back(e);
+  for (MapElement& e : half.elements) e.radius_m = 0.05f;  // no longer reaching past x = 0.5
+  const ClassAreaResult part = EvaluateClassArea(half, gt, classes, ClassAreaOptions{}, rng);
+  // Covered: the discs reach x = 0.5, the 5 cm threshold 0.55.
+  EXPECT_NEAR(part.classes[0].map_area_m2, 0.55, 0.02);
+  ClassAreaOptions bad;
+  bad.coverage_threshold_m = 0.0;
+  EXPECT_THROW(EvaluateClassArea(map, gt, classes, bad, rng), InputError);
+}
+
 }  // namespace
 }  // namespace reefmap

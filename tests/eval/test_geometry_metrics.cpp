@@ -63,6 +63,36 @@ TEST(GeometryMetrics, ShiftAlongTheNormalIsTheAccuracyAndGatesCompleteness) {
   EXPECT_EQ(r.thresholds[0].fscore, 0.0);
 }
 
+// Surfels 10 cm apart with 7.1 cm discs tile the square: their discs cover it all, their
+// centres do not.
+TEST(GeometryMetrics, SurfelDiscsCoverWhatTheirCentresDoNot) {
+  const GroundTruthSurface gt = UnitSquare();
+  MapCloud map;
+  AddElementGrid(&map, 0.0f, 0.0f, 0.0f, 1.0f, 0.1f, 0);
+  for (MapElement& e : map.elements) e.radius_m = 0.0711f;  // > half the diagonal, 7.07 cm
+  std::mt19937_64 rng(4);
+  const GeometryResult discs = EvaluateGeometry(map, gt, GeometryOptions{}, rng);
+  for (const ThresholdScores& t : discs.thresholds) EXPECT_EQ(t.completeness, 1.0) << t.threshold_m;
+  GeometryOptions centres;
+  centres.completeness_elements = CompletenessElements::kCentres;
+  const GeometryResult points = EvaluateGeometry(map, gt, centres, rng);
+  // τ = 1 cm: π·0.01² per 0.01 m² cell ≈ 3.1 % (edges: the grid overhangs nothing).
+  EXPECT_NEAR(points.thresholds[0].completeness, M_PI * 0.01 * 0.01 / 0.01, 0.01);
+  // Discs lifted 3 cm off the surface: covered at 5 cm, not at 2 cm; precision unchanged.
+  for (MapElement& e : map.elements) e.p_W.z() = 0.03f;
+  const GeometryResult lifted = EvaluateGeometry(map, gt, GeometryOptions{}, rng);
+  EXPECT_EQ(lifted.thresholds[1].completeness, 0.0);
+  EXPECT_EQ(lifted.thresholds[2].completeness, 1.0);
+  EXPECT_EQ(lifted.thresholds[1].precision, 0.0);
+  // Elements without a normal stay points whatever their radius.
+  for (MapElement& e : map.elements) {
+    e.p_W.z() = 0.0f;
+    e.n_W.setZero();
+  }
+  const GeometryResult unoriented = EvaluateGeometry(map, gt, GeometryOptions{}, rng);
+  EXPECT_NEAR(unoriented.thresholds[0].completeness, points.thresholds[0].completeness, 0.01);
+}
+
 // Two squares of 1 m² and 0.25 m²; the map covers only the large one.
 TEST(GeometryMetrics, CompletenessIsAreaWeightedOverObservedTriangles) {
   TriangleMesh mesh;

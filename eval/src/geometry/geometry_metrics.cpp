@@ -1,5 +1,6 @@
 #include "reefmap/eval/geometry/geometry_metrics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -21,7 +22,31 @@ Status GeometryOptions::Validate() const {
                            ")");
     }
   }
+  if (!(max_disc_radius_m >= 0.0) || !std::isfinite(max_disc_radius_m)) {
+    return Status::Error("max_disc_radius_m must be finite and >= 0");
+  }
   return sampling.Validate().WithContext("sampling.");
+}
+
+ElementDiscs CollectElementDiscs(const MapCloud& map, bool as_discs, double max_radius_m) {
+  ElementDiscs out;
+  out.centres.reserve(map.elements.size());
+  for (std::size_t i = 0; i < map.elements.size(); ++i) {
+    const MapElement& e = map.elements[i];
+    if (!e.p_W.allFinite()) {
+      ++out.num_invalid;
+      continue;
+    }
+    const Eigen::Vector3d n = e.n_W.cast<double>();
+    const bool oriented = as_discs && n.allFinite() && n.norm() > 0.5 && std::isfinite(e.radius_m);
+    const double r = oriented ? std::clamp(static_cast<double>(e.radius_m), 0.0, max_radius_m) : 0.0;
+    out.centres.push_back(e.p_W.cast<double>());
+    out.normals.push_back(oriented ? n.normalized() : Eigen::Vector3d::Zero());
+    out.radii.push_back(r);
+    out.element.push_back(i);
+    out.max_radius_m = std::max(out.max_radius_m, r);
+  }
+  return out;
 }
 
 GeometryResult EvaluateGeometry(const MapCloud& map, const GroundTruthSurface& ground_truth,
@@ -30,15 +55,10 @@ GeometryResult EvaluateGeometry(const MapCloud& map, const GroundTruthSurface& g
   const double nan = std::numeric_limits<double>::quiet_NaN();
   GeometryResult result;
 
-  std::vector<Eigen::Vector3d> positions;
-  positions.reserve(map.elements.size());
-  for (const MapElement& e : map.elements) {
-    if (e.p_W.allFinite()) {
-      positions.push_back(e.p_W.cast<double>());
-    } else {
-      ++result.num_invalid_elements;
-    }
-  }
+  const bool discs = options.completeness_elements == CompletenessElements::kDiscs;
+  const ElementDiscs elements = CollectElementDiscs(map, discs, options.max_disc_radius_m);
+  const std::vector<Eigen::Vector3d>& positions = elements.centres;
+  result.num_invalid_elements = elements.num_invalid;
   result.num_elements = positions.size();
 
   std::vector<double> distances(positions.size());
@@ -55,7 +75,8 @@ GeometryResult EvaluateGeometry(const MapCloud& map, const GroundTruthSurface& g
 
   // Distance from each sample to the map, known only up to the largest threshold.
   const double max_threshold = options.thresholds_m.back();
-  const PointHashGrid grid(positions, max_threshold);
+  const PointHashGrid grid(positions, elements.normals, elements.radii,
+                           max_threshold + elements.max_radius_m);
   std::vector<double> sample_distances(samples.points.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(samples.points.size()); ++i) {

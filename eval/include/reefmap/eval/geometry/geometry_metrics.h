@@ -3,7 +3,11 @@
 //
 // Accuracy: exact distance from every map element to the ground-truth surface (all of it, not
 // only the observed part). Completeness at τ: the fraction of the observed ground-truth area
-// within τ of some map element (area-weighted through uniform surface samples). Precision at τ:
+// within τ of some map element (area-weighted through uniform surface samples). An element
+// covers what its disc covers (centre, normal, radius: a surfel's disc, half a voxel for voxel
+// maps with normals; elements without a normal are points) — counting only element centres
+// (kCentres) under-reports maps of few large elements: a surfel map with 5 cm discs scores low
+// at τ = 1 cm although its discs lie on the surface. Precision at τ:
 // the fraction of map elements within τ of the surface. F-score: their harmonic mean.
 
 #include <cstddef>
@@ -18,10 +22,17 @@
 
 namespace reefmap {
 
+enum class CompletenessElements {
+  kCentres,  // distance from a sample to the nearest element centre
+  kDiscs,    // distance to the nearest element disc (default)
+};
+
 struct GeometryOptions {
   // Thresholds τ of completeness, precision and F-score, metres (strictly increasing).
   std::vector<double> thresholds_m = {0.01, 0.02, 0.05};
   SurfaceSamplingOptions sampling;  // samples of the observed surface for completeness
+  CompletenessElements completeness_elements = CompletenessElements::kDiscs;
+  double max_disc_radius_m = 0.25;  // larger element radii are clipped to this, metres
 
   Status Validate() const;
 };
@@ -42,6 +53,18 @@ struct GeometryResult {
   double sample_density_per_m2 = 0.0;
   std::vector<ThresholdScores> thresholds;  // one per GeometryOptions::thresholds_m
 };
+
+// The map's finite elements as discs for coverage queries (PointHashGrid): normals are zero
+// (points) for elements without a unit normal or when `as_discs` is false; radii are clipped
+// to max_radius_m. element[i] is the MapCloud index of entry i.
+struct ElementDiscs {
+  std::vector<Eigen::Vector3d> centres, normals;
+  std::vector<double> radii;
+  std::vector<std::size_t> element;
+  std::size_t num_invalid = 0;  // elements with a non-finite position, left out
+  double max_radius_m = 0.0;    // largest radius kept
+};
+ElementDiscs CollectElementDiscs(const MapCloud& map, bool as_discs, double max_radius_m);
 
 // Evaluates `map` against `ground_truth`; `rng` draws the completeness samples.
 // Throws InputError for invalid options.

@@ -1,6 +1,12 @@
 #pragma once
 // Surface area per class (e.g. coral cover): the map's area per predicted label against the
 // observed ground-truth area per class.
+//
+// The map's area per class is measured as coverage by default: the observed ground-truth
+// surface is sampled uniformly, each sample within coverage_threshold_m of an element's disc
+// takes the label of the nearest one, and a class's area is its samples' share of the observed
+// area. Summing each element's own area (kElementSum, Σπr² for surfels) double-counts
+// overlapping discs — surfel maps overlap by design — and counts area no ground truth has.
 
 #include <cstdint>
 #include <string>
@@ -8,14 +14,30 @@
 
 #include "reefmap/core/class_list.h"
 #include "reefmap/core/mapping/mapper.h"
+#include <random>
+
 #include "reefmap/eval/geometry/ground_truth_surface.h"
+#include "reefmap/eval/geometry/surface_sampling.h"
 
 namespace reefmap {
+
+enum class ClassAreaMethod {
+  kCoverage,    // labelled coverage of the observed surface (default)
+  kElementSum,  // Σ MapElement::area_m2 per label
+};
+
+struct ClassAreaOptions {
+  ClassAreaMethod method = ClassAreaMethod::kCoverage;
+  double coverage_threshold_m = 0.05;  // a sample within this of an element disc is covered
+  double max_disc_radius_m = 0.25;     // element radii are clipped to this, metres
+  SurfaceSamplingOptions sampling;     // samples of the observed surface (kCoverage)
+  Status Validate() const;
+};
 
 struct ClassAreaEntry {
   std::uint16_t id = 0;
   std::string name;
-  double map_area_m2 = 0.0;     // sum of MapElement::area_m2 of elements labelled with the class
+  double map_area_m2 = 0.0;     // map area labelled with the class (see ClassAreaMethod)
   double gt_area_m2 = 0.0;      // sum of the observed ground-truth triangle areas of the class
   double error_m2 = 0.0;        // map − ground truth (signed)
   double abs_error_m2 = 0.0;    // |map − ground truth|
@@ -32,7 +54,11 @@ struct ClassAreaResult {
   double mean_relative_error = 0.0;     // over classes with ground-truth area > 0 (NaN: none)
 };
 
-// Throws InputError for an invalid class list.
+// Throws InputError for an invalid class list or options. `rng` draws the coverage samples.
+ClassAreaResult EvaluateClassArea(const MapCloud& map, const GroundTruthSurface& ground_truth,
+                                  const ClassList& classes, const ClassAreaOptions& options,
+                                  std::mt19937_64& rng);
+// kElementSum, which needs no samples.
 ClassAreaResult EvaluateClassArea(const MapCloud& map, const GroundTruthSurface& ground_truth,
                                   const ClassList& classes);
 
