@@ -8,11 +8,17 @@
 // within 2× of Open3D's ScalableTSDFVolume at the same voxel size ("voxel_geometry" is the
 // like-for-like case: no labels, as Open3D has none).
 //
+// The surfel ablation runs on the same frames: the pixel-surfel mapper (argument: pixel_stride)
+// against the SLIC surfel mapper (argument: grid_size_px, one SLIC thread), with the same
+// fusion, keyframe and semantic options and per-stage counters; BM_PixelBlocks times the block
+// extraction alone.
+//
 // One iteration integrates the next frame into a map that keeps growing, as in a sequence.
 // Run: bench_baselines --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -20,6 +26,7 @@
 #include <vector>
 
 #include "reefmap/core/baselines/octomap_mapper.h"
+#include "reefmap/core/baselines/pixel_surfel_mapper.h"
 #include "reefmap/core/baselines/voxel_mapper.h"
 #ifdef REEFMAP_HAVE_OPEN3D
 #include "reefmap/core/baselines/open3d_tsdf_mapper.h"
@@ -83,19 +90,32 @@ const std::vector<Frame>& Frames() {
 
 using Factory = std::function<std::unique_ptr<Mapper>(float voxel_m)>;
 
-void RunIntegration(benchmark::State& state, const Factory& make) {
-  const float voxel_m = float(state.range(0)) / 100.0f;
+// `stage_counters`: also report the mean ms per frame of the named stages.
+void RunMapper(benchmark::State& state, std::unique_ptr<Mapper> mapper,
+               const std::vector<std::string>& stage_counters = {}) {
   const std::vector<Frame>& frames = Frames();
-  std::unique_ptr<Mapper> mapper = make(voxel_m);
+  std::vector<double> stage_ms(stage_counters.size(), 0.0);
   std::size_t next = 0;
   for (auto _ : state) {
     const IntegrateResult r = mapper->Integrate(frames[next % frames.size()]);
     if (!r.status.ok()) state.SkipWithError(r.status.message().c_str());
+    for (const auto& [name, ms] : r.timings.stages_ms) {
+      for (std::size_t i = 0; i < stage_counters.size(); ++i) {
+        if (name == stage_counters[i]) stage_ms[i] += ms;
+      }
+    }
     ++next;
+  }
+  for (std::size_t i = 0; i < stage_counters.size(); ++i) {
+    state.counters[stage_counters[i] + "_ms"] = stage_ms[i] / double(std::max<std::size_t>(next, 1));
   }
   const MapperStats stats = mapper->Stats();
   state.counters["map_MB"] = double(stats.map_bytes) / (1024.0 * 1024.0);
   state.counters["elements"] = double(stats.num_elements);
+}
+
+void RunIntegration(benchmark::State& state, const Factory& make) {
+  RunMapper(state, make(float(state.range(0)) / 100.0f));
 }
 
 void BM_OctoMap(benchmark::State& state) {
@@ -133,6 +153,43 @@ void BM_VoxelGeometry(benchmark::State& state) {
 REEFMAP_BASELINE_BENCH(BM_OctoMap);
 REEFMAP_BASELINE_BENCH(BM_Voxel);
 REEFMAP_BASELINE_BENCH(BM_VoxelGeometry);
+
+// Argument: pixel_stride (pixel surfels) or grid_size_px (SLIC surfels), pixels. "superpixels"
+// is SLIC for the surfel mapper and the block extraction for the pixel surfels.
+const std::vector<std::string> kSurfelStages = {"superpixels", "association", "fusion",
+                                                "initialisation"};
+
+void BM_PixelSurfel(benchmark::State& state) {
+  PixelSurfelMapperOptions o;
+  o.pixel_stride = int(state.range(0));
+  RunMapper(state, std::make_unique<PixelSurfelMapper>(BenchCamera(), BenchClasses(), o),
+            kSurfelStages);
+}
+
+void BM_Surfel(benchmark::State& state) {
+  SurfelMapperOptions o;
+  o.superpixels.grid_size_px = int(state.range(0));
+  o.superpixels.num_threads = 1;
+  RunMapper(state, std::make_unique<SurfelMapper>(BenchCamera(), BenchClasses(), o), kSurfelStages);
+}
+
+// The block extraction alone (the pixel surfels' "superpixels" stage) on the first frame.
+void BM_PixelBlocks(benchmark::State& state) {
+  PixelSurfelMapperOptions o;
+  o.pixel_stride = int(state.range(0));
+  const Frame& frame = Frames().front();
+  SuperpixelImage blocks;
+  for (auto _ : state) {
+    ExtractPixelBlocks(frame, BenchCamera(), o, &blocks);
+    benchmark::DoNotOptimize(blocks.superpixels.data());
+  }
+  state.counters["blocks"] = double(blocks.superpixels.size());
+}
+BENCHMARK(BM_PixelBlocks)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
+
+BENCHMARK(BM_PixelSurfel)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Iterations(kFrames)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Surfel)->Arg(4)->Arg(8)->Iterations(kFrames)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 #ifdef REEFMAP_HAVE_OPEN3D
 void BM_Open3D(benchmark::State& state) {

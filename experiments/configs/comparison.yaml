@@ -1,7 +1,8 @@
-# The full comparison: the semantic surfel mapper against semantic OctoMap and the voxel TSDF
-# (and Open3D where installed) on the room, the coral reef and the sinusoidal seabed, at three
-# depth-noise levels, three resolutions for the baselines, every fusion model for the surfels,
-# three seeds. Hours on 2 cores: split it with --shard i/N and merge with `reefmap table`.
+# The full comparison: the semantic surfel mapper against its pixel-surfel ablation (one surfel
+# per 4- or 8-px block), semantic OctoMap and the voxel TSDF (and Open3D where installed) on the
+# room, the coral reef and the sinusoidal seabed, at three depth-noise levels, three resolutions
+# for the baselines, every fusion model for the surfels, three seeds. Hours on 2 cores: split
+# it with --shard i/N and merge with `reefmap table`.
 #   ./build/reefmap run experiments/configs/comparison.yaml --jobs 2
 experiment: comparison
 definitions:
@@ -23,6 +24,9 @@ methods:
   - name: surfel_thesis
     mapper: surfel
     semantics: {model: binary_logodds, ism_log_odds: thesis_printed}
+  - name: pixel_surfel  # the ablation: one surfel per pixel block instead of per superpixel
+    mapper: pixel_surfel
+    sweep: {options.pixel_stride: [4, 8]}
   - name: octomap
     mapper: octomap
     options: {max_range_m: 8.0}

@@ -9,6 +9,7 @@
 
 #include "reefmap/core/status.h"
 #include "reefmap/experiments/config_dir.h"
+#include "reefmap/experiments/segmentation_source.h"
 
 namespace reefmap {
 namespace fs = std::filesystem;
@@ -245,6 +246,7 @@ std::vector<MethodSpec> ParseMethods(const YAML::Node& list, const fs::path& fil
       v.options = b["options"];
       v.semantics = b["semantics"];
       v.segmentation = b["segmentation"];
+      ResolveSegmentationPaths(v.segmentation, file);  // folder / class_map beside this config
       v.name = FolderSafe(base.name + suffix);
       out.push_back(std::move(v));
     });

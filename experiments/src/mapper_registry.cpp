@@ -2,6 +2,7 @@
 
 #include "options/option_bindings.h"
 #include "reefmap/core/baselines/octomap_mapper.h"
+#include "reefmap/core/baselines/pixel_surfel_mapper.h"
 #include "reefmap/core/baselines/voxel_mapper.h"
 #include "reefmap/core/mapping/surfel_mapper.h"
 
@@ -91,11 +92,27 @@ CreatedMapper MakeSurfel(const YAML::Node& options, const YAML::Node& semantics,
   return created;
 }
 
+CreatedMapper MakePixelSurfel(const YAML::Node& options, const YAML::Node& semantics,
+                              const OptionsSource& source, const MapperContext& context) {
+  CreatedMapper created;
+  YAML::Node resolved_options, resolved_semantics;
+  PixelSurfelMapperOptions o =
+      ReadMapperOptions<PixelSurfelMapperOptions>(options, source, &resolved_options);
+  o.surfel.semantics = ReadSemantics(semantics, source, context.classes, &resolved_semantics);
+  created.mapper =
+      std::make_unique<PixelSurfelMapper>(context.camera, context.classes, o, context.seed);
+  created.resolved["options"] = resolved_options;
+  created.resolved["semantics"] = resolved_semantics;
+  return created;
+}
+
 }  // namespace
 
 const std::vector<MapperEntry>& MapperCatalog() {
   static const std::vector<MapperEntry> kCatalog = {
       {"surfel", "superpixel surfels on a keyframe pose graph (thesis §4.3–4.4)", MakeSurfel},
+      {"pixel_surfel", "one surfel per pixel block, no superpixels (ablation of surfel)",
+       MakePixelSurfel},
       {"octomap", "semantic OctoMap occupancy octree (baseline)",
        MakeBaseline<OctoMapMapper, OctoMapMapperOptions>},
       {"voxel", "hashed-block semantic TSDF with marching cubes (baseline)",

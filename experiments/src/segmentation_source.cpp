@@ -1,16 +1,20 @@
 #include "reefmap/experiments/segmentation_source.h"
 
+#include "reefmap/experiments/config_dir.h"
 #include "reefmap/experiments/options_binding.h"
 
 namespace reefmap {
+
+namespace fs = std::filesystem;
 
 SegmentationSource ParseSegmentationSource(const std::string& name) {
   if (name == "sequence") return SegmentationSource::kSequence;
   if (name == "ground_truth") return SegmentationSource::kGroundTruth;
   if (name == "colour_threshold") return SegmentationSource::kColourThreshold;
+  if (name == "files") return SegmentationSource::kFiles;
   if (name == "none") return SegmentationSource::kNone;
   throw InputError("unknown segmentation source '" + name +
-                   "' (expected sequence, ground_truth, colour_threshold or none)");
+                   "' (expected sequence, ground_truth, colour_threshold, files or none)");
 }
 
 std::string ToString(SegmentationSource source) {
@@ -18,6 +22,7 @@ std::string ToString(SegmentationSource source) {
     case SegmentationSource::kSequence: return "sequence";
     case SegmentationSource::kGroundTruth: return "ground_truth";
     case SegmentationSource::kColourThreshold: return "colour_threshold";
+    case SegmentationSource::kFiles: return "files";
     case SegmentationSource::kNone: return "none";
   }
   return "?";
@@ -40,6 +45,36 @@ void Bind(FieldBinder& b, SegmentationSourceOptions& o) {
   b.Field("object_class", o.object_class);
   b.Field("background_class", o.background_class);
   b.Nested("colour_threshold", [&](FieldBinder& c) { Bind(c, o.colour_threshold); });
+  b.Field("folder", o.files.folder);
+  b.Enum("kind", o.files.kind, [](SegmentationFileKind k) { return ToString(k); },
+         ParseSegmentationFileKind);
+  b.Field("class_map", o.files.class_map);
+  b.Enum("naming", o.files.naming, [](SegmentationFileNaming n) { return ToString(n); },
+         ParseSegmentationFileNaming);
+  b.Field("index_digits", o.files.index_digits);
+  b.Field("ignore_unmapped_ids", o.files.ignore_unmapped_ids);
+  b.Field("probability_sum_tolerance", o.files.probability_sum_tolerance);
+  b.Field("black_max_value", o.files.black_max_value);
+}
+
+// `path` relative to the folder of `file`, else to the shipped configs, made absolute.
+fs::path ResolveBeside(const std::string& path, const fs::path& file) {
+  const fs::path p(path);
+  if (p.is_absolute()) return p.lexically_normal();
+  const fs::path beside = file.parent_path() / p;
+  if (fs::exists(beside)) return fs::absolute(beside).lexically_normal();
+  const fs::path shipped = ExperimentConfigDir() / p;
+  if (fs::exists(shipped)) return fs::absolute(shipped).lexically_normal();
+  return fs::absolute(beside).lexically_normal();  // reported as missing by the reader
+}
+
+// "file:line: methods[x].segmentation.key" for messages (line when the block has the key).
+std::string KeyWhere(const YAML::Node& block, const OptionsSource& src, const std::string& key) {
+  std::string where = src.file.string();
+  if (!key.empty() && block && block.IsMap() && block[key]) {
+    where += ":" + std::to_string(block[key].Mark().line + 1);
+  }
+  return where + ": " + src.context + "segmentation" + (key.empty() ? "" : "." + key);
 }
 
 std::uint16_t ClassId(const ClassList& classes, const std::string& name, const OptionsSource& src,
@@ -52,6 +87,41 @@ std::uint16_t ClassId(const ClassList& classes, const std::string& name, const O
                      name + "' in the sequence (" + known + ")");
   }
   return classes[*index].id;
+}
+
+// Checks and loads the files source: paths, class map or mask classes, then the source itself.
+void ReadFileSource(const YAML::Node& block, const OptionsSource& source, const ClassList& classes,
+                    SegmentationSourceOptions* o) {
+  SegmentationFilesOptions& f = o->files;
+  if (f.folder.empty()) throw InputError(KeyWhere(block, source, "") + ": source files needs folder");
+  f.folder = ResolveBeside(f.folder, source.file).string();
+  if (!fs::is_directory(f.folder)) {
+    throw InputError(KeyWhere(block, source, "folder") + ": " + f.folder + " is not a folder");
+  }
+  BinaryMaskOptions mask;
+  if (f.kind == SegmentationFileKind::kBinaryMask) {
+    if (!f.class_map.empty()) {
+      throw InputError(KeyWhere(block, source, "class_map") +
+                       ": kind binary_mask takes object_class and background_class, not a class map");
+    }
+    if (o->object_class.empty() || o->background_class.empty()) {
+      throw InputError(KeyWhere(block, source, "kind") +
+                       ": kind binary_mask needs object_class (black pixels) and background_class");
+    }
+    mask.object_class_id = ClassId(classes, o->object_class, source, "object_class");
+    mask.background_class_id = ClassId(classes, o->background_class, source, "background_class");
+  } else {
+    if (f.class_map.empty()) {
+      throw InputError(KeyWhere(block, source, "kind") + ": kind " + ToString(f.kind) +
+                       " needs class_map (segmenter ids → class names)");
+    }
+    f.class_map = ResolveBeside(f.class_map, source.file).string();
+  }
+  try {
+    o->file_source = std::make_shared<const SegmentationFileSource>(f, classes, mask);
+  } catch (const InputError& e) {
+    throw InputError(KeyWhere(block, source, "") + ": " + e.what());
+  }
 }
 
 }  // namespace
@@ -74,7 +144,25 @@ SegmentationSourceOptions ReadSegmentationSource(const YAML::Node& block,
         .WithContext(source.file.string() + ": " + source.context + "segmentation.colour_threshold.")
         .ThrowIfError();
   }
+  if (o.source == SegmentationSource::kFiles) {
+    ReadFileSource(block, source, classes, &o);
+    (*resolved)["folder"] = o.files.folder;
+    (*resolved)["class_map"] = o.files.class_map;
+  } else if (!o.files.folder.empty() || !o.files.class_map.empty()) {
+    throw InputError(KeyWhere(block, source, o.files.folder.empty() ? "class_map" : "folder") +
+                     ": only used by source files (source is " + ToString(o.source) + ")");
+  }
   return o;
+}
+
+void ResolveSegmentationPaths(YAML::Node block, const fs::path& config_file) {
+  if (!block || !block.IsMap()) return;
+  for (const char* key : {"folder", "class_map"}) {
+    const YAML::Node value = block[key];
+    if (value && value.IsScalar() && !value.Scalar().empty()) {
+      block[key] = ResolveBeside(value.Scalar(), config_file).string();
+    }
+  }
 }
 
 Status ApplySegmentationSource(const SegmentationSourceOptions& options, Frame* frame) {
@@ -95,6 +183,12 @@ Status ApplySegmentationSource(const SegmentationSourceOptions& options, Frame* 
       frame->labels = labels;
       break;
     }
+    case SegmentationSource::kFiles:
+      if (!options.file_source) {
+        return Status::Error(where + "segmentation source files was not loaded by ReadSegmentationSource");
+      }
+      options.file_source->Apply(frame);
+      return Status::Ok();
     case SegmentationSource::kNone:
       frame->labels.release();
       break;

@@ -56,7 +56,8 @@ TEST(ShippedConfigs, EveryExperimentLoadsAndExpands) {
   }
   const ExperimentConfig comparison = LoadExperimentConfig(kConfigs / "comparison.yaml", MapperNames());
   EXPECT_EQ(comparison.datasets.size(), 9u);  // 3 scenes × 3 noise levels
-  EXPECT_EQ(comparison.methods.size(), 11u);  // 4 fusion models + thesis preset + 3 + 3 resolutions
+  // 4 fusion models + thesis preset + 2 pixel strides + 3 + 3 resolutions
+  EXPECT_EQ(comparison.methods.size(), 13u);
 }
 
 }  // namespace

@@ -88,8 +88,10 @@ void Bind(FieldBinder& b, PoseGraphOptimizerOptions& o) {
   b.Field("num_threads", o.num_threads);
 }
 
-void Bind(FieldBinder& b, SurfelMapperOptions& o) {
-  b.Nested("superpixels", [&](FieldBinder& c) { Bind(c, o.superpixels); });
+namespace {
+
+// SurfelMapperOptions without its superpixels (shared with the pixel-surfel mapper).
+void BindSurfelPipeline(FieldBinder& b, SurfelMapperOptions& o) {
   b.Nested("fusion", [&](FieldBinder& c) { Bind(c, o.fusion); });
   b.Nested("pruning", [&](FieldBinder& c) { Bind(c, o.pruning); });
   b.Nested("keyframes", [&](FieldBinder& c) { Bind(c, o.keyframes); });
@@ -101,6 +103,24 @@ void Bind(FieldBinder& b, SurfelMapperOptions& o) {
   b.Field("odometry_translation_sigma_m", o.odometry_translation_sigma_m);
   b.Field("odometry_rotation_sigma_deg", o.odometry_rotation_sigma_deg);
   b.Field("disc_mesh_segments", o.disc_mesh_segments);
+}
+
+}  // namespace
+
+void Bind(FieldBinder& b, SurfelMapperOptions& o) {
+  b.Nested("superpixels", [&](FieldBinder& c) { Bind(c, o.superpixels); });
+  BindSurfelPipeline(b, o);
+}
+
+void Bind(FieldBinder& b, PixelSurfelMapperOptions& o) {
+  b.Field("pixel_stride", o.pixel_stride);
+  BindOptionalEnum(b, "position", o.position, ParsePixelSurfelPosition,
+                   "centre_pixel or valid_mean");
+  b.Field("min_valid_fraction", o.min_valid_fraction);
+  b.Field("max_depth_step_ratio", o.max_depth_step_ratio);
+  b.Field("min_view_cos", o.min_view_cos);
+  b.Field("max_radius_view_factor", o.max_radius_view_factor);
+  BindSurfelPipeline(b, o.surfel);
 }
 
 void Bind(FieldBinder& b, SemanticOptions& o) {

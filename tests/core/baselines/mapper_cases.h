@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "reefmap/core/baselines/octomap_mapper.h"
+#include "reefmap/core/baselines/pixel_surfel_mapper.h"
 #include "reefmap/core/baselines/voxel_mapper.h"
 #include "reefmap/core/mapping/mapper.h"
 #include "reefmap/core/mapping/surfel_mapper.h"
@@ -56,6 +57,13 @@ inline std::vector<MapperCase> AllMapperCases() {
                      o.superpixels.grid_size_px = 4;
                      o.superpixels.min_valid_depth_pixels = 8;
                      return std::make_unique<SurfelMapper>(camera, classes, o);
+                   },
+                   kRes, true});
+  cases.push_back({"pixel_surfel",
+                   [](const PinholeCamera& camera, const ClassList& classes) {
+                     // The default 4-px blocks: 16x12 surfels on the 64x48 test view.
+                     return std::make_unique<PixelSurfelMapper>(camera, classes,
+                                                                PixelSurfelMapperOptions{});
                    },
                    kRes, true});
 #ifdef REEFMAP_HAVE_OPEN3D
