@@ -34,6 +34,7 @@ struct TableArgs {
   std::vector<std::string> folders;
   std::string format = "md";
   std::string out;
+  std::string config;  // optional: its table block (rows, metrics)
 };
 
 int RunRun(const RunArgs& a) {
@@ -49,14 +50,16 @@ int RunRun(const RunArgs& a) {
                config.experiment.c_str(), s.total, a.shard.c_str(), s.completed, s.skipped,
                s.failures.size(), s.seconds);
   for (const std::string& f : s.failures) std::cerr << "failed: " << f << "\n";
-  const ResultsTable table = CollectResultsTable({options.runs_root / config.experiment});
+  const ResultsTable table = CollectResultsTable({options.runs_root / config.experiment}, config.table);
   std::cout << RenderTable(table, TableFormatFromName(a.format));
   return s.failures.empty() ? kExitOk : kExitInputError;
 }
 
 int RunTable(const TableArgs& a) {
   std::vector<std::filesystem::path> folders(a.folders.begin(), a.folders.end());
-  const ResultsTable table = CollectResultsTable(folders);
+  TableSpec spec;
+  if (!a.config.empty()) spec = LoadExperimentConfig(a.config, MapperNames()).table;
+  const ResultsTable table = CollectResultsTable(folders, spec);
   const TableFormat format = TableFormatFromName(a.format);
   if (a.out.empty()) {
     std::cout << RenderTable(table, format);
@@ -98,6 +101,8 @@ void RegisterTableCommand(CLI::App& app, int* exit_code) {
       ->check(CLI::IsMember({"md", "tex", "csv"}))
       ->capture_default_str();
   cmd->add_option("--out", a->out, "Write to this file (atomically) instead of stdout");
+  cmd->add_option("--config", a->config,
+                  "Experiment YAML whose table block (rows, metrics) lays out the table");
   cmd->callback([a, exit_code] { *exit_code = RunTable(*a); });
 }
 

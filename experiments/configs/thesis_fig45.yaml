@@ -20,3 +20,16 @@ methods:
     segmentation: *colour
 seeds: [1]
 metrics: [geometry, semantics, runtime]
+# The thesis reports how well the blue objects are found: precision and recall of blue_object
+# (area-weighted, %), next to geometry and speed.
+table:
+  metrics:
+    - accuracy
+    - F@2cm
+    - {name: blue precision, pointer: /map_semantics/area_weighted/per_class/blue_object/precision,
+       unit: "%", scale: 100, better: higher, decimals: 1}
+    - {name: blue recall, pointer: /map_semantics/area_weighted/per_class/blue_object/recall,
+       unit: "%", scale: 100, better: higher, decimals: 1}
+    - {name: blue IoU, pointer: /map_semantics/area_weighted/per_class/blue_object/iou,
+       unit: "%", scale: 100, better: higher, decimals: 1}
+    - frame time

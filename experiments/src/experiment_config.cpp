@@ -14,6 +14,19 @@
 namespace reefmap {
 namespace fs = std::filesystem;
 
+std::vector<MetricColumnSpec> DefaultTableColumns() {
+  std::vector<MetricColumnSpec> columns = StandardMapColumns();
+  columns.push_back({{"keyframe ATE", "cm", MetricDirection::kLowerIsBetter, 2},
+                     "/ate/translation_error_m/rmse", 100.0});
+  return columns;
+}
+
+std::vector<std::string> TableColumnNames() {
+  std::vector<std::string> names;
+  for (const MetricColumnSpec& spec : DefaultTableColumns()) names.push_back(spec.column.name);
+  return names;
+}
+
 namespace {
 
 std::string Where(const fs::path& file, const YAML::Node& node) {
@@ -389,6 +402,45 @@ std::vector<RunSpec> ExperimentConfig::Runs() const {
   return runs;
 }
 
+
+namespace {
+
+// One table.metrics entry: a standard column's header name, or a map naming any metrics.json
+// number by its JSON pointer.
+MetricColumnSpec ParseTableColumn(const YAML::Node& entry, const fs::path& file) {
+  if (entry.IsScalar()) {
+    const std::string name = entry.as<std::string>();
+    for (const MetricColumnSpec& spec : DefaultTableColumns()) {
+      if (spec.column.name == name) return spec;
+    }
+    std::string known;
+    for (const std::string& n : TableColumnNames()) known += (known.empty() ? "" : ", ") + n;
+    Fail(file, entry, "table.metrics: unknown column '" + name + "' (known: " + known +
+                          "; or a map {name, pointer, unit, scale, better, decimals})");
+  }
+  if (!entry.IsMap()) Fail(file, entry, "table.metrics entries are column names or maps");
+  CheckKeys(entry, {"name", "pointer", "unit", "scale", "better", "decimals"}, file, "table.metrics[].");
+  if (!entry["name"] || !entry["pointer"]) Fail(file, entry, "table.metrics: a column map needs name and pointer");
+  MetricColumnSpec spec;
+  spec.column.name = As<std::string>(entry["name"], file, "table.metrics[].name");
+  spec.json_pointer = As<std::string>(entry["pointer"], file, "table.metrics[].pointer");
+  if (spec.json_pointer.empty() || spec.json_pointer[0] != '/') {
+    Fail(file, entry["pointer"], "table.metrics[].pointer must be a JSON pointer such as /geometry/accuracy_m/mean");
+  }
+  if (entry["unit"]) spec.column.unit = As<std::string>(entry["unit"], file, "table.metrics[].unit");
+  if (entry["scale"]) spec.scale = As<double>(entry["scale"], file, "table.metrics[].scale");
+  if (entry["decimals"]) spec.column.decimals = As<int>(entry["decimals"], file, "table.metrics[].decimals");
+  if (spec.column.decimals < 0 || spec.column.decimals > 12) {
+    Fail(file, entry["decimals"], "table.metrics[].decimals must be in [0, 12]");
+  }
+  const std::string better = entry["better"] ? As<std::string>(entry["better"], file, "table.metrics[].better") : "higher";
+  if (better != "higher" && better != "lower") Fail(file, entry["better"], "table.metrics[].better must be higher or lower");
+  spec.column.direction = better == "higher" ? MetricDirection::kHigherIsBetter : MetricDirection::kLowerIsBetter;
+  return spec;
+}
+
+}  // namespace
+
 ExperimentConfig LoadExperimentConfig(const fs::path& file_in,
                                       const std::vector<std::string>& known_mappers) {
   const fs::path file = fs::absolute(file_in).lexically_normal();
@@ -442,7 +494,10 @@ ExperimentConfig LoadExperimentConfig(const fs::path& file_in,
         Fail(file, t["rows"], "table.rows must be 'method' or 'dataset/method'");
       }
     }
-    if (t["metrics"]) c.table.metrics = As<std::vector<std::string>>(t["metrics"], file, "table.metrics");
+    if (const YAML::Node m = t["metrics"]) {
+      if (!m.IsSequence()) Fail(file, m, "table.metrics must be a list");
+      for (std::size_t i = 0; i < m.size(); ++i) c.table.columns.push_back(ParseTableColumn(m[i], file));
+    }
   }
 
   std::set<std::string> names;

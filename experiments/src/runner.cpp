@@ -221,7 +221,8 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
   return summary;
 }
 
-ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders) {
+ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const TableSpec& spec) {
+  const bool per_dataset = spec.rows != "method";
   std::map<std::pair<std::string, std::string>, RunGroup> groups;
   std::set<std::string> seen;
   for (const fs::path& root : run_folders) {
@@ -240,19 +241,20 @@ ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders) {
       if (!seen.insert(id).second) continue;  // the same run merged from two shard copies
       std::ifstream in(folder / "metrics.json");
       const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      RunGroup& g = groups[{dataset, method}];
-      g.keys = {dataset, method};
+      RunGroup& g = groups[{per_dataset ? dataset : std::string(), method}];
+      g.keys = per_dataset ? std::vector<std::string>{dataset, method} : std::vector<std::string>{method};
       g.seeds.push_back(FlattenMetricsJson(text, (folder / "metrics.json").string()));
     }
   }
   std::vector<RunGroup> list;
   for (auto& [key, g] : groups) list.push_back(std::move(g));
-  std::vector<MetricColumnSpec> columns = StandardMapColumns();
-  columns.push_back({{"keyframe ATE", "cm", MetricDirection::kLowerIsBetter, 2},
-                     "/ate/translation_error_m/rmse", 100.0});
-  ResultsTable table = BuildResultsTable({"dataset", "method"}, columns, list);
-  table.group_key_count = 1;  // bold: the best method per dataset
-  return table;
+  const std::vector<MetricColumnSpec> columns = spec.columns.empty() ? DefaultTableColumns() : spec.columns;
+  if (per_dataset) {
+    ResultsTable table = BuildResultsTable({"dataset", "method"}, columns, list);
+    table.group_key_count = 1;  // bold: the best method per dataset
+    return table;
+  }
+  return BuildResultsTable({"method"}, columns, list);
 }
 
 }  // namespace reefmap

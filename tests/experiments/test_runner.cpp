@@ -74,6 +74,32 @@ TEST(Runner, WritesTheFixedLayoutAndResumes) {
 
   const ResultsTable table = CollectResultsTable({dir / "runs"});
   ASSERT_EQ(table.rows.size(), 2u);  // (room, surfel), (room, voxel), two seeds each
+  EXPECT_EQ(table.columns.size(), DefaultTableColumns().size());
+
+  // A table block picks columns (standard names or any metrics.json pointer) and rows.
+  WriteTextFile(dir / "layout.yaml", testing::ReadTextFile(dir / "exp.yaml") + R"(table:
+  rows: method
+  metrics:
+    - frame time
+    - {name: frames, pointer: /runtime/num_frames, better: higher, decimals: 0}
+)");
+  const ExperimentConfig layout = LoadExperimentConfig(dir / "layout.yaml", MapperNames());
+  const ResultsTable picked = CollectResultsTable({dir / "runs"}, layout.table);
+  ASSERT_EQ(picked.columns.size(), 2u);
+  EXPECT_EQ(picked.columns[0].name, "frame time");
+  EXPECT_EQ(picked.key_headers, std::vector<std::string>{"method"});
+  ASSERT_EQ(picked.rows.size(), 2u);
+  EXPECT_EQ(picked.rows[0].values[1], (std::vector<double>{6.0, 6.0}));  // 6 frames, both seeds
+  const std::string markdown = RenderTable(picked, TableFormat::kMarkdown);
+  EXPECT_NE(markdown.find("| method | frame time [ms] ↓ | frames ↑ |"), std::string::npos) << markdown;
+  // Unknown column names and malformed column maps name the file and line.
+  WriteTextFile(dir / "bad.yaml", testing::ReadTextFile(dir / "exp.yaml") + "table: {metrics: [acuracy]}\n");
+  ExpectInputError([&] { LoadExperimentConfig(dir / "bad.yaml", MapperNames()); },
+                   {"bad.yaml:10", "unknown column 'acuracy'", "accuracy"});
+  WriteTextFile(dir / "bad2.yaml", testing::ReadTextFile(dir / "exp.yaml") +
+                                       "table: {metrics: [{name: x, pointer: runtime}]}\n");
+  ExpectInputError([&] { LoadExperimentConfig(dir / "bad2.yaml", MapperNames()); },
+                   {"bad2.yaml", "JSON pointer"});
 }
 
 TEST(Runner, UnionOfShardsEqualsTheFullRun) {

@@ -19,7 +19,11 @@
 //       segmentation: {source: colour_threshold, object_class: blue_object, background_class: floor}
 //   seeds: [1, 2, 3]                       # or repeats: 3 (seeds 1..3)
 //   metrics: [geometry, semantics, runtime]
-//   table: {rows: method, metrics: [accuracy_mean_m, completeness_2cm, runtime_median_ms]}
+//   table:                             # optional; default: every standard column, per dataset
+//     rows: dataset/method             # or `method`: one row per method over every dataset
+//     metrics: [accuracy, F@2cm, mIoU, # standard columns by header name (TableColumnNames()),
+//               {name: blue precision, pointer: /map_semantics/area_weighted/per_class/blue_object/precision,
+//                unit: "%", scale: 100, better: higher, decimals: 1}]   # or any metrics.json number
 //
 // YAML anchors, aliases and merge keys (<<: *block) share blocks. Every unknown key is an
 // error naming the key, the file and the line. Expansion produces one RunSpec per
@@ -31,6 +35,8 @@
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
+
+#include "reefmap/eval/table/metric_columns.h"
 
 namespace reefmap {
 
@@ -67,9 +73,14 @@ struct RunSpec {
 };
 
 struct TableSpec {
-  std::string rows = "method";        // "method" or "dataset/method"
-  std::vector<std::string> metrics;   // columns, by metric key; empty = a default set
+  std::string rows = "dataset/method";   // "dataset/method" or "method" (over every dataset)
+  std::vector<MetricColumnSpec> columns; // empty = DefaultTableColumns()
 };
+
+// The standard columns of `reefmap run` / `table`: StandardMapColumns() and the keyframe ATE.
+std::vector<MetricColumnSpec> DefaultTableColumns();
+// Header names of DefaultTableColumns(), the names `table.metrics` accepts.
+std::vector<std::string> TableColumnNames();
 
 struct ExperimentConfig {
   std::filesystem::path file;  // the config file, absolute

@@ -44,8 +44,10 @@ std::filesystem::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t s
 void ExecuteRun(const RunSpec& run, const std::filesystem::path& sequence,
                 const std::filesystem::path& runs_root, bool replace_existing);
 
-// A results table over every complete run below the given folders, one row per
-// (dataset, method), mean ± std over seeds.
-ResultsTable CollectResultsTable(const std::vector<std::filesystem::path>& run_folders);
+// A results table over every complete run below the given folders, mean ± std over seeds: one
+// row per (dataset, method), best per dataset in bold; with spec.rows = "method" one row per
+// method over every dataset and seed. Columns: spec.columns, or DefaultTableColumns().
+ResultsTable CollectResultsTable(const std::vector<std::filesystem::path>& run_folders,
+                                 const TableSpec& spec = {});
 
 }  // namespace reefmap
