@@ -29,6 +29,21 @@ RenderOptions DepthAndLabelsOnly(RenderOptions o) {
   return o;
 }
 
+// Renders, naming the time and camera when the renderer refuses the view (a camera inside
+// geometry means the vehicle flew into the scene).
+RenderedFrame RenderAt(Renderer& renderer, const PinholeCamera& camera, const SE3d& T_W_C,
+                       double t_s, const char* which) {
+  try {
+    return renderer.Render(camera, T_W_C);
+  } catch (const InputError& e) {
+    const Eigen::Vector3d p = T_W_C.translation();
+    throw InputError("mission sensors: " + std::string(which) + " camera at t = " +
+                     std::to_string(t_s) + " s, position (" + std::to_string(p.x()) + ", " +
+                     std::to_string(p.y()) + ", " + std::to_string(p.z()) +
+                     "): " + e.what() + " — the vehicle hit the scene");
+  }
+}
+
 }  // namespace
 
 RenderedMissionSensors::RenderedMissionSensors(const TriangleMesh& scene,
@@ -58,11 +73,11 @@ void RenderedMissionSensors::PlaceDiver(const DiverState& diver) {
   last_diver_ = diver;
 }
 
-void RenderedMissionSensors::DownwardPointCloud(const SE3d& T_W_Cd, double /*t_s*/,
+void RenderedMissionSensors::DownwardPointCloud(const SE3d& T_W_Cd, double t_s,
                                                 std::vector<Eigen::Vector3d>* points_W) {
   points_W->clear();
   const PinholeCamera& cam = options_.rig.downward_camera;
-  const RenderedFrame f = renderer_->Render(cam, T_W_Cd);
+  const RenderedFrame f = RenderAt(*renderer_, cam, T_W_Cd, t_s, "downward");
   render_ms_ += f.stats.time_ms;
   ++renders_;
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -80,9 +95,9 @@ void RenderedMissionSensors::DownwardPointCloud(const SE3d& T_W_Cd, double /*t_s
 }
 
 void RenderedMissionSensors::ForwardImages(const SE3d& T_W_Cf, const DiverState& diver,
-                                           double /*t_s*/, cv::Mat* labels, cv::Mat* depth_m) {
+                                           double t_s, cv::Mat* labels, cv::Mat* depth_m) {
   PlaceDiver(diver);
-  RenderedFrame f = renderer_->Render(options_.rig.forward_camera, T_W_Cf);
+  RenderedFrame f = RenderAt(*renderer_, options_.rig.forward_camera, T_W_Cf, t_s, "forward");
   render_ms_ += f.stats.time_ms;
   ++renders_;
   *labels = std::move(f.labels);

@@ -164,6 +164,13 @@ TEST(RenderedMissionSensors, TerrainIsTheTopSurfaceAndBadOptionsAreRejected) {
   const TerrainHeightFn terrain = sensors.Terrain();
   EXPECT_NEAR(terrain(3.3, -2.1), -4.0, 1e-5);
   EXPECT_TRUE(std::isnan(terrain(100.0, 0.0)));
+  // A camera inside the scene (under the seabed, looking at its back faces): the vehicle hit it.
+  std::vector<Eigen::Vector3d> cloud;
+  const SE3d under = MakeSE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.0, 0.0, -5.0));
+  testing::ExpectInputError([&] { sensors.DownwardPointCloud(under * o.rig.T_B_Cd * MakeSE3(
+                                      Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix(),
+                                      Eigen::Vector3d::Zero()), 12.5, &cloud); },
+                            {"downward camera at t = 12.5", "hit the scene"});
   o.downward_stride_px = 0;
   testing::ExpectInputError([&] { RenderedMissionSensors bad(scene.mesh, nullptr, o, 1); },
                             {"sensors.downward_stride_px"});
