@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "reefmap/core/mapping/surfel_mapper.h"
+#include "reefmap/core/parallelism.h"
 #include "reefmap/datasets/sequence_reader.h"
 #include "reefmap/eval/geometry/geometry_metrics.h"
 #include "reefmap/eval/geometry/ground_truth_surface.h"
@@ -196,7 +197,10 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
   ProgressBar progress(config.experiment, pending.size(), options.show_progress);
   std::atomic<std::size_t> next{0};
   std::mutex mutex;
+  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(pending.size())));
   auto worker = [&] {
+    // Each concurrent run gets its share of the cores; dynamic teams absorb other load.
+    ConfigureParallelismForThisThread(ThreadsPerJob(jobs));
     for (std::size_t i = next++; i < pending.size(); i = next++) {
       const RunSpec& run = *pending[i];
       try {
@@ -211,7 +215,6 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
       progress.Advance();
     }
   };
-  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(pending.size())));
   std::vector<std::thread> threads;
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
