@@ -84,13 +84,17 @@ TEST(GeometryMetrics, SurfelDiscsCoverWhatTheirCentresDoNot) {
   EXPECT_EQ(lifted.thresholds[1].completeness, 0.0);
   EXPECT_EQ(lifted.thresholds[2].completeness, 1.0);
   EXPECT_EQ(lifted.thresholds[1].precision, 0.0);
-  // Elements without a normal stay points whatever their radius.
+  // Elements without a normal (voxel cells) are balls of their radius: 7.1 cm balls cover the
+  // plane too; 3 cm balls 10 cm apart only circles of 3 cm + τ.
   for (MapElement& e : map.elements) {
     e.p_W.z() = 0.0f;
     e.n_W.setZero();
   }
-  const GeometryResult unoriented = EvaluateGeometry(map, gt, GeometryOptions{}, rng);
-  EXPECT_NEAR(unoriented.thresholds[0].completeness, points.thresholds[0].completeness, 0.01);
+  const GeometryResult balls = EvaluateGeometry(map, gt, GeometryOptions{}, rng);
+  EXPECT_EQ(balls.thresholds[0].completeness, 1.0);
+  for (MapElement& e : map.elements) e.radius_m = 0.03f;
+  const GeometryResult small = EvaluateGeometry(map, gt, GeometryOptions{}, rng);
+  EXPECT_NEAR(small.thresholds[0].completeness, M_PI * 0.04 * 0.04 / 0.01, 0.01);
 }
 
 // Two squares of 1 m² and 0.25 m²; the map covers only the large one.

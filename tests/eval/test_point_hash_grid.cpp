@@ -65,8 +65,9 @@ TEST(PointHashGrid, DiscDistanceMatchesASampledDisc) {
     EXPECT_LE(exact, sampled + 1e-12);
     EXPECT_NEAR(exact, sampled, 2e-3 * r);
   }
-  // No normal or no radius: the centre point.
-  EXPECT_DOUBLE_EQ(DistanceToDisc({1, 2, 2}, {0, 0, 0}, {0, 0, 0}, 0.5), 3.0);
+  // No normal: a ball; no radius: the centre point.
+  EXPECT_DOUBLE_EQ(DistanceToDisc({1, 2, 2}, {0, 0, 0}, {0, 0, 0}, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(DistanceToDisc({0.1, 0, 0}, {0, 0, 0}, {0, 0, 0}, 0.5), 0.0);
   EXPECT_DOUBLE_EQ(DistanceToDisc({1, 2, 2}, {0, 0, 0}, {0, 0, 1}, 0.0), 3.0);
 }
 

@@ -38,8 +38,10 @@ ElementDiscs CollectElementDiscs(const MapCloud& map, bool as_discs, double max_
       continue;
     }
     const Eigen::Vector3d n = e.n_W.cast<double>();
-    const bool oriented = as_discs && n.allFinite() && n.norm() > 0.5 && std::isfinite(e.radius_m);
-    const double r = oriented ? std::clamp(static_cast<double>(e.radius_m), 0.0, max_radius_m) : 0.0;
+    const bool oriented = n.allFinite() && n.norm() > 0.5;
+    const double r = as_discs && std::isfinite(e.radius_m)
+                         ? std::clamp(static_cast<double>(e.radius_m), 0.0, max_radius_m)
+                         : 0.0;
     out.centres.push_back(e.p_W.cast<double>());
     out.normals.push_back(oriented ? n.normalized() : Eigen::Vector3d::Zero());
     out.radii.push_back(r);

@@ -10,7 +10,8 @@ namespace reefmap {
 double DistanceToDisc(const Eigen::Vector3d& q, const Eigen::Vector3d& centre,
                       const Eigen::Vector3d& normal, double radius) {
   const Eigen::Vector3d d = q - centre;
-  if (!(radius > 0.0) || normal.squaredNorm() == 0.0) return d.norm();
+  if (!(radius > 0.0)) return d.norm();
+  if (normal.squaredNorm() == 0.0) return std::max(0.0, d.norm() - radius);  // a ball
   const double height = d.dot(normal);                       // along the normal
   const double in_plane = (d - height * normal).norm();      // from the centre, in the plane
   const double outside = std::max(0.0, in_plane - radius);   // beyond the rim

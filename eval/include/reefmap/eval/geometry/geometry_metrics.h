@@ -4,10 +4,10 @@
 // Accuracy: exact distance from every map element to the ground-truth surface (all of it, not
 // only the observed part). Completeness at τ: the fraction of the observed ground-truth area
 // within τ of some map element (area-weighted through uniform surface samples). An element
-// covers what its disc covers (centre, normal, radius: a surfel's disc, half a voxel for voxel
-// maps with normals; elements without a normal are points) — counting only element centres
-// (kCentres) under-reports maps of few large elements: a surfel map with 5 cm discs scores low
-// at τ = 1 cm although its discs lie on the surface. Precision at τ:
+// covers what its extent covers: a disc of its radius about its normal (surfels; TSDF surface
+// points with half a voxel), a ball of its radius without a normal (OctoMap cells) — counting
+// only element centres (kCentres) under-reports maps of few large elements: a surfel map with
+// 5 cm discs scores low at τ = 1 cm although its discs lie on the surface. Precision at τ:
 // the fraction of map elements within τ of the surface. F-score: their harmonic mean.
 
 #include <cstddef>
@@ -55,8 +55,8 @@ struct GeometryResult {
 };
 
 // The map's finite elements as discs for coverage queries (PointHashGrid): normals are zero
-// (points) for elements without a unit normal or when `as_discs` is false; radii are clipped
-// to max_radius_m. element[i] is the MapCloud index of entry i.
+// (balls) for elements without a unit normal; radii are clipped to max_radius_m, and zero
+// (points) when `as_discs` is false. element[i] is the MapCloud index of entry i.
 struct ElementDiscs {
   std::vector<Eigen::Vector3d> centres, normals;
   std::vector<double> radii;

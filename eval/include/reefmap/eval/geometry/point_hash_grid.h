@@ -17,7 +17,8 @@
 namespace reefmap {
 
 // Distance from q to the disc of `centre`, unit `normal` and `radius` (its nearest point: on the
-// face when q projects inside, else on the rim). A zero normal or radius is the centre point.
+// face when q projects inside, else on the rim). A zero normal makes it a ball of that radius
+// (an unoriented voxel cell), a zero radius the centre point.
 double DistanceToDisc(const Eigen::Vector3d& q, const Eigen::Vector3d& centre,
                       const Eigen::Vector3d& normal, double radius);
 
@@ -25,7 +26,7 @@ class PointHashGrid {
  public:
   // `cell_size_m` must be positive: the largest radius later queries will use.
   PointHashGrid(const std::vector<Eigen::Vector3d>& points, double cell_size_m);
-  // Discs: one normal (zero = a point) and radius (≥ 0) per centre; `cell_size_m` must be at
+  // Discs: one normal (zero = a ball) and radius (≥ 0, 0 = a point) per centre; `cell_size_m` must be at
   // least the largest query radius plus the largest disc radius.
   PointHashGrid(const std::vector<Eigen::Vector3d>& centres,
                 const std::vector<Eigen::Vector3d>& normals, const std::vector<double>& radii,
