@@ -85,6 +85,23 @@ TEST(MapSemantics, MatchDistanceDecidesUnmatched) {
   EXPECT_EQ(r.per_element.confusion.At(0, 1), 0.0);
 }
 
+TEST(MapSemantics, AnElementsRadiusExtendsItsMatchDistance) {
+  // A 10 cm voxel cell whose centre is 7 cm above the sand it stands for: unmatched at 5 cm,
+  // matched once its 5 cm half-size is added.
+  MapCloud map;
+  map.elements.push_back(testing::ElementAt(0.5f, 0.5f, 0.07f, 10));
+  map.elements[0].radius_m = 0.05f;
+  MapSemanticsOptions plain;
+  plain.add_element_radius = false;
+  const MapSemanticsResult without =
+      EvaluateMapSemantics(map, ThreeSquares(), ThreeClasses(), plain);
+  EXPECT_EQ(without.num_unmatched, 1u);
+  const MapSemanticsResult with =
+      EvaluateMapSemantics(map, ThreeSquares(), ThreeClasses(), MapSemanticsOptions{});
+  EXPECT_EQ(with.num_unmatched, 0u);
+  EXPECT_EQ(with.num_matched, 1u);
+}
+
 TEST(MapSemantics, ClassesAbsentFromTheGroundTruthStayOutOfTheMeanIou) {
   TriangleMesh mesh;
   AddSquare(&mesh, 0.0f, 0.0f, 0.0f, 1.0f, 10);

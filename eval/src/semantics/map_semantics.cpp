@@ -1,5 +1,6 @@
 #include "reefmap/eval/semantics/map_semantics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -10,6 +11,9 @@ Status MapSemanticsOptions::Validate() const {
   if (!(match_distance_m > 0.0) || !std::isfinite(match_distance_m)) {
     return Status::Error("match_distance_m must be positive, got " +
                          std::to_string(match_distance_m));
+  }
+  if (!(max_radius_m >= 0.0) || !std::isfinite(max_radius_m)) {
+    return Status::Error("max_radius_m must be finite and >= 0");
   }
   return Status::Ok();
 }
@@ -28,7 +32,11 @@ MapSemanticsResult EvaluateMapSemantics(const MapCloud& map, const GroundTruthSu
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
     const MapElement& e = map.elements[i];
-    if (e.p_W.allFinite()) matches[i] = query.Closest(e.p_W.cast<double>(), options.match_distance_m);
+    if (!e.p_W.allFinite()) continue;
+    const double extent = options.add_element_radius && std::isfinite(e.radius_m)
+                              ? std::clamp(static_cast<double>(e.radius_m), 0.0, options.max_radius_m)
+                              : 0.0;
+    matches[i] = query.Closest(e.p_W.cast<double>(), options.match_distance_m + extent);
   }
 
   MapSemanticsResult result;
