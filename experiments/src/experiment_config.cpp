@@ -9,6 +9,7 @@
 
 #include "reefmap/core/status.h"
 #include "reefmap/experiments/config_dir.h"
+#include "reefmap/experiments/evaluation_options.h"
 #include "reefmap/experiments/segmentation_source.h"
 
 namespace reefmap {
@@ -372,6 +373,8 @@ YAML::Node RunSpec::Resolved() const {
   YAML::Node metric_list(YAML::NodeType::Sequence);
   for (const auto& g : metrics) metric_list.push_back(g);
   n["metrics"] = metric_list;
+  // Only a non-empty block enters the hash, so runs made before the key existed resume.
+  if (evaluation && evaluation.IsMap() && evaluation.size() > 0) n["evaluation"] = evaluation;
   return n;
 }
 
@@ -396,7 +399,7 @@ std::vector<RunSpec> ExperimentConfig::Runs() const {
   std::vector<RunSpec> runs;
   for (const DatasetSpec& d : datasets) {
     for (const MethodSpec& m : methods) {
-      for (std::uint64_t s : seeds) runs.push_back({experiment, d, m, s, metrics});
+      for (std::uint64_t s : seeds) runs.push_back({experiment, d, m, s, metrics, evaluation});
     }
   }
   return runs;
@@ -446,7 +449,7 @@ ExperimentConfig LoadExperimentConfig(const fs::path& file_in,
   const fs::path file = fs::absolute(file_in).lexically_normal();
   std::set<fs::path> visiting;
   const YAML::Node root = LoadWithIncludes(file, &visiting);
-  CheckKeys(root, {"experiment", "definitions", "datasets", "methods", "seeds", "repeats", "metrics", "table"},
+  CheckKeys(root, {"experiment", "definitions", "datasets", "methods", "seeds", "repeats", "metrics", "evaluation", "table"},
             file, "");
   ExperimentConfig c;
   c.file = file;
@@ -484,6 +487,11 @@ ExperimentConfig LoadExperimentConfig(const fs::path& file_in,
     }
   } else {
     c.metrics = KnownMetricGroups();
+  }
+
+  if (const YAML::Node e = root["evaluation"]) {
+    ReadEvaluationOptions(e, file);  // errors now, with lines, not in every run
+    c.evaluation = e;
   }
 
   if (const YAML::Node t = root["table"]) {

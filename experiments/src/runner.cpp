@@ -21,6 +21,7 @@
 #include "reefmap/eval/semantics/frame_segmentation.h"
 #include "reefmap/eval/semantics/map_semantics.h"
 #include "reefmap/eval/table/metric_columns.h"
+#include "reefmap/experiments/evaluation_options.h"
 #include "reefmap/eval/trajectory/trajectory_metrics.h"
 #include "reefmap/experiments/generate/generate_sequence.h"
 #include "reefmap/experiments/generate/generator_spec.h"
@@ -130,12 +131,13 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
     const Scene observed = LoadObservedSurface(sequence);
     const GroundTruthSurface truth(observed.mesh, {});
     std::mt19937_64 rng(run.seed);
-    if (Wants(run, "geometry")) report.geometry = EvaluateGeometry(cloud, truth, GeometryOptions{}, rng);
+    const EvaluationOptions scoring = ReadEvaluationOptions(run.evaluation, "evaluation");
+    if (Wants(run, "geometry")) report.geometry = EvaluateGeometry(cloud, truth, scoring.geometry, rng);
     if (info.classes.size() >= 2 && Wants(run, "semantics")) {
-      report.map_semantics = EvaluateMapSemantics(cloud, truth, info.classes, MapSemanticsOptions{});
+      report.map_semantics = EvaluateMapSemantics(cloud, truth, info.classes, scoring.semantics);
     }
     if (info.classes.size() >= 2 && Wants(run, "class_area")) {
-      report.class_area = EvaluateClassArea(cloud, truth, info.classes, ClassAreaOptions{}, rng);
+      report.class_area = EvaluateClassArea(cloud, truth, info.classes, scoring.class_area, rng);
     }
   }
   if (evaluate_segmentation) report.frame_segmentation = segmentation.Result();

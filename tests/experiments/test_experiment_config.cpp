@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "reefmap/experiments/evaluation_options.h"
 #include "reefmap/experiments/experiment_config.h"
 #include "reefmap/experiments/run_store.h"
 #include "support/expect_error.h"
@@ -123,6 +124,39 @@ TEST(ExperimentConfig, ErrorsNameKeyAndLine) {
   file = WriteConfig(dir, "experiment: x\ndatasets:\n  - {name: a, generate: scene.yaml}\n"
                           "methods:\n  - {mapper: voxel}\n  - {mapper: voxel}\n");
   ExpectInputError([&] { LoadExperimentConfig(file, kMappers); }, {"both named 'voxel'"});
+}
+
+TEST(ExperimentConfig, EvaluationBlockScoresRunsAndEntersTheirHash) {
+  TempDir dir;
+  const std::string base =
+      "experiment: x\ndatasets:\n  - {name: a, generate: scene.yaml}\nmethods:\n  - {mapper: voxel}\n";
+  const ExperimentConfig plain = LoadExperimentConfig(WriteConfig(dir, base), kMappers);
+  EXPECT_FALSE(plain.Runs()[0].Resolved()["evaluation"].IsDefined());  // old runs still resume
+  const ExperimentConfig custom = LoadExperimentConfig(
+      WriteConfig(dir, base + "evaluation:\n  geometry: {thresholds_m: [0.03, 0.1], completeness_elements: centres}\n"
+                              "  class_area: {method: element_sum}\n"),
+      kMappers);
+  const RunSpec run = custom.Runs()[0];
+  EXPECT_NE(run.Hash(), plain.Runs()[0].Hash());
+  const EvaluationOptions o = ReadEvaluationOptions(run.evaluation, "x");
+  EXPECT_EQ(o.geometry.thresholds_m, (std::vector<double>{0.03, 0.1}));
+  EXPECT_EQ(o.geometry.completeness_elements, CompletenessElements::kCentres);
+  EXPECT_EQ(o.class_area.method, ClassAreaMethod::kElementSum);
+  EXPECT_TRUE(o.semantics.add_element_radius);  // untouched defaults
+  ExpectInputError(
+      [&] {
+        LoadExperimentConfig(WriteConfig(dir, base + "evaluation:\n  geometry: {thresholds_m: [0.05, 0.01]}\n"),
+                             kMappers);
+      },
+      {"exp.yaml:7", "evaluation.geometry.thresholds_m must be strictly increasing"});
+  ExpectInputError(
+      [&] { LoadExperimentConfig(WriteConfig(dir, base + "evaluation: {semantics: {match: 1}}\n"), kMappers); },
+      {"exp.yaml:6", "unknown key", "match"});
+  ExpectInputError(
+      [&] {
+        LoadExperimentConfig(WriteConfig(dir, base + "evaluation: {class_area: {method: pixels}}\n"), kMappers);
+      },
+      {"exp.yaml:6", "pixels"});
 }
 
 RunSpec SmallRun(std::uint64_t seed, double resolution) {

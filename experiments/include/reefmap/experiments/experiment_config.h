@@ -63,6 +63,7 @@ struct RunSpec {
   MethodSpec method;
   std::uint64_t seed = 1;
   std::vector<std::string> metrics;
+  YAML::Node evaluation;  // the config's evaluation block (evaluation_options.h; may be null)
 
   // Everything that determines the run's results, as YAML (written as config.resolved.yaml).
   YAML::Node Resolved() const;
@@ -89,6 +90,7 @@ struct ExperimentConfig {
   std::vector<MethodSpec> methods;    // expanded
   std::vector<std::uint64_t> seeds;
   std::vector<std::string> metrics;
+  YAML::Node evaluation;  // how maps are scored (evaluation_options.h); null = defaults
   TableSpec table;
 
   // The full matrix, in a stable order (dataset, method, seed).

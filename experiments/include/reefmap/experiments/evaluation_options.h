@@ -1,0 +1,36 @@
+#pragma once
+// The `evaluation:` block of an experiment config: how maps are scored. Every key is optional;
+// the defaults are eval's.
+//
+//   evaluation:
+//     geometry: {thresholds_m: [0.01, 0.02, 0.05], completeness_elements: extent,   # or centres
+//                max_disc_radius_m: 0.25, sampling: {density_per_m2: 5e4, max_samples: 4000000}}
+//     semantics: {match_distance_m: 0.05, add_element_radius: true, max_radius_m: 0.25}
+//     class_area: {method: coverage, coverage_threshold_m: 0.05, max_disc_radius_m: 0.25}  # or element_sum
+//
+// A non-empty block enters each run's resolved config (and hash): changing how runs are scored
+// re-runs them rather than mixing scores.
+
+#include <filesystem>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "reefmap/eval/geometry/geometry_metrics.h"
+#include "reefmap/eval/semantics/class_area.h"
+#include "reefmap/eval/semantics/map_semantics.h"
+
+namespace reefmap {
+
+struct EvaluationOptions {
+  GeometryOptions geometry;
+  MapSemanticsOptions semantics;
+  ClassAreaOptions class_area;
+};
+
+// Reads (null = defaults) and validates the block; errors name the file, key and line.
+// `resolved` (optional) receives every field.
+EvaluationOptions ReadEvaluationOptions(const YAML::Node& block, const std::filesystem::path& file,
+                                        YAML::Node* resolved = nullptr);
+
+}  // namespace reefmap

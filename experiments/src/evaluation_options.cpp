@@ -1,0 +1,78 @@
+#include "reefmap/experiments/evaluation_options.h"
+
+#include "reefmap/core/status.h"
+#include "reefmap/experiments/options_binding.h"
+
+namespace reefmap {
+namespace {
+
+const char* ToString(CompletenessElements e) {
+  return e == CompletenessElements::kCentres ? "centres" : "extent";
+}
+CompletenessElements ParseCompletenessElements(const std::string& name) {
+  if (name == "centres") return CompletenessElements::kCentres;
+  if (name == "extent") return CompletenessElements::kDiscs;
+  throw InputError("unknown completeness_elements '" + name + "' (extent, centres)");
+}
+const char* ToString(ClassAreaMethod m) {
+  return m == ClassAreaMethod::kCoverage ? "coverage" : "element_sum";
+}
+ClassAreaMethod ParseClassAreaMethod(const std::string& name) {
+  if (name == "coverage") return ClassAreaMethod::kCoverage;
+  if (name == "element_sum") return ClassAreaMethod::kElementSum;
+  throw InputError("unknown class area method '" + name + "' (coverage, element_sum)");
+}
+
+void Bind(FieldBinder& b, SurfaceSamplingOptions& o) {
+  b.Field("density_per_m2", o.density_per_m2);
+  b.Field("max_samples", o.max_samples);
+}
+
+void Bind(FieldBinder& b, EvaluationOptions& o) {
+  b.Nested("geometry", [&](FieldBinder& g) {
+    g.Field("thresholds_m", o.geometry.thresholds_m);
+    g.Enum("completeness_elements", o.geometry.completeness_elements,
+           [](CompletenessElements e) { return std::string(ToString(e)); }, ParseCompletenessElements);
+    g.Field("max_disc_radius_m", o.geometry.max_disc_radius_m);
+    g.Nested("sampling", [&](FieldBinder& s) { Bind(s, o.geometry.sampling); });
+  });
+  b.Nested("semantics", [&](FieldBinder& s) {
+    s.Field("match_distance_m", o.semantics.match_distance_m);
+    s.Field("add_element_radius", o.semantics.add_element_radius);
+    s.Field("max_radius_m", o.semantics.max_radius_m);
+  });
+  b.Nested("class_area", [&](FieldBinder& c) {
+    c.Enum("method", o.class_area.method, [](ClassAreaMethod m) { return std::string(ToString(m)); },
+           ParseClassAreaMethod);
+    c.Field("coverage_threshold_m", o.class_area.coverage_threshold_m);
+    c.Field("max_disc_radius_m", o.class_area.max_disc_radius_m);
+    c.Nested("sampling", [&](FieldBinder& s) { Bind(s, o.class_area.sampling); });
+  });
+}
+
+}  // namespace
+
+EvaluationOptions ReadEvaluationOptions(const YAML::Node& block, const std::filesystem::path& file,
+                                        YAML::Node* resolved) {
+  EvaluationOptions o;
+  const YAML::Node r = ReadOptions(block, file, "evaluation.", &o,
+                                   [](FieldBinder& b, EvaluationOptions& e) { Bind(b, e); });
+  const auto where = [&](const char* key) {
+    const YAML::Node n = block && block.IsMap() ? block[key] : YAML::Node();
+    return n && n.Mark().line >= 0 ? file.string() + ":" + std::to_string(n.Mark().line + 1)
+                                   : file.string();
+  };
+  if (Status s = o.geometry.Validate(); !s.ok()) {
+    throw InputError(where("geometry") + ": evaluation.geometry." + s.message());
+  }
+  if (Status s = o.semantics.Validate(); !s.ok()) {
+    throw InputError(where("semantics") + ": evaluation.semantics." + s.message());
+  }
+  if (Status s = o.class_area.Validate(); !s.ok()) {
+    throw InputError(where("class_area") + ": evaluation.class_area." + s.message());
+  }
+  if (resolved) *resolved = r;
+  return o;
+}
+
+}  // namespace reefmap
