@@ -189,12 +189,13 @@ void RunDiver(const MissionConfig& c, const fs::path& dir, SimulateSummary* summ
   fig_y.title = "Diver following: y of diver and robot (" + c.name + ")";
   fig_y.x_label = "time [s]";
   fig_y.y_label = "y [m]";
+  // Measurements first, so that the lines are drawn over their markers.
+  if (!detected_t.empty()) fig_y.series.push_back(Series("measurement", detected_t, detected_y, true));
   fig_y.series.push_back(Series("diver", t, column([](auto& s) { return s.T_W_D.translation().y(); })));
-  fig_y.series.push_back(Series("robot", t, column([](auto& s) { return s.T_W_B.translation().y(); })));
   fig_y.series.push_back(Series("track", t, column([](auto& s) {
                                   return s.track_valid ? s.track_W.y() : kNaN;
                                 })));
-  if (!detected_t.empty()) fig_y.series.push_back(Series("measurement", detected_t, detected_y, true));
+  fig_y.series.push_back(Series("robot", t, column([](auto& s) { return s.T_W_B.translation().y(); })));
   WritePlot(fig_y, dir / "fig_diver_y");
 
   // Figs. 3.9 / 3.11 / 3.13: the robot's z against the terrain under it.
