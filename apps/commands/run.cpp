@@ -1,6 +1,7 @@
 // reefmap run <experiment.yaml>: the matrix of datasets × methods × seeds, then its table.
 // reefmap table <runs folder>…: the table of complete runs (merging shards).
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -37,6 +38,21 @@ struct TableArgs {
   std::string config;  // optional: its table block (rows, metrics)
 };
 
+// A column no run has a value for is almost always a pointer or threshold that does not exist
+// (e.g. completeness@2cm with evaluation.geometry.thresholds_m lacking 0.02): say so.
+void NoteEmptyColumns(const ResultsTable& table) {
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    bool any = false;
+    for (const TableRow& row : table.rows) {
+      for (double v : row.values[c]) any = any || std::isfinite(v);
+    }
+    if (!any && !table.rows.empty()) {
+      std::fprintf(stderr, "note: column '%s' has no value in any run (not in their metrics.json)\n",
+                   table.columns[c].name.c_str());
+    }
+  }
+}
+
 int RunRun(const RunArgs& a) {
   const ExperimentConfig config = LoadExperimentConfig(a.config, MapperNames());
   RunnerOptions options;
@@ -50,7 +66,10 @@ int RunRun(const RunArgs& a) {
                config.experiment.c_str(), s.total, a.shard.c_str(), s.completed, s.skipped,
                s.failures.size(), s.seconds);
   for (const std::string& f : s.failures) std::cerr << "failed: " << f << "\n";
-  const ResultsTable table = CollectResultsTable({options.runs_root / config.experiment}, config.table);
+  const std::set<std::string> ids = RunIds(config);
+  const ResultsTable table =
+      CollectResultsTable({options.runs_root / config.experiment}, config.table, &ids);
+  NoteEmptyColumns(table);
   std::cout << RenderTable(table, TableFormatFromName(a.format));
   return s.failures.empty() ? kExitOk : kExitInputError;
 }
@@ -60,6 +79,7 @@ int RunTable(const TableArgs& a) {
   TableSpec spec;
   if (!a.config.empty()) spec = LoadExperimentConfig(a.config, MapperNames()).table;
   const ResultsTable table = CollectResultsTable(folders, spec);
+  NoteEmptyColumns(table);
   const TableFormat format = TableFormatFromName(a.format);
   if (a.out.empty()) {
     std::cout << RenderTable(table, format);

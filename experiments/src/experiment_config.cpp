@@ -1,6 +1,7 @@
 #include "reefmap/experiments/experiment_config.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -373,7 +374,6 @@ YAML::Node RunSpec::Resolved() const {
   YAML::Node metric_list(YAML::NodeType::Sequence);
   for (const auto& g : metrics) metric_list.push_back(g);
   n["metrics"] = metric_list;
-  // Only a non-empty block enters the hash, so runs made before the key existed resume.
   if (evaluation && evaluation.IsMap() && evaluation.size() > 0) n["evaluation"] = evaluation;
   return n;
 }
@@ -396,10 +396,25 @@ fs::path RunSpec::RelativeFolder() const {
 }
 
 std::vector<RunSpec> ExperimentConfig::Runs() const {
+  // Every run owns deep copies of its YAML: yaml-cpp nodes of one tree share a memory holder
+  // that assigning them into another tree (Resolved()) writes to, so runs executed by parallel
+  // workers must not share nodes.
+  const auto clone = [](const YAML::Node& n) { return n ? YAML::Clone(n) : YAML::Node(); };
+  // The scoring with every default spelled out: a change of eval's defaults changes the hash,
+  // so runs scored the old way are re-run instead of mixed into new tables.
+  YAML::Node scoring;
+  ReadEvaluationOptions(evaluation, file, &scoring);
   std::vector<RunSpec> runs;
   for (const DatasetSpec& d : datasets) {
     for (const MethodSpec& m : methods) {
-      for (std::uint64_t s : seeds) runs.push_back({experiment, d, m, s, metrics, evaluation});
+      for (std::uint64_t s : seeds) {
+        RunSpec r{experiment, d, m, s, metrics, clone(scoring)};
+        r.dataset.overrides = clone(d.overrides);
+        r.method.options = clone(m.options);
+        r.method.semantics = clone(m.semantics);
+        r.method.segmentation = clone(m.segmentation);
+        runs.push_back(std::move(r));
+      }
     }
   }
   return runs;
@@ -432,11 +447,15 @@ MetricColumnSpec ParseTableColumn(const YAML::Node& entry, const fs::path& file)
   }
   if (entry["unit"]) spec.column.unit = As<std::string>(entry["unit"], file, "table.metrics[].unit");
   if (entry["scale"]) spec.scale = As<double>(entry["scale"], file, "table.metrics[].scale");
+  if (!(spec.scale > 0.0) || !std::isfinite(spec.scale)) {
+    Fail(file, entry["scale"], "table.metrics[].scale must be finite and > 0");
+  }
+  if (!entry["better"]) Fail(file, entry, "table.metrics: a column map needs better: higher or lower");
   if (entry["decimals"]) spec.column.decimals = As<int>(entry["decimals"], file, "table.metrics[].decimals");
   if (spec.column.decimals < 0 || spec.column.decimals > 12) {
     Fail(file, entry["decimals"], "table.metrics[].decimals must be in [0, 12]");
   }
-  const std::string better = entry["better"] ? As<std::string>(entry["better"], file, "table.metrics[].better") : "higher";
+  const std::string better = As<std::string>(entry["better"], file, "table.metrics[].better");
   if (better != "higher" && better != "lower") Fail(file, entry["better"], "table.metrics[].better must be higher or lower");
   spec.column.direction = better == "higher" ? MetricDirection::kHigherIsBetter : MetricDirection::kLowerIsBetter;
   return spec;
@@ -491,7 +510,7 @@ ExperimentConfig LoadExperimentConfig(const fs::path& file_in,
 
   if (const YAML::Node e = root["evaluation"]) {
     ReadEvaluationOptions(e, file);  // errors now, with lines, not in every run
-    c.evaluation = e;
+    c.evaluation = YAML::Clone(e);
   }
 
   if (const YAML::Node t = root["table"]) {

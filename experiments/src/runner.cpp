@@ -130,13 +130,17 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
     // The observed part of the scene: accuracy against it, completeness of it.
     const Scene observed = LoadObservedSurface(sequence);
     const GroundTruthSurface truth(observed.mesh, {});
-    std::mt19937_64 rng(run.seed);
     const EvaluationOptions scoring = ReadEvaluationOptions(run.evaluation, "evaluation");
-    if (Wants(run, "geometry")) report.geometry = EvaluateGeometry(cloud, truth, scoring.geometry, rng);
+    // One generator per metric: class areas must not change when geometry is (not) evaluated.
+    if (Wants(run, "geometry")) {
+      std::mt19937_64 rng(run.seed);
+      report.geometry = EvaluateGeometry(cloud, truth, scoring.geometry, rng);
+    }
     if (info.classes.size() >= 2 && Wants(run, "semantics")) {
       report.map_semantics = EvaluateMapSemantics(cloud, truth, info.classes, scoring.semantics);
     }
     if (info.classes.size() >= 2 && Wants(run, "class_area")) {
+      std::mt19937_64 rng(run.seed ^ 0xC1A55A4EA0000000ull);
       report.class_area = EvaluateClassArea(cloud, truth, info.classes, scoring.class_area, rng);
     }
   }
@@ -226,7 +230,14 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
   return summary;
 }
 
-ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const TableSpec& spec) {
+std::set<std::string> RunIds(const ExperimentConfig& config) {
+  std::set<std::string> ids;
+  for (const RunSpec& run : config.Runs()) ids.insert(run.RelativeFolder().generic_string());
+  return ids;
+}
+
+ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const TableSpec& spec,
+                                 const std::set<std::string>* only_runs) {
   const bool per_dataset = spec.rows != "method";
   std::map<std::pair<std::string, std::string>, RunGroup> groups;
   std::set<std::string> seen;
@@ -243,6 +254,7 @@ ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const
       const std::string method = config["method"]["name"].as<std::string>("?");
       const std::string id = config["experiment"].as<std::string>("?") + "/" + dataset + "/" +
                              method + "/" + config["seed"].as<std::string>("?");
+      if (only_runs && only_runs->count(id) == 0) continue;  // not in the config's matrix
       if (!seen.insert(id).second) continue;  // the same run merged from two shard copies
       std::ifstream in(folder / "metrics.json");
       const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

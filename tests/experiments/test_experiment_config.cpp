@@ -131,7 +131,9 @@ TEST(ExperimentConfig, EvaluationBlockScoresRunsAndEntersTheirHash) {
   const std::string base =
       "experiment: x\ndatasets:\n  - {name: a, generate: scene.yaml}\nmethods:\n  - {mapper: voxel}\n";
   const ExperimentConfig plain = LoadExperimentConfig(WriteConfig(dir, base), kMappers);
-  EXPECT_FALSE(plain.Runs()[0].Resolved()["evaluation"].IsDefined());  // old runs still resume
+  // The defaults are spelled out in every run: a change of eval's defaults re-runs.
+  EXPECT_EQ(plain.Runs()[0].Resolved()["evaluation"]["geometry"]["completeness_elements"].as<std::string>(),
+            "extent");
   const ExperimentConfig custom = LoadExperimentConfig(
       WriteConfig(dir, base + "evaluation:\n  geometry: {thresholds_m: [0.03, 0.1], completeness_elements: centres}\n"
                               "  class_area: {method: element_sum}\n"),

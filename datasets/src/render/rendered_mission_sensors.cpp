@@ -33,6 +33,10 @@ RenderOptions DepthAndLabelsOnly(RenderOptions o) {
 // geometry means the vehicle flew into the scene).
 RenderedFrame RenderAt(Renderer& renderer, const PinholeCamera& camera, const SE3d& T_W_C,
                        double t_s, const char* which) {
+  if (!IsFinite(T_W_C)) {
+    throw InputError("mission sensors: " + std::string(which) + " camera pose at t = " +
+                     std::to_string(t_s) + " s is not finite (the vehicle state diverged)");
+  }
   try {
     return renderer.Render(camera, T_W_C);
   } catch (const InputError& e) {

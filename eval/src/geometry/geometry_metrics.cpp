@@ -33,7 +33,9 @@ ElementDiscs CollectElementDiscs(const MapCloud& map, bool as_discs, double max_
   out.centres.reserve(map.elements.size());
   for (std::size_t i = 0; i < map.elements.size(); ++i) {
     const MapElement& e = map.elements[i];
-    if (!e.p_W.allFinite()) {
+    // Beyond 1000 km an element is a diverged estimate, not geometry (and would overflow the
+    // grid's integer cells).
+    if (!e.p_W.allFinite() || e.p_W.cwiseAbs().maxCoeff() > 1e6f) {
       ++out.num_invalid;
       continue;
     }

@@ -50,7 +50,7 @@ MapSemanticsResult EvaluateMapSemantics(const MapCloud& map, const GroundTruthSu
     ++result.num_elements;
     if (!matches[i].found) {
       ++result.num_unmatched;
-      result.unmatched_area_m2 += e.area_m2;
+      if (std::isfinite(e.area_m2)) result.unmatched_area_m2 += e.area_m2;
       continue;
     }
     const int truth =
@@ -63,7 +63,7 @@ MapSemanticsResult EvaluateMapSemantics(const MapCloud& map, const GroundTruthSu
     const std::size_t column =
         predicted < 0 ? per_element.no_prediction() : static_cast<std::size_t>(predicted);
     per_element.Add(truth, column, 1.0);
-    area_weighted.Add(truth, column, e.area_m2);
+    area_weighted.Add(truth, column, std::isfinite(e.area_m2) ? e.area_m2 : 0.0);  // NaN: no weight
     ++result.num_matched;
   }
   result.per_element = ScoreConfusion(per_element);

@@ -65,9 +65,9 @@ BestValues BestPerGroupAndColumn(const ResultsTable& table, const std::vector<st
       std::optional<double>& b = best[group[r]][c];
       ++rows_with_value[group[r]];
       const double rounded = std::round(s.mean * scale);
-      const bool better = column.direction == MetricDirection::kLowerIsBetter
-                              ? rounded < b.value_or(rounded + 1.0)
-                              : rounded > b.value_or(rounded - 1.0);
+      const bool better = !b || (column.direction == MetricDirection::kLowerIsBetter
+                                     ? rounded < *b
+                                     : rounded > *b);
       if (better) b = rounded;
     }
     for (std::size_t g = 0; g < groups; ++g) {

@@ -183,6 +183,15 @@ MissionConfig LoadMissionConfig(const fs::path& file, std::optional<std::uint64_
 
   if (root["sequence"]) {
     c.sequence = ReadSequence(root["sequence"], c);
+    // Frames are every k-th control step: the rate must divide the control rate.
+    const double control_hz =
+        1.0 / (diver ? c.diver_mission.dt_s : c.terrain_mission.control_period_s);
+    const double k = control_hz / c.sequence->rate_hz;
+    if (k < 1.0 - 1e-9 || std::abs(k - std::round(k)) > 1e-6) {
+      throw InputError(Where(c.file, root["sequence"]["rate_hz"]) + ": sequence.rate_hz " +
+                       std::to_string(c.sequence->rate_hz) + " must be the control rate (" +
+                       std::to_string(control_hz) + " Hz) divided by a whole number");
+    }
     YAML::Node seq = YAML::Clone(c.sequence->generator);
     seq["rate_hz"] = c.sequence->rate_hz;
     r["sequence"] = seq;

@@ -72,8 +72,8 @@ PlotSeries Series(std::string label, std::vector<double> x, std::vector<double> 
 
 // Renders the downward camera along the flown path into <staging>/sequence.
 void RenderSequence(const MissionConfig& c, const std::vector<StampedPose>& camera_poses,
-                    double control_rate_hz, const fs::path& staging, const SimulateOptions& options,
-                    SimulateSummary* summary) {
+                    double control_rate_hz, const fs::path& staging, const fs::path& final_folder,
+                    const SimulateOptions& options, SimulateSummary* summary) {
   const auto start = Clock::now();
   const int every = std::max(1, static_cast<int>(std::lround(control_rate_hz / c.sequence->rate_hz)));
   std::vector<StampedPose> frames;
@@ -100,6 +100,12 @@ void RenderSequence(const MissionConfig& c, const std::vector<StampedPose>& came
   GenerateOptions go;
   go.show_progress = options.show_progress;
   const GenerateSummary s = GenerateSequence(g, staging / "sequence", go);
+  // The spec names the camera path in the staging folder; after the commit it lives beside
+  // sequence/ in the output folder.
+  const fs::path resolved_spec = staging / "sequence" / kResolvedSpecFile;
+  YAML::Node r = YAML::LoadFile(resolved_spec.string());
+  r["trajectory"]["file"] = (final_folder / "sequence_camera.tum").string();
+  WriteYaml(resolved_spec, r);
   summary->sequence_frames = s.frames;
   summary->sequence_wall_s = SecondsSince(start);
 }
@@ -315,10 +321,8 @@ void WriteMetrics(const MissionConfig& c, const SimulateSummary& s, const fs::pa
   WriteText(file, j.dump(2) + "\n");
 }
 
-}  // namespace
-
-SimulateSummary RunSimulation(const MissionConfig& config, const fs::path& out,
-                              const SimulateOptions& options) {
+SimulateSummary RunSimulationOrThrow(const MissionConfig& config, const fs::path& out,
+                                     const SimulateOptions& options) {
   StagedFolder staged(out, options.overwrite);
   const fs::path& dir = staged.path();
   SimulateSummary summary;
@@ -334,12 +338,24 @@ SimulateSummary RunSimulation(const MissionConfig& config, const fs::path& out,
   }
   WriteTumTrajectory(dir / "downward_camera.tum", camera_poses);
   if (config.sequence && options.render_sequence) {
-    RenderSequence(config, camera_poses, control_rate_hz, dir, options, &summary);
+    RenderSequence(config, camera_poses, control_rate_hz, dir, staged.final_path(), options,
+                   &summary);
   }
   WriteMetrics(config, summary, dir / "metrics.json");
   staged.Commit();
   summary.folder = staged.final_path();
   return summary;
+}
+
+}  // namespace
+
+SimulateSummary RunSimulation(const MissionConfig& config, const fs::path& out,
+                              const SimulateOptions& options) {
+  try {
+    return RunSimulationOrThrow(config, out, options);
+  } catch (const InputError& e) {
+    throw InputError(config.file.string() + ": " + e.what());
+  }
 }
 
 }  // namespace reefmap

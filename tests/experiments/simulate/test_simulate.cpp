@@ -101,6 +101,9 @@ TEST(MissionConfig, ImpossibleParametersAndTyposAreErrorsNamingFieldAndLine) {
   ExpectInputError(
       [&] { LoadMissionConfig(WriteMission(dir, "j.yaml", base + "sequence: {camra: {}}\n")); },
       {"j.yaml:12", "unknown key 'sequence.camra'"});
+  ExpectInputError(
+      [&] { LoadMissionConfig(WriteMission(dir, "k.yaml", base + "sequence: {rate_hz: 3}\n")); },
+      {"k.yaml:12", "sequence.rate_hz", "divided by a whole number"});
   ExpectInputError([&] { LoadMissionConfig(dir / "missing.yaml"); }, {"missing.yaml", "not found"});
 }
 

@@ -63,7 +63,7 @@ struct RunSpec {
   MethodSpec method;
   std::uint64_t seed = 1;
   std::vector<std::string> metrics;
-  YAML::Node evaluation;  // the config's evaluation block (evaluation_options.h; may be null)
+  YAML::Node evaluation;  // the resolved scoring (evaluation_options.h), every field; may be null
 
   // Everything that determines the run's results, as YAML (written as config.resolved.yaml).
   YAML::Node Resolved() const;

@@ -6,6 +6,7 @@
 // skipped; each run is staged and renamed, so a crash or Ctrl-C loses only the runs in flight.
 
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -47,7 +48,13 @@ void ExecuteRun(const RunSpec& run, const std::filesystem::path& sequence,
 // A results table over every complete run below the given folders, mean ± std over seeds: one
 // row per (dataset, method), best per dataset in bold; with spec.rows = "method" one row per
 // method over every dataset and seed. Columns: spec.columns, or DefaultTableColumns().
+// With `only_runs`, runs whose "<experiment>/<dataset>/<method>/<seed>" is not in the set are
+// left out (a config's current matrix, not stale folders of an earlier sweep).
 ResultsTable CollectResultsTable(const std::vector<std::filesystem::path>& run_folders,
-                                 const TableSpec& spec = {});
+                                 const TableSpec& spec = {},
+                                 const std::set<std::string>* only_runs = nullptr);
+
+// The ids of `config`'s runs, for CollectResultsTable's only_runs.
+std::set<std::string> RunIds(const ExperimentConfig& config);
 
 }  // namespace reefmap

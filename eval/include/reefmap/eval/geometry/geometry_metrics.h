@@ -46,7 +46,7 @@ struct ThresholdScores {
 
 struct GeometryResult {
   std::size_t num_elements = 0;          // map elements evaluated
-  std::size_t num_invalid_elements = 0;  // elements with a non-finite position, left out
+  std::size_t num_invalid_elements = 0;  // non-finite (or beyond 1e6 m) position, left out
   DistributionStats accuracy_m;          // element → surface distances, metres
   std::size_t num_samples = 0;           // surface samples for completeness
   double observed_area_m2 = 0.0;
@@ -61,7 +61,7 @@ struct ElementDiscs {
   std::vector<Eigen::Vector3d> centres, normals;
   std::vector<double> radii;
   std::vector<std::size_t> element;
-  std::size_t num_invalid = 0;  // elements with a non-finite position, left out
+  std::size_t num_invalid = 0;  // non-finite (or beyond 1e6 m) position, left out
   double max_radius_m = 0.0;    // largest radius kept
 };
 ElementDiscs CollectElementDiscs(const MapCloud& map, bool as_discs, double max_radius_m);
