@@ -11,3 +11,8 @@ if(REEFMAP_HAVE_OPEN3D)
   target_compile_definitions(reefmap_open3d_peer PUBLIC REEFMAP_HAVE_OPEN3D)
   target_compile_options(reefmap_open3d_peer PRIVATE -Wall -Wextra -Wno-unused-parameter)
 endif()
+
+# The SLIC kernels must give the same result as their reference implementation bit for bit (the
+# tests compare assignments exactly); a fused multiply-add would change the rounding.
+file(GLOB reefmap_slic_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/superpixel/*.cpp)
+set_source_files_properties(${reefmap_slic_sources} PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -62,7 +62,7 @@ IntegrateResult SurfelMapper::Integrate(const Frame& frame) {
   }
   Stopwatch watch;
   const cv::Mat& rgb = frame.rgb.empty() ? grey_rgb_ : frame.rgb;
-  superpixels_ = slic_->Compute(rgb, frame.depth_m, camera_);
+  slic_->Compute(rgb, frame.depth_m, camera_, &superpixels_);  // reuses the buffers
   result.timings.Add("superpixels", watch.LapMs());
   return Run(frame, superpixels_, std::move(result.timings));
 }

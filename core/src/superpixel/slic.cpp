@@ -13,6 +13,8 @@ struct SlicSuperpixels::Impl {
   SlicOptions options;
   std::mutex mutex;
   SlicPlanes planes;
+  SlicGrid grid;  // of the last image size
+  std::vector<SlicSeed> seeds;
   SlicMembers members;
 };
 
@@ -24,25 +26,35 @@ SlicSuperpixels::SlicSuperpixels(const SlicOptions& options) {
 
 SlicSuperpixels::~SlicSuperpixels() { delete impl_; }
 
-SuperpixelImage SlicSuperpixels::Compute(const cv::Mat& rgb, const cv::Mat& depth_m,
-                                         const PinholeCamera& camera) const {
+void SlicSuperpixels::Compute(const cv::Mat& rgb, const cv::Mat& depth_m,
+                              const PinholeCamera& camera, SuperpixelImage* result) const {
   const SlicOptions& options = impl_->options;
   const std::lock_guard<std::mutex> lock(impl_->mutex);
   SlicPlanes& planes = impl_->planes;
   PrepareSlicPlanes(rgb, depth_m, camera, options, &planes);
-  const SlicGrid grid = MakeSlicGrid(planes.width, planes.height, options.grid_size_px);
-
-  SuperpixelImage result;
-  result.width = planes.width;
-  result.height = planes.height;
-  std::vector<SlicSeed> seeds = InitSlicSeeds(planes, grid, options);
-  SlicMembers& members = impl_->members;
-  for (int it = 0; it < options.num_iterations; ++it) {
-    AssignSlicPixels(planes, grid, seeds, options, &result.assignment);
-    GroupSlicMembers(grid, result.assignment, &members);
-    if (it + 1 < options.num_iterations) UpdateSlicSeeds(planes, members, options, &seeds);
+  SlicGrid& grid = impl_->grid;
+  if (grid.width != planes.width || grid.height != planes.height) {
+    grid = MakeSlicGrid(planes.width, planes.height, options.grid_size_px);
   }
-  result.superpixels = FitSuperpixels(planes, members, seeds, camera, options);
+
+  result->width = planes.width;
+  result->height = planes.height;
+  std::vector<SlicSeed>& seeds = impl_->seeds;
+  InitSlicSeeds(planes, grid, options, &seeds);
+  for (int it = 0; it + 1 < options.num_iterations; ++it) {
+    AssignSlicPixels(planes, grid, seeds, options, &result->assignment);
+    UpdateSlicSeeds(planes, grid, result->assignment, options, &seeds);
+  }
+  AssignSlicPixels(planes, grid, seeds, options, &result->assignment);
+  SlicMembers& members = impl_->members;
+  GroupSlicMembers(planes, grid, result->assignment, &members);
+  FitSuperpixels(members, seeds, camera, options, &result->superpixels);
+}
+
+SuperpixelImage SlicSuperpixels::Compute(const cv::Mat& rgb, const cv::Mat& depth_m,
+                                         const PinholeCamera& camera) const {
+  SuperpixelImage result;
+  Compute(rgb, depth_m, camera, &result);
   return result;
 }
 

@@ -1,62 +1,117 @@
 // SLIC assignment step: every pixel to the nearest candidate seed under D (slic_steps.h).
 //
-// Seed-major within a row: for each candidate seed, one contiguous loop over the pixels of its
-// window in that row updates the running minimum. The loop body has no data-dependent branches,
-// so the compiler vectorises it, and visiting seeds in ascending index with a strict `<`
-// reproduces the "lowest index wins ties" rule of the pixel-major definition.
+// Pixel-major in blocks: the columns of a row split into segments whose pixels share the same
+// candidate cell columns (SlicGrid::column_segments), so a block of kSlicLanes pixels of one
+// segment has one list of at most 3 × 3 candidate seeds (2 × 2 inside the image). The block's
+// running minimum and label stay in registers while the candidates are tried in ascending seed
+// index with a strict `<`, which is the "lowest index wins ties" rule of the definition.
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 
 #include "reefmap/core/superpixel/slic_steps.h"
+#include "slic_lanes.h"
 
 namespace reefmap {
+
+using namespace slic_internal;  // this module's internal headers
+
 namespace {
 
-// Seed position, intensity and inverse depth multiplied by the feature scales.
+// Seed position, intensity and inverse depth multiplied by the feature scales, and the index.
 struct SeedFeatures {
   float u, v, intensity, inv_depth;
+  std::int32_t index;
 };
 
-void AssignRow(int y, const SlicPlanes& planes, const SlicGrid& grid,
-               const std::vector<SeedFeatures>& seeds, std::vector<float>* best_scratch,
-               std::int32_t* __restrict out) {
-  const int width = grid.width;
-  const std::size_t row_offset = static_cast<std::size_t>(y) * width;
-  const float* __restrict intensity = planes.intensity_feature.data() + row_offset;
-  const float* __restrict inv_depth = planes.inv_depth_feature.data() + row_offset;
-  const float* __restrict depth = planes.depth_m.data() + row_offset;
-  const float* __restrict u = planes.u_feature.data();
-  float* __restrict best = best_scratch->data();
-  std::fill(best, best + width, std::numeric_limits<float>::infinity());
+// Windows are |Δ| < S around centres S apart (the last, partial cell's centre at most S from its
+// neighbour's), so at most 3 cell rows cover any pixel.
+constexpr int kMaxCandidateRows = 3;
 
-  const float v = static_cast<float>(y) * planes.scales.spatial;
-  const int s = grid.grid_size_px;
-  const int cy_first = std::max(0, y / s - 2);
-  const int cy_last = std::min(grid.cells_y - 1, y / s + 2);
-  for (int cy = cy_first; cy <= cy_last; ++cy) {
-    if (y < grid.window_y_first[cy] || y > grid.window_y_last[cy]) continue;
-    for (int cx = 0; cx < grid.cells_x; ++cx) {
-      const std::int32_t k = cy * grid.cells_x + cx;
-      const SeedFeatures seed = seeds[k];
-      const float dv = v - seed.v;
-      const float dv2 = dv * dv;
-      const int x_last = grid.window_x_last[cx];
-      // Masks and min instead of ?: keep the body branch-free so that it vectorises; the values
-      // are exactly those of the ?: form (0·dz² = 0, 1·dz² = dz²).
-      for (int x = grid.window_x_first[cx]; x <= x_last; ++x) {
-        const float du = u[x] - seed.u;
-        const float di = intensity[x] - seed.intensity;
-        const float dz = inv_depth[x] - seed.inv_depth;
-        const float d = ((du * du + dv2) + di * di) + static_cast<float>(depth[x] > 0.0f) * (dz * dz);
-        const float previous = best[x];
-        const std::int32_t better = -static_cast<std::int32_t>(d < previous);
-        best[x] = std::min(previous, d);
-        out[x] = (k & better) | (out[x] & ~better);
+// The candidates of a block: seeds rows[r]·cells_x + cx for r < num_rows, cx in the segment's
+// columns; ascending index.
+struct Candidates {
+  const SeedFeatures* seeds;
+  int rows[kMaxCandidateRows];
+  int num_rows;
+  int cells_x;
+  int cx_first, cx_count;
+};
+
+// D of every candidate for the pixels x … x + kSlicLanes − 1 of the row at `row_offset`, whose
+// spatial feature is v (the planes are padded, so the block may run past the segment), and the
+// label of the minimum for the first n of them.
+template <int W>
+REEFMAP_SLIC_INLINE void AssignBlock(const SlicPlanes& planes, std::size_t row_offset, float v,
+                                     int x, const Candidates& c, int n, std::int32_t* out) {
+  using V = SlicVec<W>;
+  using F = typename V::F;
+  using I = typename V::I;
+  std::int32_t labels[kSlicLanes];
+  // One vector of W pixels at a time, all candidates each: minimum and label stay in registers.
+  for (int part = 0; part < V::kParts; ++part) {
+    const int px = x + part * W;
+    const std::size_t p = row_offset + px;
+    const F u = Load<F>(planes.u_feature.data() + px);
+    const F intensity = Load<F>(planes.intensity_feature.data() + p);
+    const F inv_depth = Load<F>(planes.inv_depth_feature.data() + p);
+    // 0·dz² = 0 and 1·dz² = dz² exactly: the "has depth ? dz² : 0" of the definition.
+    const F has_depth = Load<F>(planes.depth_m.data() + p) > 0.0f ? Splat<F>(1.0f) : F{};
+    F best = Splat<F>(std::numeric_limits<float>::infinity());
+    I label = {};
+    for (int r = 0; r < c.num_rows; ++r) {
+      const SeedFeatures* row_seeds = c.seeds + c.rows[r] * c.cells_x;
+      for (int cx = c.cx_first; cx < c.cx_first + c.cx_count; ++cx) {
+        const SeedFeatures& seed = row_seeds[cx];
+        const float dv = v - seed.v;
+        const F du = u - seed.u;
+        const F di = intensity - seed.intensity;
+        const F dz = inv_depth - seed.inv_depth;
+        const F d = ((du * du + dv * dv) + di * di) + has_depth * (dz * dz);
+        const I better = d < best;
+        best = better ? d : best;
+        label = better ? I{} + seed.index : label;  // (a sum with zero: one broadcast)
       }
+    }
+    Store(label, n == kSlicLanes ? out + part * W : labels + part * W);
+  }
+  if (n < kSlicLanes) std::memcpy(out, labels, sizeof(std::int32_t) * n);
+}
+
+template <int W>
+REEFMAP_SLIC_INLINE void AssignRow(int y, const SlicPlanes& planes, const SlicGrid& grid,
+                                   const std::vector<SeedFeatures>& seeds, std::int32_t* out) {
+  Candidates c;
+  c.seeds = seeds.data();
+  c.cells_x = grid.cells_x;
+  c.num_rows = 0;
+  const int s = grid.grid_size_px;
+  for (int cy = std::max(0, y / s - 2); cy <= std::min(grid.cells_y - 1, y / s + 2); ++cy) {
+    if (y >= grid.window_y_first[cy] && y <= grid.window_y_last[cy]) c.rows[c.num_rows++] = cy;
+  }
+  const std::size_t row_offset = static_cast<std::size_t>(y) * grid.width;
+  const float v = static_cast<float>(y) * planes.scales.spatial;
+  for (const SlicGrid::ColumnSegment& segment : grid.column_segments) {
+    c.cx_first = segment.cx_first;
+    c.cx_count = segment.cx_count;
+    for (int x = segment.x_begin; x < segment.x_end; x += kSlicLanes) {
+      AssignBlock<W>(planes, row_offset, v, x, c, std::min(kSlicLanes, segment.x_end - x), out + x);
     }
   }
 }
+
+void AssignRowBaseline(int y, const SlicPlanes& planes, const SlicGrid& grid,
+                       const std::vector<SeedFeatures>& seeds, std::int32_t* out) {
+  AssignRow<4>(y, planes, grid, seeds, out);
+}
+
+#if REEFMAP_SLIC_HAVE_AVX2
+REEFMAP_SLIC_AVX2 void AssignRowAvx2(int y, const SlicPlanes& planes, const SlicGrid& grid,
+                                     const std::vector<SeedFeatures>& seeds, std::int32_t* out) {
+  AssignRow<8>(y, planes, grid, seeds, out);
+}
+#endif
 
 }  // namespace
 
@@ -69,16 +124,17 @@ void AssignSlicPixels(const SlicPlanes& planes, const SlicGrid& grid,
   for (std::size_t k = 0; k < seeds.size(); ++k) {
     const SlicSeed& s = seeds[k];
     features[k] = {s.u_px * scales.spatial, s.v_px * scales.spatial, s.intensity * scales.intensity,
-                   s.has_depth ? s.inv_depth_per_m * scales.inverse_depth : 0.0f};
+                   s.has_depth ? s.inv_depth_per_m * scales.inverse_depth : 0.0f,
+                   static_cast<std::int32_t>(k)};
   }
-#pragma omp parallel num_threads(SlicThreadCount(options))
-  {
-    std::vector<float> best(grid.width);
-#pragma omp for schedule(static)
-    for (int y = 0; y < grid.height; ++y) {
-      AssignRow(y, planes, grid, features, &best,
-                assignment->data() + static_cast<std::size_t>(y) * grid.width);
-    }
+  auto* assign_row = AssignRowBaseline;
+#if REEFMAP_SLIC_HAVE_AVX2
+  if (SlicUseAvx2(options.use_avx2)) assign_row = AssignRowAvx2;
+#endif
+#pragma omp parallel for schedule(static) num_threads(SlicThreadCount(options))
+  for (int y = 0; y < grid.height; ++y) {
+    assign_row(y, planes, grid, features,
+               assignment->data() + static_cast<std::size_t>(y) * grid.width);
   }
 }
 

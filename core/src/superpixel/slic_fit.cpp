@@ -1,4 +1,5 @@
-// Per-superpixel statistics and the robust plane fit (see FitSuperpixels in slic_steps.h).
+// Per-superpixel statistics and the surfel geometry (see FitSuperpixels in slic_steps.h); the
+// plane itself is fitted in slic_plane_fit.h.
 
 #include <Eigen/Core>
 
@@ -6,235 +7,206 @@
 #include <cmath>
 
 #include "reefmap/core/superpixel/slic_steps.h"
+#include "slic_lanes.h"
+#include "slic_member_sums.h"
+#include "slic_plane_fit.h"
 
 namespace reefmap {
+
+using namespace slic_internal;  // this module's internal headers
+
 namespace {
-
-// Valid-depth members of one superpixel, reused across superpixels by one thread.
-struct FitScratch {
-  std::vector<float> depth;
-  std::vector<double> u, v;       // pixel relative to the valid members' mean pixel
-  std::vector<double> inv_depth;  // 1 / z
-  std::vector<double> huber;      // τ(z) / z², the Huber threshold in inverse depth
-  std::vector<double> threshold;  // τ(z), metres
-};
-
-enum class Weighting {
-  kToMeanDepth,   // Huber on 1/z − 1/mean depth (first round)
-  kToPlane,       // Huber on the inverse-depth residual to the previous plane
-  kPlaneInliers,  // 1 for points within τ(z) of the previous plane, else 0
-};
-
-// Sums of the weighted normal equations of 1/z ≈ a·u + b·v + c.
-struct PlaneSums {
-  double uu = 0, uv = 0, u = 0, vv = 0, v = 0, one = 0, uz = 0, vz = 0, z = 0;
-
-  void Add(double w, double pu, double pv, double iz) {
-    const double wu = w * pu, wv = w * pv;
-    uu += wu * pu;
-    uv += wu * pv;
-    u += wu;
-    vv += wv * pv;
-    v += wv;
-    one += w;
-    uz += wu * iz;
-    vz += wv * iz;
-    z += w * iz;
+// Largest squared distance from p_C to where a member pixel's ray meets the plane N·p = 1, over
+// the rays meeting it with a cosine of at least min_view_cos (without a square root:
+// N·r ≥ min_cos·|N|·|r| ⇔ N·r > 0 and (N·r)² ≥ (min_cos·|N|)²·|r|²).
+template <int W>
+REEFMAP_SLIC_INLINE float RadiusSq(const SlicMembers& members, int first, int count,
+                                   const PinholeCamera& camera, const Eigen::Vector3d& N,
+                                   const Eigen::Vector3d& p_C, double min_view_cos) {
+  using V = SlicVec<W>;
+  using F = typename V::F;
+  const float cx = static_cast<float>(camera.cx), cy = static_cast<float>(camera.cy);
+  const float inv_fx = static_cast<float>(1.0 / camera.fx);
+  const float inv_fy = static_cast<float>(1.0 / camera.fy);
+  const float nx = static_cast<float>(N.x()), ny = static_cast<float>(N.y()),
+              nz = static_cast<float>(N.z());
+  const float px = static_cast<float>(p_C.x()), py = static_cast<float>(p_C.y()),
+              pz = static_cast<float>(p_C.z());
+  const float min_cos_sq = static_cast<float>(min_view_cos * min_view_cos * N.squaredNorm());
+  F best = {};
+  for (int i = 0; i < count; i += W) {
+    const typename V::U xy = Load<typename V::U>(members.xy.data() + first + i);
+    const F rx = (ToFloat<W>(xy & 0xffffu) - cx) * inv_fx;
+    const F ry = (ToFloat<W>(xy >> 16) - cy) * inv_fy;
+    const F dot = nx * rx + ny * ry + nz;
+    const typename V::I well_conditioned =
+        (dot > 0.0f) & (dot * dot >= min_cos_sq * (rx * rx + ry * ry + 1.0f));
+    const F t = 1.0f / dot;  // the ray r meets the plane at r·t
+    const F ex = rx * t - px, ey = ry * t - py, ez = t - pz;
+    const F d2 = ex * ex + ey * ey + ez * ez;
+    best = (LaneMask<W>(count - i) & well_conditioned & (d2 > best)) ? d2 : best;
   }
-};
-
-PlaneSums UnweightedSums(const FitScratch& s, int n) {
-  PlaneSums sums;
-  for (int i = 0; i < n; ++i) sums.Add(1.0, s.u[i], s.v[i], s.inv_depth[i]);
-  return sums;
+  float radius_sq = 0.0f;
+  for (int l = 0; l < W; ++l) radius_sq = std::max(radius_sq, best[l]);
+  return radius_sq;
 }
 
-// One IRLS round: weights from the previous estimate `abc` (see Weighting), then the weighted
-// least squares of 1/z ≈ a·u + b·v + c. The weighted sums are the unweighted ones minus the
-// (1 − w) shares of the points with w < 1, which are few, so a round costs little more than the
-// residuals. False when the weighted pixels do not determine a plane (e.g. all on one line), or
-// for kPlaneInliers when fewer than three are inliers.
-bool FitRound(const FitScratch& s, int n, const PlaneSums& unweighted, Weighting weighting,
-              double inv_mean_depth, double plane_norm, Eigen::Vector3d* abc) {
-  PlaneSums deficit;
-  int outliers = 0;
-  const Eigen::Vector3d c = *abc;
-  for (int i = 0; i < n; ++i) {
-    const double u = s.u[i], v = s.v[i], iz = s.inv_depth[i];
-    if (weighting == Weighting::kPlaneInliers) {
-      const double predicted = c.x() * u + c.y() * v + c.z();
-      // Point-to-plane distance |z·predicted − 1| / |N| against τ(z).
-      if (std::abs(s.depth[i] * predicted - 1.0) > s.threshold[i] * plane_norm) {
-        deficit.Add(1.0, u, v, iz);
-        ++outliers;
-      }
-    } else {
-      const double residual = weighting == Weighting::kToMeanDepth
-                                  ? iz - inv_mean_depth
-                                  : c.x() * u + c.y() * v + c.z() - iz;
-      const double a = std::abs(residual);
-      if (a > s.huber[i]) deficit.Add(1.0 - s.huber[i] / a, u, v, iz);
+// Σx and Σy of members [first, first + count) (exact).
+template <int W>
+REEFMAP_SLIC_INLINE void SumPixels(const SlicMembers& members, int first, int count, double* x,
+                                   double* y) {
+  using V = SlicVec<W>;
+  using U = typename V::U;
+  constexpr int K = V::kParts;
+  // A logical lane adds at most 2^15 coordinates below 2^16 (a window has at most 2^18 pixels).
+  U sx[K] = {}, sy[K] = {};
+  for (int i = 0; i < count; i += kSlicLanes) {
+    for (int k = 0; k < K; ++k) {
+      const int j = i + k * W;
+      const U xy =
+          reinterpret_cast<U>(LaneMask<W>(count - j)) & Load<U>(members.xy.data() + first + j);
+      sx[k] += xy & 0xffffu;
+      sy[k] += xy >> 16;
     }
   }
-  if (weighting == Weighting::kPlaneInliers && n - outliers < 3) return false;
-  const double suu = unweighted.uu - deficit.uu, suv = unweighted.uv - deficit.uv;
-  const double su = unweighted.u - deficit.u, svv = unweighted.vv - deficit.vv;
-  const double sv = unweighted.v - deficit.v, s1 = unweighted.one - deficit.one;
-  const double suz = unweighted.uz - deficit.uz, svz = unweighted.vz - deficit.vz;
-  const double sz = unweighted.z - deficit.z;
-  // Symmetric 3×3 normal equations [suu suv su; suv svv sv; su sv s1]·abc = [suz svz sz] by
-  // cofactors. For a positive semi-definite matrix det ≤ suu·svv·s1 (Hadamard), so a tiny ratio
-  // means the weighted pixels (nearly) lie on a line and do not determine a plane.
-  const double c00 = svv * s1 - sv * sv, c01 = su * sv - suv * s1, c02 = suv * sv - su * svv;
-  const double c11 = suu * s1 - su * su, c12 = suv * su - suu * sv, c22 = suu * svv - suv * suv;
-  const double det = suu * c00 + suv * c01 + su * c02;
-  if (!(det > 1e-9 * suu * svv * s1)) return false;
-  const Eigen::Vector3d solution(c00 * suz + c01 * svz + c02 * sz, c01 * suz + c11 * svz + c12 * sz,
-                                 c02 * suz + c12 * svz + c22 * sz);
-  if (!solution.allFinite()) return false;
-  *abc = solution / det;
-  return true;
+  *x = static_cast<double>(SumLanes(sx));
+  *y = static_cast<double>(SumLanes(sy));
 }
 
-Superpixel FitOne(int k, const SlicPlanes& planes, const SlicMembers& members,
-                  const SlicSeed& seed, const PinholeCamera& camera, const SlicOptions& options,
-                  FitScratch* s) {
-  Superpixel sp;
+// round(sum / count) for sum ≥ 0, count > 0, halves up (as std::lround does for them).
+std::uint8_t RoundedMean(std::int64_t sum, int count) {
+  return static_cast<std::uint8_t>((2 * sum + count) / (2 * std::int64_t{count}));
+}
+
+// Centre, colour, intensity, depth counts and mean depth of superpixel k.
+template <int W>
+REEFMAP_SLIC_INLINE void FitStatistics(int k, const SlicMembers& members, const SlicSeed& seed,
+                                       const SlicOptions& options, Superpixel* sp, double* valid_x,
+                                       double* valid_y) {
   const int first = members.offsets[k];
   const int count = members.offsets[k + 1] - first;
-  if (count == 0) return sp;
-  const int width = planes.width;
-  s->depth.resize(count);
-  s->u.resize(count);
-  s->v.resize(count);
-  double sum_u = 0, sum_v = 0, sum_i = 0, sum_r = 0, sum_g = 0, sum_b = 0;
-  double sum_valid_u = 0, sum_valid_v = 0, sum_z = 0;
-  int n = 0;
-  for (int i = first; i < first + count; ++i) {
-    const int x = members.x[i], y = members.y[i];
-    const std::size_t p = static_cast<std::size_t>(y) * width + x;
-    sum_u += x;
-    sum_v += y;
-    sum_i += planes.intensity_feature[p];
-    const std::uint8_t* c = planes.rgb.ptr<std::uint8_t>(y) + 3 * x;
-    sum_r += c[0];
-    sum_g += c[1];
-    sum_b += c[2];
-    const float z = planes.depth_m[p];
-    if (z > 0.0f) {
-      s->depth[n] = z;
-      s->u[n] = x;
-      s->v[n] = y;
-      ++n;
-      sum_valid_u += x;
-      sum_valid_v += y;
-      sum_z += z;
-    }
-  }
-  sp.num_pixels = static_cast<std::uint32_t>(count);
-  sp.num_valid_depth = static_cast<std::uint32_t>(n);
-  sp.centre_px = Eigen::Vector2f(static_cast<float>(sum_u / count), static_cast<float>(sum_v / count));
-  sp.mean_intensity = static_cast<float>(sum_i / count / planes.scales.intensity);
-  sp.r = static_cast<std::uint8_t>(std::lround(sum_r / count));
-  sp.g = static_cast<std::uint8_t>(std::lround(sum_g / count));
-  sp.b = static_cast<std::uint8_t>(std::lround(sum_b / count));
-  if (n == 0) return sp;
-  sp.mean_depth_m =
-      HuberMeanDepth(s->depth.data(), n, seed.has_depth ? seed.depth_m : sum_z / n, options);
-  if (n < options.min_valid_depth_pixels) return sp;
+  const int n = members.num_valid[k];
+  double missing_x, missing_y;
+  SumPixels<W>(members, first, n, valid_x, valid_y);
+  SumPixels<W>(members, first + n, count - n, &missing_x, &missing_y);
+  sp->num_pixels = static_cast<std::uint32_t>(count);
+  sp->num_valid_depth = static_cast<std::uint32_t>(n);
+  sp->centre_px = Eigen::Vector2f(static_cast<float>((*valid_x + missing_x) / count),
+                                  static_cast<float>((*valid_y + missing_y) / count));
+  const std::int64_t* colour = members.colour_sum.data() + 3 * static_cast<std::size_t>(k);
+  // The grey value is linear in the colour, so the mean grey value is that of the mean colour
+  // (from exact sums, where the per-pixel feature is rounded to float).
+  sp->mean_intensity =
+      static_cast<float>((kGreyR * colour[0] + kGreyG * colour[1] + kGreyB * colour[2]) / count);
+  sp->r = RoundedMean(colour[0], count);
+  sp->g = RoundedMean(colour[1], count);
+  sp->b = RoundedMean(colour[2], count);
+  if (n == 0) return;
+  const float* depths = members.depth_m.data() + first;
+  const DepthSums depth_sums = SumDepths<W>(depths, n);
+  const double start = seed.has_depth ? seed.depth_m : depth_sums.sum / n;
+  sp->mean_depth_m =
+      static_cast<float>(HuberMean(ContiguousDepths<W>{depths, n}, n, depth_sums, start,
+                                   options.depth_huber_m, options.robust_iterations));
+}
 
-  const double mean_u = sum_valid_u / n, mean_v = sum_valid_v / n;
-  s->inv_depth.resize(n);
-  s->huber.resize(n);
-  s->threshold.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const double z = s->depth[i];
-    const double iz = 1.0 / z;
-    s->u[i] -= mean_u;
-    s->v[i] -= mean_v;
-    s->inv_depth[i] = iz;
-    s->threshold[i] = options.plane_inlier_base_m + options.plane_inlier_quadratic_per_m * z * z;
-    s->huber[i] = s->threshold[i] * iz * iz;
-  }
-  // With u = fx·x/z + cx, v = fy·y/z + cy the fit 1/z = a(u − ū) + b(v − v̄) + c is the plane
-  // N·p = 1, and N·ray(u, v) equals the predicted inverse depth at (u, v).
-  auto plane_of = [&](const Eigen::Vector3d& c) {
-    return Eigen::Vector3d(c.x() * camera.fx, c.y() * camera.fy,
-                           c.x() * (camera.cx - mean_u) + c.y() * (camera.cy - mean_v) + c.z());
-  };
-  const double inv_mean_depth = 1.0 / sp.mean_depth_m;
-  const PlaneSums unweighted = UnweightedSums(*s, n);
-  Eigen::Vector3d abc = Eigen::Vector3d::Zero();
-  if (!FitRound(*s, n, unweighted, Weighting::kToMeanDepth, inv_mean_depth, 0.0, &abc)) return sp;
-  for (int it = 0; it < options.robust_iterations; ++it) {
-    if (!FitRound(*s, n, unweighted, Weighting::kToPlane, inv_mean_depth, 0.0, &abc)) return sp;
-  }
-  // Huber still lets every outlier pull by τ; a last least-squares refit on the inliers removes
-  // that bias (skipped when the inliers do not determine a plane).
-  FitRound(*s, n, unweighted, Weighting::kPlaneInliers, inv_mean_depth, plane_of(abc).norm(),
-           &abc);
-  const Eigen::Vector3d N = plane_of(abc);
-  const double N_norm = N.norm();
-  if (!(N_norm > 0.0)) return sp;
-  sp.n_C = (-N / N_norm).cast<float>();  // faces the camera: the origin has N·p = 0 < 1
+// Plane, normal, view cosine, surface point, radius and validity of superpixel k, whose valid
+// members sum to (valid_x, valid_y).
+template <int W>
+REEFMAP_SLIC_INLINE void FitSurface(int k, const SlicMembers& members, double valid_x,
+                                    double valid_y, const PinholeCamera& camera,
+                                    const SlicOptions& options, PlanePoints* points,
+                                    Superpixel* sp) {
+  const int first = members.offsets[k];
+  const int n = members.num_valid[k];
+  // The points are taken relative to the mean pixel rounded to float, and the plane maps back
+  // from that same mean.
+  const float mean_u = static_cast<float>(valid_x / n), mean_v = static_cast<float>(valid_y / n);
+  const PlaneFrame frame{camera.fx, camera.fy, camera.cx, camera.cy, mean_u, mean_v};
+  PlaneSums unweighted;
+  const int first_round_outliers = GatherPlanePoints<W>(members, first, n, mean_u, mean_v,
+                                                        static_cast<float>(1.0 / sp->mean_depth_m),
+                                                        options, points, &unweighted);
+  Eigen::Vector3d abc;
   int inliers = 0;
-  for (int i = 0; i < n; ++i) {
-    const double predicted = abc.x() * s->u[i] + abc.y() * s->v[i] + abc.z();
-    inliers += std::abs(s->depth[i] * predicted - 1.0) <= s->threshold[i] * N_norm;
+  if (!FitPlane<W>(frame, unweighted, first_round_outliers, options.robust_iterations, points, &abc,
+                   &inliers)) {
+    return;
   }
-  sp.inlier_ratio = static_cast<float>(static_cast<double>(inliers) / n);
+  const Eigen::Vector3d N = frame.Normal(abc);
+  const double N_norm = N.norm();
+  if (!(N_norm > 0.0)) return;
+  sp->n_C = (-N / N_norm).cast<float>();  // faces the camera: the origin has N·p = 0 < 1
+  sp->inlier_ratio = static_cast<float>(static_cast<double>(inliers) / n);
 
-  const double inv_fx = 1.0 / camera.fx, inv_fy = 1.0 / camera.fy;
-  auto ray = [&](double u, double v) {
-    return Eigen::Vector3d((u - camera.cx) * inv_fx, (v - camera.cy) * inv_fy, 1.0);
-  };
-  const Eigen::Vector3d centre_ray = ray(sp.centre_px.x(), sp.centre_px.y());
+  const Eigen::Vector3d centre_ray((sp->centre_px.x() - camera.cx) / camera.fx,
+                                   (sp->centre_px.y() - camera.cy) / camera.fy, 1.0);
   const double view_cos = N.dot(centre_ray) / (N_norm * centre_ray.norm());
-  sp.view_cos = static_cast<float>(view_cos);
-  if (!(view_cos >= options.min_view_cos)) return sp;
+  sp->view_cos = static_cast<float>(view_cos);
+  if (!(view_cos >= options.min_view_cos)) return;
   const Eigen::Vector3d p_C = centre_ray / N.dot(centre_ray);
-  sp.p_C = p_C.cast<float>();
+  sp->p_C = p_C.cast<float>();
+  const int count = members.offsets[k + 1] - first;
+  sp->radius_m =
+      std::sqrt(RadiusSq<W>(members, first, count, camera, N, p_C, options.min_view_cos));
+  sp->valid = sp->inlier_ratio >= options.min_inlier_ratio && sp->p_C.allFinite() &&
+              sp->n_C.allFinite() && sp->radius_m > 0.0f;
+}
 
-  // A pixel row maps to a line on the plane, along which the distance to p_C has no interior
-  // maximum, so only the first and last member of each row (members are row-major) can be the
-  // farthest.
-  double radius_sq = 0.0;
-  const double min_cos_N = options.min_view_cos * N_norm;
-  auto consider = [&](int i) {
-    const Eigen::Vector3d r = ray(members.x[i], members.y[i]);
-    const double ray_dot_N = N.dot(r);
-    if (!(ray_dot_N >= min_cos_N * r.norm())) return;
-    radius_sq = std::max(radius_sq, (r / ray_dot_N - p_C).squaredNorm());
-  };
-  const int end = first + count;
-  for (int i = first; i < end;) {
-    int last = i;
-    while (last + 1 < end && members.y[last + 1] == members.y[i]) ++last;
-    consider(i);
-    if (last != i) consider(last);
-    i = last + 1;
+template <int W>
+REEFMAP_SLIC_INLINE Superpixel FitOne(int k, const SlicMembers& members, const SlicSeed& seed,
+                                      const PinholeCamera& camera, const SlicOptions& options,
+                                      PlanePoints* points) {
+  Superpixel sp;
+  if (members.offsets[k + 1] == members.offsets[k]) return sp;
+  double valid_x = 0.0, valid_y = 0.0;
+  FitStatistics<W>(k, members, seed, options, &sp, &valid_x, &valid_y);
+  if (members.num_valid[k] >= options.min_valid_depth_pixels) {
+    FitSurface<W>(k, members, valid_x, valid_y, camera, options, points, &sp);
   }
-  sp.radius_m = static_cast<float>(std::sqrt(radius_sq));
-  sp.valid = sp.inlier_ratio >= options.min_inlier_ratio && sp.p_C.allFinite() &&
-             sp.n_C.allFinite() && sp.radius_m > 0.0f;
   return sp;
 }
 
+Superpixel FitOneBaseline(int k, const SlicMembers& members, const SlicSeed& seed,
+                          const PinholeCamera& camera, const SlicOptions& options,
+                          PlanePoints* points) {
+  return FitOne<4>(k, members, seed, camera, options, points);
+}
+
+#if REEFMAP_SLIC_HAVE_AVX2
+REEFMAP_SLIC_AVX2 Superpixel FitOneAvx2(int k, const SlicMembers& members, const SlicSeed& seed,
+                                        const PinholeCamera& camera, const SlicOptions& options,
+                                        PlanePoints* points) {
+  return FitOne<8>(k, members, seed, camera, options, points);
+}
+#endif
+
 }  // namespace
 
-std::vector<Superpixel> FitSuperpixels(const SlicPlanes& planes, const SlicMembers& members,
-                                       const std::vector<SlicSeed>& seeds,
-                                       const PinholeCamera& camera, const SlicOptions& options) {
+void FitSuperpixels(const SlicMembers& members, const std::vector<SlicSeed>& seeds,
+                    const PinholeCamera& camera, const SlicOptions& options,
+                    std::vector<Superpixel>* superpixels) {
   const int num_seeds = static_cast<int>(seeds.size());
-  std::vector<Superpixel> superpixels(num_seeds);
+  superpixels->resize(num_seeds);
+  auto* fit_one = FitOneBaseline;
+#if REEFMAP_SLIC_HAVE_AVX2
+  if (SlicUseAvx2(options.use_avx2)) fit_one = FitOneAvx2;
+#endif
 #pragma omp parallel num_threads(SlicThreadCount(options))
   {
-    FitScratch scratch;
+    PlanePoints points;
 #pragma omp for schedule(static)
     for (int k = 0; k < num_seeds; ++k) {
-      superpixels[k] = FitOne(k, planes, members, seeds[k], camera, options, &scratch);
+      (*superpixels)[k] = fit_one(k, members, seeds[k], camera, options, &points);
     }
   }
+}
+
+std::vector<Superpixel> FitSuperpixels(const SlicMembers& members,
+                                       const std::vector<SlicSeed>& seeds,
+                                       const PinholeCamera& camera, const SlicOptions& options) {
+  std::vector<Superpixel> superpixels;
+  FitSuperpixels(members, seeds, camera, options, &superpixels);
   return superpixels;
 }
 

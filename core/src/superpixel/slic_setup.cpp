@@ -1,4 +1,4 @@
-// Input conversion, the seed grid and the initial seeds of SLIC.
+// Input conversion and the seed grid of SLIC.
 
 #include <omp.h>
 
@@ -11,8 +11,12 @@
 
 #include "reefmap/core/status.h"
 #include "reefmap/core/superpixel/slic_steps.h"
+#include "slic_lanes.h"
 
 namespace reefmap {
+
+using namespace slic_internal;  // this module's internal headers
+
 namespace {
 
 void CheckImage(const cv::Mat& image, const char* name, int expected_type,
@@ -49,6 +53,65 @@ int SlicThreadCount(const SlicOptions& options) {
   return options.num_threads > 0 ? options.num_threads : std::max(1, omp_get_max_threads());
 }
 
+namespace {
+
+// The planes of one row: grey value times scales.intensity and the packed colour (a plain loop,
+// which the compiler vectorises), then z-depth and its inverse feature (lane code: a plain loop
+// with the division would not vectorise).
+template <int W>
+REEFMAP_SLIC_INLINE void ConvertRow(const std::uint8_t* __restrict rgb,
+                                    const float* __restrict depth, int width,
+                                    const float (&grey_weights)[3], float z_min, float z_max,
+                                    float inv_scale, float* __restrict grey,
+                                    std::uint64_t* __restrict colour, float* __restrict inv_out,
+                                    float* __restrict z_out) {
+  for (int x = 0; x < width; ++x) {
+    const std::uint8_t* c = rgb + 3 * x;
+    grey[x] = grey_weights[0] * c[0] + grey_weights[1] * c[1] + grey_weights[2] * c[2];
+    colour[x] = c[0] | std::uint64_t{c[1]} << 16 | std::uint64_t{c[2]} << 32;
+  }
+  using F = typename SlicVec<W>::F;
+  const int whole = width - width % W;  // the input row may end at its allocation
+  for (int x = 0; x < whole; x += W) {
+    const F z = Load<F>(depth + x);
+    // The comparisons are false for NaN, so NaN falls to "missing" as do ±inf.
+    const typename SlicVec<W>::I valid = (z >= z_min) & (z <= z_max);
+    Store(valid ? z : F{}, z_out + x);
+    Store(valid ? inv_scale / z : F{}, inv_out + x);
+  }
+  for (int x = whole; x < width; ++x) {
+    const float z = depth[x];
+    const bool valid = z >= z_min && z <= z_max;
+    z_out[x] = valid ? z : 0.0f;
+    inv_out[x] = valid ? inv_scale / z : 0.0f;
+  }
+}
+
+void ConvertRowBaseline(const std::uint8_t* rgb, const float* depth, int width,
+                        const float (&grey_weights)[3], float z_min, float z_max, float inv_scale,
+                        float* grey, std::uint64_t* colour, float* inv_out, float* z_out) {
+  ConvertRow<4>(rgb, depth, width, grey_weights, z_min, z_max, inv_scale, grey, colour, inv_out,
+                z_out);
+}
+
+#if REEFMAP_SLIC_HAVE_AVX2
+REEFMAP_SLIC_AVX2 void ConvertRowAvx2(const std::uint8_t* rgb, const float* depth, int width,
+                                      const float (&grey_weights)[3], float z_min, float z_max,
+                                      float inv_scale, float* grey, std::uint64_t* colour,
+                                      float* inv_out, float* z_out) {
+  ConvertRow<8>(rgb, depth, width, grey_weights, z_min, z_max, inv_scale, grey, colour, inv_out,
+                z_out);
+}
+#endif
+
+// Resizes to n entries plus kSlicPlanePadding zeros.
+void ResizePadded(std::size_t n, std::vector<float>* plane) {
+  plane->resize(n + kSlicPlanePadding);
+  std::fill(plane->begin() + static_cast<std::ptrdiff_t>(n), plane->end(), 0.0f);
+}
+
+}  // namespace
+
 void PrepareSlicPlanes(const cv::Mat& rgb, const cv::Mat& depth_m, const PinholeCamera& camera,
                        const SlicOptions& options, SlicPlanes* out) {
   const Status camera_status = camera.Validate();
@@ -57,8 +120,9 @@ void PrepareSlicPlanes(const cv::Mat& rgb, const cv::Mat& depth_m, const Pinhole
   }
   if (camera.width > 65535 || camera.height > 65535) {
     // SlicMembers stores pixel coordinates as 16-bit.
-    throw InputError("SlicSuperpixels: images up to 65535 pixels per side are supported (camera is " +
-                     std::to_string(camera.width) + "x" + std::to_string(camera.height) + ")");
+    throw InputError(
+        "SlicSuperpixels: images up to 65535 pixels per side are supported (camera is " +
+        std::to_string(camera.width) + "x" + std::to_string(camera.height) + ")");
   }
   CheckImage(rgb, "rgb", CV_8UC3, camera);
   CheckImage(depth_m, "depth_m", CV_32FC1, camera);
@@ -68,37 +132,29 @@ void PrepareSlicPlanes(const cv::Mat& rgb, const cv::Mat& depth_m, const Pinhole
   planes.height = camera.height;
   planes.scales = MakeSlicFeatureScales(options);
   const std::size_t n = static_cast<std::size_t>(planes.width) * planes.height;
-  planes.intensity_feature.resize(n);
-  planes.inv_depth_feature.resize(n);
-  planes.depth_m.resize(n);
-  planes.u_feature.resize(planes.width);
+  ResizePadded(n, &planes.intensity_feature);
+  ResizePadded(n, &planes.inv_depth_feature);
+  ResizePadded(n, &planes.depth_m);
+  ResizePadded(planes.width, &planes.u_feature);
   for (int x = 0; x < planes.width; ++x) {
     planes.u_feature[x] = static_cast<float>(x) * planes.scales.spatial;
   }
-  planes.rgb = rgb;
-  const float z_min = options.min_depth_m;
-  const float z_max = options.max_depth_m;
-  const float grey_r = 0.299f * planes.scales.intensity;
-  const float grey_g = 0.587f * planes.scales.intensity;
-  const float grey_b = 0.114f * planes.scales.intensity;
-  const float inv_scale = planes.scales.inverse_depth;
+  planes.colour.resize(n);
+  const float grey_weights[3] = {static_cast<float>(kGreyR) * planes.scales.intensity,
+                                 static_cast<float>(kGreyG) * planes.scales.intensity,
+                                 static_cast<float>(kGreyB) * planes.scales.intensity};
   const int width = planes.width;
+  auto* convert_row = ConvertRowBaseline;
+#if REEFMAP_SLIC_HAVE_AVX2
+  if (SlicUseAvx2(options.use_avx2)) convert_row = ConvertRowAvx2;
+#endif
 #pragma omp parallel for schedule(static) num_threads(SlicThreadCount(options))
   for (int y = 0; y < planes.height; ++y) {
-    const std::uint8_t* c = rgb.ptr<std::uint8_t>(y);
-    const float* d = depth_m.ptr<float>(y);
     const std::size_t row = static_cast<std::size_t>(y) * width;
-    float* grey = planes.intensity_feature.data() + row;
-    float* inv_out = planes.inv_depth_feature.data() + row;
-    float* z_out = planes.depth_m.data() + row;
-    for (int x = 0; x < width; ++x) {
-      grey[x] = grey_r * c[3 * x] + grey_g * c[3 * x + 1] + grey_b * c[3 * x + 2];
-      const float z = d[x];
-      // The comparisons are false for NaN, so NaN falls to "missing" as do ±inf.
-      const bool valid = z >= z_min && z <= z_max;
-      z_out[x] = valid ? z : 0.0f;
-      inv_out[x] = valid ? inv_scale / z : 0.0f;
-    }
+    convert_row(rgb.ptr<std::uint8_t>(y), depth_m.ptr<float>(y), width, grey_weights,
+                options.min_depth_m, options.max_depth_m, planes.scales.inverse_depth,
+                planes.intensity_feature.data() + row, planes.colour.data() + row,
+                planes.inv_depth_feature.data() + row, planes.depth_m.data() + row);
   }
 }
 
@@ -122,75 +178,22 @@ SlicGrid MakeSlicGrid(int width, int height, int grid_size_px) {
   };
   make_windows(grid.cells_x, width, &grid.window_x_first, &grid.window_x_last);
   make_windows(grid.cells_y, height, &grid.window_y_first, &grid.window_y_last);
-  return grid;
-}
 
-std::vector<SlicSeed> InitSlicSeeds(const SlicPlanes& planes, const SlicGrid& grid,
-                                    const SlicOptions& options) {
-  const int s = grid.grid_size_px;
-  const int width = planes.width;
-  const int height = planes.height;
-  auto at = [&](const std::vector<float>& plane, int x, int y) {
-    return plane[static_cast<std::size_t>(std::clamp(y, 0, height - 1)) * width +
-                 std::clamp(x, 0, width - 1)];
-  };
-  auto gradient = [&](int x, int y) {
-    const float gx = at(planes.intensity_feature, x + 1, y) - at(planes.intensity_feature, x - 1, y);
-    const float gy = at(planes.intensity_feature, x, y + 1) - at(planes.intensity_feature, x, y - 1);
-    return gx * gx + gy * gy;
-  };
-  std::vector<SlicSeed> seeds(grid.num_cells());
-#pragma omp parallel num_threads(SlicThreadCount(options))
-  {
-    std::vector<float> depths;
-#pragma omp for schedule(static)
-    for (int k = 0; k < grid.num_cells(); ++k) {
-      const int x_first = (k % grid.cells_x) * s;
-      const int y_first = (k / grid.cells_x) * s;
-      const int x_last = std::min(x_first + s, width) - 1;
-      const int y_last = std::min(y_first + s, height) - 1;
-      int best_x = (x_first + x_last + 1) / 2;
-      int best_y = (y_first + y_last + 1) / 2;
-      // SLIC moves the seed to the lowest intensity gradient in the 3×3 neighbourhood of the cell
-      // centre, so that it does not start on an edge (thesis §4.3); the centre wins ties.
-      float best_gradient = gradient(best_x, best_y);
-      const int cx = best_x, cy = best_y;
-      for (int y = std::max(cy - 1, y_first); y <= std::min(cy + 1, y_last); ++y) {
-        for (int x = std::max(cx - 1, x_first); x <= std::min(cx + 1, x_last); ++x) {
-          const float g = gradient(x, y);
-          if (g < best_gradient) {
-            best_gradient = g;
-            best_x = x;
-            best_y = y;
-          }
-        }
-      }
-      SlicSeed& seed = seeds[k];
-      seed.u_px = static_cast<float>(best_x);
-      seed.v_px = static_cast<float>(best_y);
-      seed.intensity = at(planes.intensity_feature, best_x, best_y) / planes.scales.intensity;
-      // Depth: robust mean of the valid depths around the seed pixel, else of the whole cell,
-      // started from their median.
-      auto collect = [&](int x0, int x1, int y0, int y1) {
-        depths.clear();
-        for (int y = std::max(y0, 0); y <= std::min(y1, height - 1); ++y) {
-          for (int x = std::max(x0, 0); x <= std::min(x1, width - 1); ++x) {
-            const float z = planes.depth_m[static_cast<std::size_t>(y) * width + x];
-            if (z > 0.0f) depths.push_back(z);
-          }
-        }
-      };
-      collect(best_x - 1, best_x + 1, best_y - 1, best_y + 1);
-      if (depths.empty()) collect(x_first, x_last, y_first, y_last);
-      seed.has_depth = !depths.empty();
-      if (!seed.has_depth) continue;
-      std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
-      seed.depth_m = HuberMeanDepth(depths.data(), static_cast<int>(depths.size()),
-                                    depths[depths.size() / 2], options);
-      seed.inv_depth_per_m = 1.0f / seed.depth_m;
+  // Both window bounds grow with the cell index, so the columns covering x form one range
+  // [lo, hi] that only moves right as x grows; a segment ends where the range changes.
+  int lo = 0, hi = -1;
+  for (int x = 0; x < width; ++x) {
+    int new_lo = lo, new_hi = hi;
+    while (grid.window_x_last[new_lo] < x) ++new_lo;
+    while (new_hi + 1 < grid.cells_x && grid.window_x_first[new_hi + 1] <= x) ++new_hi;
+    if (x == 0 || new_lo != lo || new_hi != hi) {
+      if (!grid.column_segments.empty()) grid.column_segments.back().x_end = x;
+      grid.column_segments.push_back({x, width, new_lo, new_hi - new_lo + 1});
     }
+    lo = new_lo;
+    hi = new_hi;
   }
-  return seeds;
+  return grid;
 }
 
 }  // namespace reefmap

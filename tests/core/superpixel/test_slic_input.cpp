@@ -4,6 +4,7 @@
 
 #include <limits>
 #include <numeric>
+#include <utility>
 
 #include "reefmap/core/status.h"
 #include "reefmap/core/superpixel/slic.h"
@@ -94,7 +95,8 @@ TEST(SlicInput, InvalidOptionsNameTheField) {
 TEST(SlicInput, MissingDepthGivesNoValidSuperpixelsAndCrashesNothing) {
   const PinholeCamera camera = SmallCamera(96, 72, 100.0);
   const cv::Mat rgb = testing::RandomTexture(camera.width, camera.height, 4);
-  cv::Mat depth = testing::RenderPlaneDepth(camera, Eigen::Vector3d(0.1, 0.2, -1).normalized(), -1.2);
+  cv::Mat depth =
+      testing::RenderPlaneDepth(camera, Eigen::Vector3d(0.1, 0.2, -1).normalized(), -1.2);
   // Left half: zero, negative, NaN, +inf and −inf in bands; right half valid.
   const float bad[] = {0.0f, -1.0f, std::numeric_limits<float>::quiet_NaN(),
                        std::numeric_limits<float>::infinity(),
@@ -193,7 +195,8 @@ void ExpectSameSuperpixels(const SuperpixelImage& a, const SuperpixelImage& b) {
 TEST(SlicThreads, MultiThreadedEqualsSingleThreaded) {
   const PinholeCamera camera = SmallCamera(200, 150, 180.0);
   const cv::Mat rgb = testing::RandomTexture(camera.width, camera.height, 21);
-  cv::Mat depth = testing::RenderPlaneDepth(camera, Eigen::Vector3d(0.3, 0.1, -1).normalized(), -1.8);
+  cv::Mat depth =
+      testing::RenderPlaneDepth(camera, Eigen::Vector3d(0.3, 0.1, -1).normalized(), -1.8);
   cv::Mat on_sphere;
   testing::RenderSphere(camera, Eigen::Vector3d(0.1, 0.0, 1.5), 0.3, &depth, &on_sphere);
   testing::AddDepthNoise(&depth, 0.004, 0.03, 0.5, 22);
@@ -206,6 +209,64 @@ TEST(SlicThreads, MultiThreadedEqualsSingleThreaded) {
     SCOPED_TRACE("threads " + std::to_string(threads));
     ExpectSameSuperpixels(single, SlicSuperpixels(options).Compute(rgb, depth, camera));
   }
+}
+
+// A view that exercises every branch of the kernels: random colours, a tilted plane and a sphere
+// with noise and gross outliers, a hole and stray NaN / inf depth.
+struct MixedView {
+  PinholeCamera camera;
+  cv::Mat rgb, depth;
+};
+
+MixedView MakeMixedView(int width, int height, std::uint64_t seed) {
+  MixedView v;
+  v.camera = SmallCamera(width, height, 0.9 * width);
+  v.rgb = testing::RandomTexture(width, height, seed);
+  v.depth = testing::RenderPlaneDepth(v.camera, Eigen::Vector3d(0.3, 0.1, -1).normalized(), -1.8);
+  cv::Mat on_sphere;
+  testing::RenderSphere(v.camera, Eigen::Vector3d(0.1, 0.0, 1.5), 0.3, &v.depth, &on_sphere);
+  testing::AddDepthNoise(&v.depth, 0.004, 0.03, 0.5, seed + 1);
+  v.depth(cv::Rect(width / 8, height / 6, width / 5, height / 4)).setTo(0.0f);
+  v.depth.at<float>(1, 2) = std::numeric_limits<float>::quiet_NaN();
+  v.depth.at<float>(height - 1, width - 1) = std::numeric_limits<float>::infinity();
+  return v;
+}
+
+TEST(SlicSimd, BaselineAndAvx2KernelsGiveBitIdenticalResults) {
+  // On a CPU without AVX2 both runs take the baseline and the test only checks determinism.
+  for (const int s : {8, 5, 3}) {
+    for (const auto& size : {std::pair<int, int>{200, 150}, std::pair<int, int>{77, 53}}) {
+      SCOPED_TRACE("S=" + std::to_string(s) + ", " + std::to_string(size.first) + "x" +
+                   std::to_string(size.second));
+      const MixedView v = MakeMixedView(size.first, size.second, 31 + s);
+      SlicOptions options;
+      options.grid_size_px = s;
+      options.num_threads = 1;
+      options.use_avx2 = false;
+      const SuperpixelImage baseline = SlicSuperpixels(options).Compute(v.rgb, v.depth, v.camera);
+      options.use_avx2 = true;
+      ExpectSameSuperpixels(baseline, SlicSuperpixels(options).Compute(v.rgb, v.depth, v.camera));
+    }
+  }
+}
+
+TEST(SlicInput, ComputeIntoAReusedResultEqualsAFreshOne) {
+  const MixedView big = MakeMixedView(200, 150, 5);
+  const MixedView small = MakeMixedView(64, 48, 6);
+  SlicOptions options;
+  const SlicSuperpixels slic(options);
+  SuperpixelImage reused;
+  // Alternating sizes leaves stale, larger buffers behind; each result must still be exact.
+  for (const MixedView* v : {&big, &small, &big, &small}) {
+    slic.Compute(v->rgb, v->depth, v->camera, &reused);
+    EXPECT_EQ(reused.width, v->camera.width);
+    EXPECT_EQ(reused.height, v->camera.height);
+    ExpectSameSuperpixels(SlicSuperpixels(options).Compute(v->rgb, v->depth, v->camera), reused);
+  }
+  // Bad input throws and leaves the previous result alone.
+  const SuperpixelImage before = reused;
+  EXPECT_THROW(slic.Compute(big.rgb, small.depth, big.camera, &reused), InputError);
+  ExpectSameSuperpixels(before, reused);
 }
 
 TEST(SlicInput, NonContiguousImagesGiveTheSameResultAsContiguousCopies) {

@@ -11,11 +11,14 @@
 #include <vector>
 
 #include "reefmap/core/superpixel/slic_steps.h"
+#include "slic_reference.h"
 #include "synthetic_views.h"
 
 namespace reefmap {
 namespace {
 
+using testing::PlainMean;
+using testing::ReferenceHuberMean;
 using testing::SmallCamera;
 
 // Centre of grid cell `cell` along an axis of `extent` pixels.
@@ -54,27 +57,6 @@ std::vector<std::int32_t> ReferenceAssign(const SlicPlanes& planes, int s,
     }
   }
   return out;
-}
-
-double ReferenceHuberMean(const std::vector<float>& depths, double start, const SlicOptions& o) {
-  double mean = start;
-  for (int it = 0; it < o.robust_iterations; ++it) {
-    double sw = 0.0, swz = 0.0;
-    for (float z : depths) {
-      const double r = std::abs(z - mean);
-      const double wt = r <= o.depth_huber_m ? 1.0 : o.depth_huber_m / r;
-      sw += wt;
-      swz += wt * z;
-    }
-    mean = swz / sw;
-  }
-  return mean;
-}
-
-double PlainMean(const std::vector<float>& values) {
-  double sum = 0.0;
-  for (float v : values) sum += v;
-  return sum / values.size();
 }
 
 struct ReferenceFit {
@@ -119,8 +101,7 @@ ReferenceFit ReferenceFitOne(int k, const SlicPlanes& planes, const cv::Mat& rgb
   f.intensity /= f.num_pixels;
   f.rgb /= f.num_pixels;
   if (depths.empty()) return f;
-  f.mean_depth =
-      ReferenceHuberMean(depths, seed.has_depth ? seed.depth_m : PlainMean(depths), o);
+  f.mean_depth = ReferenceHuberMean(depths, seed.has_depth ? seed.depth_m : PlainMean(depths), o);
   if (f.num_valid < o.min_valid_depth_pixels) return f;
 
   // Inverse depth as an affine function of the pixel, 1/z = a·u + b·v + c, fitted by Huber IRLS on
@@ -165,8 +146,8 @@ ReferenceFit ReferenceFitOne(int k, const SlicPlanes& planes, const cv::Mat& rgb
     w(i) = is_inlier(plane_of(abc), points[i]) ? 1.0 : 0.0;
     refit_count += w(i) > 0.0;
   }
-  if (refit_count >= 3) abc = (A.transpose() * w.asDiagonal() * A).ldlt().solve(
-                            A.transpose() * w.asDiagonal() * inv_z);
+  if (refit_count >= 3)
+    abc = (A.transpose() * w.asDiagonal() * A).ldlt().solve(A.transpose() * w.asDiagonal() * inv_z);
   const Eigen::Vector3d N = plane_of(abc);
   f.normal = -N.normalized();
   int inliers = 0;
@@ -195,7 +176,8 @@ HardScene MakeHardScene(int width, int height, std::uint64_t seed) {
   HardScene s;
   s.camera = SmallCamera(width, height, 120.0);
   s.rgb = testing::RandomTexture(width, height, seed);
-  s.depth = testing::RenderPlaneDepth(s.camera, Eigen::Vector3d(0.2, -0.1, -1.0).normalized(), -1.5);
+  s.depth =
+      testing::RenderPlaneDepth(s.camera, Eigen::Vector3d(0.2, -0.1, -1.0).normalized(), -1.5);
   testing::AddDepthNoise(&s.depth, 0.003, 0.05, 0.2, seed + 1);
   s.depth(cv::Rect(width / 4, height / 3, width / 5, height / 4)).setTo(0.0f);
   s.depth.at<float>(2, 3) = std::numeric_limits<float>::quiet_NaN();
@@ -242,7 +224,7 @@ TEST_P(SlicAssignmentVsReference, RandomSeedsGiveIdenticalAssignment) {
   for (std::uint64_t trial = 0; trial < 3; ++trial) {
     const HardScene scene = MakeHardScene(101, 77, 10 + trial);
     SlicPlanes planes;
-  PrepareSlicPlanes(scene.rgb, scene.depth, scene.camera, options, &planes);
+    PrepareSlicPlanes(scene.rgb, scene.depth, scene.camera, options, &planes);
     const SlicGrid grid = MakeSlicGrid(planes.width, planes.height, options.grid_size_px);
     const std::vector<SlicSeed> seeds = RandomSeeds(planes, grid, 100 + trial);
     std::vector<std::int32_t> fast;
@@ -293,9 +275,7 @@ SlicRun RunSlic(const SlicPlanes& planes, const SlicGrid& grid, const SlicOption
   for (int it = 0; it < options.num_iterations; ++it) {
     AssignSlicPixels(planes, grid, run.seeds, options, &run.assignment);
     if (it + 1 < options.num_iterations) {
-      SlicMembers members;
-      GroupSlicMembers(grid, run.assignment, &members);
-      UpdateSlicSeeds(planes, members, options, &run.seeds);
+      UpdateSlicSeeds(planes, grid, run.assignment, options, &run.seeds);
     }
   }
   return run;
@@ -312,9 +292,7 @@ TEST(SlicSeedUpdate, MatchesReferenceMeansAndHuberDepth) {
   // Some seeds start without depth, so both the warm start and the plain-mean start are used.
   for (std::size_t k = 0; k < seeds.size(); k += 3) seeds[k].has_depth = false;
   const std::vector<SlicSeed> before = seeds;
-  SlicMembers members;
-  GroupSlicMembers(grid, run.assignment, &members);
-  UpdateSlicSeeds(planes, members, options, &seeds);
+  UpdateSlicSeeds(planes, grid, run.assignment, options, &seeds);
   int with_depth = 0;
   for (int k = 0; k < grid.num_cells(); ++k) {
     double su = 0, sv = 0, si = 0;
@@ -336,8 +314,7 @@ TEST(SlicSeedUpdate, MatchesReferenceMeansAndHuberDepth) {
     if (depths.empty()) continue;
     ++with_depth;
     const double start = before[k].has_depth ? before[k].depth_m : PlainMean(depths);
-    EXPECT_NEAR(seeds[k].depth_m, ReferenceHuberMean(depths, start, options), 1e-5)
-        << "seed " << k;
+    EXPECT_NEAR(seeds[k].depth_m, ReferenceHuberMean(depths, start, options), 1e-5) << "seed " << k;
     EXPECT_FLOAT_EQ(seeds[k].inv_depth_per_m, 1.0f / seeds[k].depth_m);
   }
   EXPECT_GT(with_depth, grid.num_cells() / 2);
@@ -355,9 +332,7 @@ TEST(SlicHuberDepth, IgnoresOutliersThatMoveThePlainMean) {
   const SlicGrid grid = MakeSlicGrid(8, 8, 8);
   const std::vector<std::int32_t> assignment(64, 0);  // the single cell takes every pixel
   std::vector<SlicSeed> seeds(1);                     // no previous depth: starts at the mean
-  SlicMembers members;
-  GroupSlicMembers(grid, assignment, &members);
-  UpdateSlicSeeds(planes, members, options, &seeds);
+  UpdateSlicSeeds(planes, grid, assignment, options, &seeds);
   ASSERT_TRUE(seeds[0].has_depth);
   EXPECT_NEAR(seeds[0].depth_m, 2.0, 0.015);  // the plain mean would be 2.17
   EXPECT_NEAR(seeds[0].u_px, 3.5, 1e-6);
@@ -372,13 +347,13 @@ TEST(SlicPlaneFit, MatchesReferenceStatisticsAndPlane) {
   const SlicRun run = RunSlic(planes, grid, options);
   const std::vector<std::int32_t>& assignment = run.assignment;
   SlicMembers members;
-  GroupSlicMembers(grid, assignment, &members);
-  const std::vector<Superpixel> fast =
-      FitSuperpixels(planes, members, run.seeds, scene.camera, options);
+  GroupSlicMembers(planes, grid, assignment, &members);
+  const std::vector<Superpixel> fast = FitSuperpixels(members, run.seeds, scene.camera, options);
   ASSERT_EQ(static_cast<int>(fast.size()), grid.num_cells());
   int valid = 0;
   for (int k = 0; k < grid.num_cells(); ++k) {
-    const ReferenceFit ref = ReferenceFitOne(k, planes, scene.rgb, assignment, run.seeds[k], scene.camera, options);
+    const ReferenceFit ref =
+        ReferenceFitOne(k, planes, scene.rgb, assignment, run.seeds[k], scene.camera, options);
     const Superpixel& sp = fast[k];
     SCOPED_TRACE("superpixel " + std::to_string(k));
     ASSERT_EQ(static_cast<int>(sp.num_pixels), ref.num_pixels);

@@ -20,9 +20,13 @@ class SlicSuperpixels {
   SlicSuperpixels& operator=(const SlicSuperpixels&) = delete;
 
   // rgb: CV_8UC3 (RGB order); depth_m: CV_32FC1 metres (≤0/NaN/inf = missing).
-  // Both must match camera.width × camera.height.
+  // Both must match camera.width × camera.height, else InputError (and `result` is untouched).
   SuperpixelImage Compute(const cv::Mat& rgb, const cv::Mat& depth_m,
                           const PinholeCamera& camera) const;
+  // The same into a caller-owned result whose buffers are reused: for a frame loop, keep one
+  // SuperpixelImage and pass it every frame.
+  void Compute(const cv::Mat& rgb, const cv::Mat& depth_m, const PinholeCamera& camera,
+               SuperpixelImage* result) const;
 
  private:
   struct Impl;

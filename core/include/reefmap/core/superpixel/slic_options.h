@@ -52,6 +52,9 @@ struct SlicOptions {
 
   // OpenMP threads for every stage; 0 = OpenMP's default (all cores). Results do not depend on it.
   int num_threads = 0;
+  // Run the hot loops with AVX2 when the CPU has it (chosen at run time, no -march needed);
+  // false keeps them on the SSE2 baseline. Results are bit-identical either way.
+  bool use_avx2 = true;
 
   // Checks every field; the message names the first offending field.
   Status Validate() const;

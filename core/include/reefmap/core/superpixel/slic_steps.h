@@ -1,10 +1,12 @@
 #pragma once
 // The stages of SlicSuperpixels::Compute, exposed so that tests can check each one against a
 // reference implementation and benchmarks can time each one. Compute runs:
-//   planes = PrepareSlicPlanes(...); grid = MakeSlicGrid(...); seeds = InitSlicSeeds(...);
-//   num_iterations × (AssignSlicPixels → GroupSlicMembers → UpdateSlicSeeds, the last update
-//   skipped) → FitSuperpixels.
-// Every stage is deterministic and gives identical results for any thread count.
+//   PrepareSlicPlanes(...); grid = MakeSlicGrid(...); seeds = InitSlicSeeds(...);
+//   (num_iterations − 1) × (AssignSlicPixels → UpdateSlicSeeds) → AssignSlicPixels →
+//   GroupSlicMembers → FitSuperpixels.
+// Every stage is deterministic and gives identical results for any thread count and for every
+// instruction set the hot loops are compiled for (slic_lanes.h: no fused multiply-add, fixed
+// summation order).
 
 #include <cstdint>
 #include <vector>
@@ -27,22 +29,36 @@ struct SlicFeatureScales {
 SlicFeatureScales MakeSlicFeatureScales(const SlicOptions& options);
 
 // Per-pixel input planes, row-major, width × height, with the features precomputed so that the
-// assignment loop is a few float operations per candidate.
+// assignment loop is a few float operations per candidate. Every plane has kSlicPlanePadding
+// extra zero entries at its end, so that fixed-width loops may read a little past the last pixel.
+inline constexpr int kSlicPlanePadding = 16;
+// Grey value of a pixel: kGreyR·R + kGreyG·G + kGreyB·B (ITU-R BT.601 luma weights).
+inline constexpr double kGreyR = 0.299, kGreyG = 0.587, kGreyB = 0.114;
+
 struct SlicPlanes {
   int width = 0;
   int height = 0;
   SlicFeatureScales scales;
-  std::vector<float> intensity_feature;  // (0.299·R + 0.587·G + 0.114·B) · scales.intensity
+  std::vector<float> intensity_feature;  // (kGreyR·R + kGreyG·G + kGreyB·B) · scales.intensity
   std::vector<float> inv_depth_feature;  // (1 / depth_m) · scales.inverse_depth, 0 where missing
   std::vector<float> depth_m;            // z-depth, 0 where missing (see SlicOptions::min_depth_m)
   std::vector<float> u_feature;          // per column x: x · scales.spatial
-  cv::Mat rgb;                           // shallow copy of the CV_8UC3 input, for the mean colour
+  // R | G << 16 | B << 32 per pixel: one 64-bit addition adds all three channels, and 257
+  // pixels (257 · 255 < 2^16) add without carrying into the next channel.
+  std::vector<std::uint64_t> colour;
 };
 
-// The seed grid: cell (cx, cy) covers pixels [cx·S, min((cx+1)·S, W)) × [cy·S, …). Seed k = cy·cells_x
-// + cx may take pixels whose distance to the cell's centre is below S in both u and v (its
-// 2S×2S search window); the windows are fixed to the grid so seeds cannot drift away.
+// The seed grid: cell (cx, cy) covers pixels [cx·S, min((cx+1)·S, W)) × [cy·S, …). Seed
+// k = cy·cells_x + cx may take pixels whose distance to the cell's centre is below S in both u
+// and v (its 2S×2S search window); the windows are fixed to the grid so seeds cannot drift away.
 struct SlicGrid {
+  // Maximal run of pixel columns [x_begin, x_end) whose candidate cell columns are the same:
+  // cx_first … cx_first + cx_count − 1.
+  struct ColumnSegment {
+    int x_begin = 0, x_end = 0;
+    int cx_first = 0, cx_count = 0;
+  };
+
   int width = 0;
   int height = 0;
   int grid_size_px = 0;
@@ -50,6 +66,7 @@ struct SlicGrid {
   int cells_y = 0;
   std::vector<int> window_x_first, window_x_last;  // per cell column, inclusive pixel columns
   std::vector<int> window_y_first, window_y_last;  // per cell row, inclusive pixel rows
+  std::vector<ColumnSegment> column_segments;      // left to right, covering [0, width)
 
   int num_cells() const { return cells_x * cells_y; }
 };
@@ -64,10 +81,16 @@ struct SlicSeed {
   bool has_depth = false;
 };
 
-// Member pixels of every seed, grouped by seed (counting sort), each group in row-major order.
+// Member pixels of every seed, grouped by seed (counting sort), with their depth. Seed k owns
+// [offsets[k], offsets[k+1]): first its num_valid[k] members with valid depth, then those without;
+// the order within each part is fixed (the same for every run) but not row-major. Every array has
+// kSlicPlanePadding extra entries at its end.
 struct SlicMembers {
-  std::vector<std::int32_t> offsets;  // num_seeds + 1 entries; seed k owns [offsets[k], offsets[k+1])
-  std::vector<std::uint16_t> x, y;    // pixel coordinates
+  std::vector<std::int32_t> offsets;     // num_seeds + 1 entries
+  std::vector<std::int32_t> num_valid;   // per seed
+  std::vector<std::uint32_t> xy;         // pixel coordinates x | y << 16
+  std::vector<float> depth_m;            // SlicPlanes::depth_m of the pixel (0 = missing)
+  std::vector<std::int64_t> colour_sum;  // per seed Σ R, Σ G, Σ B of all members (3 entries)
 };
 
 // Converts and validates the input into `planes`, reusing its buffers (fresh pages cost more
@@ -80,7 +103,9 @@ SlicGrid MakeSlicGrid(int width, int height, int grid_size_px);
 
 // One seed per grid cell, at the pixel of lowest intensity gradient in the 3×3 neighbourhood of
 // the cell centre (SLIC, thesis §4.3), with that pixel's intensity and the Huber mean of the valid
-// depths around it (or, when there are none, in the cell).
+// depths around it (or, when there are none, in the cell). Fills `seeds`, reusing its buffer.
+void InitSlicSeeds(const SlicPlanes& planes, const SlicGrid& grid, const SlicOptions& options,
+                   std::vector<SlicSeed>* seeds);
 std::vector<SlicSeed> InitSlicSeeds(const SlicPlanes& planes, const SlicGrid& grid,
                                     const SlicOptions& options);
 
@@ -93,18 +118,20 @@ void AssignSlicPixels(const SlicPlanes& planes, const SlicGrid& grid,
                       const std::vector<SlicSeed>& seeds, const SlicOptions& options,
                       std::vector<std::int32_t>* assignment);
 
-// Fills `members`, reusing its buffers.
-void GroupSlicMembers(const SlicGrid& grid, const std::vector<std::int32_t>& assignment,
-                      SlicMembers* members);
+// Fills `members` from `assignment`, reusing its buffers.
+void GroupSlicMembers(const SlicPlanes& planes, const SlicGrid& grid,
+                      const std::vector<std::int32_t>& assignment, SlicMembers* members);
 
-// Moves every seed to the mean position and intensity of its member pixels and sets its depth to
-// the Huber mean of the members' valid depths (HuberMeanDepth, warm-started from the seed's
-// depth). Seeds without members keep their values.
-void UpdateSlicSeeds(const SlicPlanes& planes, const SlicMembers& members,
-                     const SlicOptions& options, std::vector<SlicSeed>* seeds);
+// Moves every seed to the mean position and intensity of its member pixels (those `assignment`
+// gives to it) and sets its depth to the Huber mean of the members' valid depths
+// (HuberMeanDepth, warm-started from the seed's depth). Seeds without members keep their values.
+void UpdateSlicSeeds(const SlicPlanes& planes, const SlicGrid& grid,
+                     const std::vector<std::int32_t>& assignment, const SlicOptions& options,
+                     std::vector<SlicSeed>* seeds);
 
-// Huber mean of depths[0..n): robust_iterations IRLS steps with weight min(1, depth_huber_m/|z − m|),
-// starting from `start_m` (callers pass the previous estimate, or the plain mean when none).
+// Huber mean of depths[0..n): robust_iterations IRLS steps with weight
+// min(1, depth_huber_m / |z − m|), starting from `start_m` (callers pass the previous estimate,
+// or the plain mean when none).
 float HuberMeanDepth(const float* depths, int n, double start_m, const SlicOptions& options);
 
 // Per-seed statistics and the robust plane fit; one Superpixel per grid cell, in seed order.
@@ -118,11 +145,14 @@ float HuberMeanDepth(const float* depths, int n, double start_m, const SlicOptio
 //  - n_C faces the camera; p_C is where the ray through centre_px meets the plane; view_cos is
 //    the cosine between that ray and −n_C.
 //  - radius_m: largest distance from p_C to a member pixel's ray meeting the plane: Wang et al.'s
-//    pixel extent × depth / (f · view_cos), measured on the plane instead of approximated. A pixel
-//    row maps to a line on the plane, so only each row's first and last member are evaluated;
-//    rays meeting the plane at a cosine below min_view_cos are skipped as ill-conditioned.
+//    pixel extent × depth / (f · view_cos), measured on the plane instead of approximated; rays
+//    meeting the plane at a cosine below min_view_cos are skipped as ill-conditioned.
 //  - valid: enough valid depth, inlier ratio, view cosine, finite geometry (see SlicOptions).
-std::vector<Superpixel> FitSuperpixels(const SlicPlanes& planes, const SlicMembers& members,
+// Fills `superpixels`, reusing its buffer.
+void FitSuperpixels(const SlicMembers& members, const std::vector<SlicSeed>& seeds,
+                    const PinholeCamera& camera, const SlicOptions& options,
+                    std::vector<Superpixel>* superpixels);
+std::vector<Superpixel> FitSuperpixels(const SlicMembers& members,
                                        const std::vector<SlicSeed>& seeds,
                                        const PinholeCamera& camera, const SlicOptions& options);
 
