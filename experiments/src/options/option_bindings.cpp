@@ -42,6 +42,7 @@ void Bind(FieldBinder& b, SlicOptions& o) {
   b.Field("min_inlier_ratio", o.min_inlier_ratio);
   b.Field("min_view_cos", o.min_view_cos);
   b.Field("num_threads", o.num_threads);
+  b.Field("use_avx2", o.use_avx2);
 }
 
 void Bind(FieldBinder& b, SurfelFusionOptions& o) {
