@@ -100,6 +100,10 @@ TEST(MapSemantics, AnElementsRadiusExtendsItsMatchDistance) {
       EvaluateMapSemantics(map, ThreeSquares(), ThreeClasses(), MapSemanticsOptions{});
   EXPECT_EQ(with.num_unmatched, 0u);
   EXPECT_EQ(with.num_matched, 1u);
+  // A surfel (oriented) that far off the surface is an outlier: it stays unmatched.
+  map.elements[0].n_W = Eigen::Vector3f::UnitZ();
+  EXPECT_EQ(EvaluateMapSemantics(map, ThreeSquares(), ThreeClasses(), MapSemanticsOptions{}).num_unmatched,
+            1u);
 }
 
 TEST(MapSemantics, ClassesAbsentFromTheGroundTruthStayOutOfTheMeanIou) {

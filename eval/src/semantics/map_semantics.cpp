@@ -33,7 +33,8 @@ MapSemanticsResult EvaluateMapSemantics(const MapCloud& map, const GroundTruthSu
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
     const MapElement& e = map.elements[i];
     if (!e.p_W.allFinite()) continue;
-    const double extent = options.add_element_radius && std::isfinite(e.radius_m)
+    const bool unoriented = !(e.n_W.allFinite() && e.n_W.norm() > 0.5f);
+    const double extent = options.add_element_radius && unoriented && std::isfinite(e.radius_m)
                               ? std::clamp(static_cast<double>(e.radius_m), 0.0, options.max_radius_m)
                               : 0.0;
     matches[i] = query.Closest(e.p_W.cast<double>(), options.match_distance_m + extent);

@@ -16,9 +16,11 @@ struct MapSemanticsOptions {
   // An element takes the class of its nearest ground-truth triangle only if that triangle is
   // at most this far away, metres; farther elements are "unmatched" and counted apart.
   double match_distance_m = 0.05;
-  // Each element's own extent (MapElement::radius_m, clipped to max_radius_m) is added to the
-  // match distance: a 10 cm OctoMap cell's centre sits up to 5 cm off the floor it stands for,
-  // and would otherwise go unmatched. false: match_distance_m for every element.
+  // Elements without a normal (voxel cells) add their extent (MapElement::radius_m, clipped to
+  // max_radius_m) to the match distance: a 10 cm OctoMap cell's centre sits up to 5 cm off the
+  // floor it stands for and would otherwise go unmatched. Oriented elements (surfels, TSDF
+  // surface points) lie on the surface by construction; far from it they are outliers and stay
+  // unmatched. false: match_distance_m for every element.
   bool add_element_radius = true;
   double max_radius_m = 0.25;
 
