@@ -5,12 +5,10 @@
 #include <CLI/CLI.hpp>
 
 #include "commands/commands.h"
-#include "reefmap/core/parallelism.h"
 #include "reefmap/core/status.h"
 #include "reefmap/core/version.h"
 
 int main(int argc, char** argv) {
-  reefmap::ConfigureParallelismForThisThread();  // a loaded machine must not make OpenMP spin
   CLI::App app{"reefmap: GPU-free dense semantic mapping research framework"};
   app.require_subcommand(1);
   app.set_version_flag("--version", reefmap::kReefmapVersion);

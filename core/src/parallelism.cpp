@@ -7,7 +7,6 @@
 namespace reefmap {
 
 void ConfigureParallelismForThisThread(int max_threads) {
-  omp_set_dynamic(1);
   if (max_threads > 0) omp_set_num_threads(max_threads);
 }
 

@@ -10,11 +10,10 @@ namespace reefmap {
 namespace {
 
 TEST(Parallelism, ConfiguresTheCallingThreadOnly) {
-  int threads_in_worker = 0, dynamic_in_worker = 0, team = 0;
+  int threads_in_worker = 0, team = 0;
   std::thread worker([&] {
     ConfigureParallelismForThisThread(1);
     threads_in_worker = omp_get_max_threads();
-    dynamic_in_worker = omp_get_dynamic();
 #pragma omp parallel
     {
 #pragma omp single
@@ -23,13 +22,12 @@ TEST(Parallelism, ConfiguresTheCallingThreadOnly) {
   });
   worker.join();
   EXPECT_EQ(threads_in_worker, 1);
-  EXPECT_EQ(dynamic_in_worker, 1);
   EXPECT_EQ(team, 1);
-  // A thread that was not configured keeps the process defaults.
-  int untouched_dynamic = -1;
-  std::thread other([&] { untouched_dynamic = omp_get_dynamic(); });
+  // A thread that was not configured keeps the process default.
+  int untouched = -1;
+  std::thread other([&] { untouched = omp_get_max_threads(); });
   other.join();
-  EXPECT_EQ(untouched_dynamic, omp_get_dynamic());  // this test's thread: not configured either
+  EXPECT_EQ(untouched, omp_get_max_threads());
 }
 
 TEST(Parallelism, ThreadsPerJobShareTheCores) {
