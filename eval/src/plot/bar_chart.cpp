@@ -117,10 +117,7 @@ BarChartLayout LayOutBarChart(const BarChart& chart, const std::string& context)
       L.area = {Crisp(left), Crisp(top), Crisp(right), Crisp(bottom)};
     }
   }
-  if (L.area.right - L.area.left < 20.0 || L.area.bottom - L.area.top < 20.0) {
-    throw InputError(context + ": figure of " + std::to_string(chart.width_px) + "x" +
-                     std::to_string(chart.height_px) + " px leaves no room for the plot area");
-  }
+  CheckPlotAreaRoom(L.area, chart.width_px, chart.height_px, context);
   L.slot_width_px = (L.area.right - L.area.left) / static_cast<double>(chart.categories.size());
   L.bar_width_px = kGroupFill * L.slot_width_px / static_cast<double>(chart.groups.size());
   L.y = {L.y_ticks.min, L.y_ticks.max, L.area.bottom, L.area.top};
@@ -134,13 +131,7 @@ Canvas DrawBarChart(const BarChart& chart, const std::string& context) {
   c.width_px = chart.width_px;
   c.height_px = chart.height_px;
 
-  for (double v : L.y_ticks.values) {
-    const double y = L.y.ToPixel(v);
-    c.items.push_back(Line({a.left, y}, {a.right, y}, kGrid, 1.0, "grid"));
-    c.items.push_back(Line({a.left - kTickLength, y}, {a.left, y}, kAxis, 1.0, "tick"));
-    c.items.push_back(Text({a.left - kTickLength - 4.0, y}, FormatTick(v, L.y_ticks.decimals),
-                           kTickFont, TextAnchor::kEnd));
-  }
+  DrawYAxisTicks(a, L.y, L.y_ticks, &c);
   const double zero = L.y.ToPixel(0.0);
   const std::vector<std::string> categories = CategoryLabels(chart);
   for (std::size_t k = 0; k < chart.categories.size(); ++k) {

@@ -118,10 +118,7 @@ LinePlotLayout LayOutLinePlot(const LinePlot& plot, const std::string& context) 
   L.area = {Crisp(left), Crisp(top), Crisp(right), Crisp(bottom)};
   L.x = {L.x_ticks.min, L.x_ticks.max, L.area.left, L.area.right};
   L.y = {L.y_ticks.min, L.y_ticks.max, L.area.bottom, L.area.top};
-  if (L.area.right - L.area.left < 20.0 || L.area.bottom - L.area.top < 20.0) {
-    throw InputError(context + ": figure of " + std::to_string(plot.width_px) + "x" +
-                     std::to_string(plot.height_px) + " px leaves no room for the plot area");
-  }
+  CheckPlotAreaRoom(L.area, plot.width_px, plot.height_px, context);
   return L;
 }
 
@@ -139,13 +136,7 @@ Canvas DrawLinePlot(const LinePlot& plot, const std::string& context) {
     c.items.push_back(Text({x, a.bottom + kTickLength + 4.0 + 0.5 * CapHeightPx(kTickFont)},
                            FormatTick(v, L.x_ticks.decimals), kTickFont, TextAnchor::kMiddle));
   }
-  for (double v : L.y_ticks.values) {
-    const double y = L.y.ToPixel(v);
-    c.items.push_back(Line({a.left, y}, {a.right, y}, kGrid, 1.0, "grid"));
-    c.items.push_back(Line({a.left - kTickLength, y}, {a.left, y}, kAxis, 1.0, "tick"));
-    c.items.push_back(Text({a.left - kTickLength - 4.0, y}, FormatTick(v, L.y_ticks.decimals),
-                           kTickFont, TextAnchor::kEnd));
-  }
+  DrawYAxisTicks(a, L.y, L.y_ticks, &c);
 
   std::size_t legend_row = 0;
   const double legend_x = a.right + 14.0;

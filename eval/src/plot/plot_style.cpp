@@ -1,5 +1,7 @@
 #include "plot/plot_style.h"
 
+#include "reefmap/core/status.h"
+
 namespace reefmap::plot_style {
 
 std::string Truncate(const std::string& text, double size_px, double max_width_px) {
@@ -36,6 +38,23 @@ CanvasPolyline Line(Point2 a, Point2 b, Rgb colour, double width_px, const std::
   p.width_px = width_px;
   p.css_class = css_class;
   return p;
+}
+
+void DrawYAxisTicks(const PlotArea& area, const AxisMap& y, const AxisTicks& ticks, Canvas* canvas) {
+  for (double v : ticks.values) {
+    const double py = y.ToPixel(v);
+    canvas->items.push_back(Line({area.left, py}, {area.right, py}, kGrid, 1.0, "grid"));
+    canvas->items.push_back(Line({area.left - kTickLength, py}, {area.left, py}, kAxis, 1.0, "tick"));
+    canvas->items.push_back(Text({area.left - kTickLength - 4.0, py}, FormatTick(v, ticks.decimals),
+                                 kTickFont, TextAnchor::kEnd));
+  }
+}
+
+void CheckPlotAreaRoom(const PlotArea& area, int width_px, int height_px, const std::string& context) {
+  if (area.right - area.left < 20.0 || area.bottom - area.top < 20.0) {
+    throw InputError(context + ": figure of " + std::to_string(width_px) + "x" +
+                     std::to_string(height_px) + " px leaves no room for the plot area");
+  }
 }
 
 }  // namespace reefmap::plot_style

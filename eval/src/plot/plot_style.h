@@ -4,6 +4,7 @@
 #include <string>
 
 #include "reefmap/eval/plot/canvas.h"
+#include "reefmap/eval/plot/plot.h"
 
 namespace reefmap::plot_style {
 
@@ -30,5 +31,11 @@ CanvasText Text(Point2 at, std::string text, double size_px, TextAnchor align,
                 bool vertical = false, bool bold = false);
 CanvasPolyline Line(Point2 a, Point2 b, Rgb colour, double width_px = 1.0,
                     const std::string& css_class = "");
+
+// Horizontal grid lines, ticks and tick labels of the y axis (both chart kinds).
+void DrawYAxisTicks(const PlotArea& area, const AxisMap& y, const AxisTicks& ticks, Canvas* canvas);
+
+// Throws InputError (prefixed with `context`) when the laid-out plot area is under 20 px.
+void CheckPlotAreaRoom(const PlotArea& area, int width_px, int height_px, const std::string& context);
 
 }  // namespace reefmap::plot_style
