@@ -70,6 +70,15 @@ PlotSeries Series(std::string label, std::vector<double> x, std::vector<double> 
   return s;
 }
 
+// The closed loop's size and wall time, from its start.
+void RecordLoop(Clock::time_point start, std::size_t steps, double period_s,
+                const RenderedMissionSensors& sensors, SimulateSummary* summary) {
+  summary->mission_wall_s = SecondsSince(start);
+  summary->steps = steps;
+  summary->simulated_s = static_cast<double>(steps) * period_s;
+  summary->render_ms_per_step = steps == 0 ? 0.0 : sensors.render_ms() / static_cast<double>(steps);
+}
+
 // Renders the downward camera along the flown path into <staging>/sequence.
 void RenderSequence(const MissionConfig& c, const std::vector<StampedPose>& camera_poses,
                     double control_rate_hz, const fs::path& staging, const fs::path& final_folder,
@@ -121,10 +130,7 @@ void RunDiver(const MissionConfig& c, const fs::path& dir, SimulateSummary* summ
   const DiverMissionOptions& o = c.diver_mission;
   const auto start = Clock::now();
   const DiverMissionResult r = RunDiverMission(o, sensors.Terrain(), &sensors, &rng);
-  summary->mission_wall_s = SecondsSince(start);
-  summary->steps = r.samples.size();
-  summary->simulated_s = r.samples.size() * o.dt_s;
-  summary->render_ms_per_step = r.samples.empty() ? 0.0 : sensors.render_ms() / r.samples.size();
+  RecordLoop(start, r.samples.size(), o.dt_s, sensors, summary);
 
   const DiverMissionMetrics& m = r.metrics;
   summary->metrics = {{"altitude_rmse_m", m.altitude_rmse_m},
@@ -239,10 +245,7 @@ void RunTerrain(const MissionConfig& c, const fs::path& dir, SimulateSummary* su
   const TerrainFollowingMissionOptions& o = c.terrain_mission;
   const auto start = Clock::now();
   const TerrainFollowingResult r = RunTerrainFollowingMission(o, sensors.Terrain(), &sensors);
-  summary->mission_wall_s = SecondsSince(start);
-  summary->steps = r.samples.size();
-  summary->simulated_s = r.samples.size() * o.control_period_s;
-  summary->render_ms_per_step = r.samples.empty() ? 0.0 : sensors.render_ms() / r.samples.size();
+  RecordLoop(start, r.samples.size(), o.control_period_s, sensors, summary);
   const TerrainFollowingMetrics& m = r.metrics;
   summary->metrics = {{"clearance_rmse_m", m.clearance_rmse_m},
                       {"clearance_max_error_m", m.clearance_max_error_m},
