@@ -2,6 +2,7 @@
 
 #include "reefmap/core/status.h"
 #include "reefmap/experiments/options_binding.h"
+#include "yaml_where.h"
 
 namespace reefmap {
 namespace {
@@ -58,9 +59,7 @@ EvaluationOptions ReadEvaluationOptions(const YAML::Node& block, const std::file
   const YAML::Node r = ReadOptions(block, file, "evaluation.", &o,
                                    [](FieldBinder& b, EvaluationOptions& e) { Bind(b, e); });
   const auto where = [&](const char* key) {
-    const YAML::Node n = block && block.IsMap() ? block[key] : YAML::Node();
-    return n && n.Mark().line >= 0 ? file.string() + ":" + std::to_string(n.Mark().line + 1)
-                                   : file.string();
+    return yaml_where::Where(file, block && block.IsMap() ? block[key] : YAML::Node());
   };
   if (Status s = o.geometry.Validate(); !s.ok()) {
     throw InputError(where("geometry") + ": evaluation.geometry." + s.message());

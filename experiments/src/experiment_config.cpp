@@ -11,6 +11,7 @@
 #include "reefmap/core/status.h"
 #include "reefmap/experiments/config_dir.h"
 #include "reefmap/experiments/evaluation_options.h"
+#include "yaml_where.h"
 #include "reefmap/experiments/segmentation_source.h"
 
 namespace reefmap {
@@ -31,10 +32,7 @@ std::vector<std::string> TableColumnNames() {
 
 namespace {
 
-std::string Where(const fs::path& file, const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  return m.line < 0 ? file.string() : file.string() + ":" + std::to_string(m.line + 1);
-}
+using yaml_where::Where;
 
 [[noreturn]] void Fail(const fs::path& file, const YAML::Node& node, const std::string& what) {
   throw InputError(Where(file, node) + ": " + what);

@@ -11,11 +11,14 @@
 #include "reefmap/experiments/experiment_config.h"
 #include "reefmap/experiments/generate/dataset_bindings.h"
 #include "reefmap/experiments/options_binding.h"
+#include "yaml_where.h"
 
 namespace reefmap {
 namespace {
 
 namespace fs = std::filesystem;
+using yaml_where::ThrowIfInvalid;
+using yaml_where::Where;
 constexpr double kPi = 3.14159265358979323846;
 
 struct KindName {
@@ -32,11 +35,6 @@ const std::vector<std::string> kTopLevelKeys = {
     "scene",  "scene_options", "seed",       "camera",      "camera_preset",      "trajectory",
     "render", "depth_noise",   "pose_drift", "diver",       "segmentation_noise", "depth_scale"};
 
-std::string Where(const fs::path& file, const YAML::Node& node) {
-  if (!node) return file.string();
-  const YAML::Mark m = node.Mark();
-  return m.line < 0 ? file.string() : file.string() + ":" + std::to_string(m.line + 1);
-}
 
 template <typename T>
 T Scalar(const YAML::Node& root, const char* key, const fs::path& file) {
@@ -57,10 +55,6 @@ void CheckTopLevelKeys(const YAML::Node& root, const fs::path& file) {
   }
 }
 
-void ThrowIfInvalid(const Status& status, const fs::path& file, const YAML::Node& block,
-                    const std::string& context) {
-  if (!status.ok()) throw InputError(Where(file, block) + ": " + context + status.message());
-}
 
 // A path written in the spec, relative to the spec's folder.
 std::string ResolveRelative(const std::string& path, const fs::path& file) {

@@ -9,11 +9,14 @@
 #include "reefmap/experiments/generate/dataset_bindings.h"
 #include "reefmap/experiments/generate/generator_spec.h"
 #include "simulate/navigation_bindings.h"
+#include "yaml_where.h"
 
 namespace reefmap {
 namespace {
 
 namespace fs = std::filesystem;
+using yaml_where::ThrowIfInvalid;
+using yaml_where::Where;
 
 const std::vector<std::string> kDiverKeys = {"mission",    "seed",       "scene",
                                              "scene_options", "rig",     "sensors",
@@ -27,11 +30,6 @@ const std::vector<std::string> kSequenceKeys = {"rate_hz",    "camera",      "ca
                                                 "render",     "depth_noise", "segmentation_noise",
                                                 "pose_drift", "depth_scale"};
 
-std::string Where(const fs::path& file, const YAML::Node& node) {
-  if (!node) return file.string();
-  const YAML::Mark m = node.Mark();
-  return m.line < 0 ? file.string() : file.string() + ":" + std::to_string(m.line + 1);
-}
 
 void CheckKeys(const YAML::Node& map, const std::vector<std::string>& known, const fs::path& file,
                const std::string& context) {
@@ -54,10 +52,6 @@ T Scalar(const YAML::Node& node, const std::string& key, const fs::path& file) {
   }
 }
 
-void ThrowIfInvalid(const Status& status, const fs::path& file, const YAML::Node& block,
-                    const std::string& context) {
-  if (!status.ok()) throw InputError(Where(file, block) + ": " + context + status.message());
-}
 
 MissionKind ParseKind(const YAML::Node& node, const fs::path& file) {
   if (!node) throw InputError(file.string() + ": mission is required (diver_following or terrain_following)");
