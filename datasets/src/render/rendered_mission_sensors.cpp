@@ -81,19 +81,28 @@ void RenderedMissionSensors::DownwardPointCloud(const SE3d& T_W_Cd, double t_s,
                                                 std::vector<Eigen::Vector3d>* points_W) {
   points_W->clear();
   const PinholeCamera& cam = options_.rig.downward_camera;
-  const RenderedFrame f = RenderAt(*renderer_, cam, T_W_Cd, t_s, "downward");
+  // Only every s-th pixel is used: render exactly those rays, through the camera whose pixel
+  // (u', v') is the full camera's (s/2 + s·u', s/2 + s·v') — 1/s² of the rays.
+  const int s = options_.downward_stride_px;
+  PinholeCamera sampled = cam;
+  sampled.fx = cam.fx / s;
+  sampled.fy = cam.fy / s;
+  sampled.cx = (cam.cx - s / 2) / s;
+  sampled.cy = (cam.cy - s / 2) / s;
+  sampled.width = (cam.width - 1 - s / 2) / s + 1;
+  sampled.height = (cam.height - 1 - s / 2) / s + 1;
+  const RenderedFrame f = RenderAt(*renderer_, sampled, T_W_Cd, t_s, "downward");
   render_ms_ += f.stats.time_ms;
   ++renders_;
   std::normal_distribution<double> normal(0.0, 1.0);
-  const int s = options_.downward_stride_px;
-  for (int v = s / 2; v < cam.height; v += s) {
+  for (int v = 0; v < sampled.height; ++v) {
     const float* row = f.depth_m.ptr<float>(v);
-    for (int u = s / 2; u < cam.width; u += s) {
+    for (int u = 0; u < sampled.width; ++u) {
       const double noise = normal(rng_);  // drawn for every sample: the stream never depends on hits
       double z = row[u];
       if (!(z > 0.0) || z > options_.max_range_m) continue;
       if (options_.add_depth_noise) z += noise * options_.depth_noise.DepthSigma(z);
-      if (z > 0.0) points_W->push_back(T_W_Cd * cam.BackProject(u, v, z));
+      if (z > 0.0) points_W->push_back(T_W_Cd * sampled.BackProject(u, v, z));
     }
   }
 }
