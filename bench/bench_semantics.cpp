@@ -88,9 +88,10 @@ SemanticOptions Options(FusionModel model, int num_classes) {
 
 void BM_BuildLabelHistograms(benchmark::State& state) {
   const Scene scene = MakeScene(int(state.range(0)), false);
+  LabelHistogramBuilder builder;  // as the mapper keeps one
   SemanticMeasurements m;
   for (auto _ : state) {
-    BuildLabelHistograms(scene.superpixels, scene.labels, scene.classes, 0, &m).ThrowIfError();
+    builder.Build(scene.superpixels, scene.labels, scene.classes, 0, &m).ThrowIfError();
     benchmark::DoNotOptimize(m.values.data());
   }
 }
@@ -126,9 +127,10 @@ void BM_SemanticFrame(benchmark::State& state) {
   const Scene scene = MakeScene(k, state.range(2) != 0);
   SemanticLayer layer(Options(model, k));
   layer.Resize(kMapSlots);
+  LabelHistogramBuilder builder;
   SemanticMeasurements m;
   for (auto _ : state) {
-    BuildLabelHistograms(scene.superpixels, scene.labels, scene.classes, 0, &m).ThrowIfError();
+    builder.Build(scene.superpixels, scene.labels, scene.classes, 0, &m).ThrowIfError();
     const SemanticUpdateSummary summary = layer.Update(m, scene.slot_of_element);
     benchmark::DoNotOptimize(summary.num_updated);
   }

@@ -19,7 +19,7 @@ Status SurfelSemantics::Measure(const Frame& frame, const SuperpixelImage& super
     s = BuildProbabilityMeasurements(superpixels, frame.probabilities, layer_.num_classes(),
                                      MeasurementOptions{}, frame.index, &measurements_);
   } else if (!frame.labels.empty()) {
-    s = BuildLabelHistograms(superpixels, frame.labels, classes_, frame.index, &measurements_);
+    s = histograms_.Build(superpixels, frame.labels, classes_, frame.index, &measurements_);
   } else {
     return Status::Ok();
   }

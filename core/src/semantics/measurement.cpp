@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <string>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace reefmap {
 namespace {
@@ -45,6 +50,35 @@ void ResetMeasurements(MeasurementKind kind, std::size_t frame_index, int num_cl
   m->num_unknown_pixels = 0;
 }
 
+// True when every entry of the row lies in −1..last. SSE2 has no 32-bit min/max, so when the
+// indices fit in 16 bits the row is packed with signed saturation (anything beyond ±32767
+// stays out of range) and checked with 16-bit min/max: half the instructions of two 32-bit
+// compares per entry.
+bool AssignmentRowInRange(const std::int32_t* row, int n, std::int32_t last) {
+  int u = 0;
+#if defined(__SSE2__)
+  if (last < 32767) {
+    __m128i lo = _mm_set1_epi16(-1), hi = _mm_set1_epi16(-1);
+    for (; u + 8 <= n; u += 8) {
+      const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + u));
+      const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + u + 4));
+      const __m128i packed = _mm_packs_epi32(a, b);
+      lo = _mm_min_epi16(lo, packed);
+      hi = _mm_max_epi16(hi, packed);
+    }
+    alignas(16) std::int16_t lo_lanes[8], hi_lanes[8];
+    _mm_store_si128(reinterpret_cast<__m128i*>(lo_lanes), lo);
+    _mm_store_si128(reinterpret_cast<__m128i*>(hi_lanes), hi);
+    for (int i = 0; i < 8; ++i) {
+      if (lo_lanes[i] < -1 || hi_lanes[i] > last) return false;
+    }
+  }
+#endif
+  int bad = 0;
+  for (; u < n; ++u) bad |= (row[u] < -1) | (row[u] > last);
+  return bad == 0;
+}
+
 }  // namespace
 
 Status MeasurementOptions::Validate() const {
@@ -55,94 +89,119 @@ Status MeasurementOptions::Validate() const {
   return Status::Ok();
 }
 
-Status BuildLabelHistograms(const SuperpixelImage& superpixels, const cv::Mat& labels,
-                            const ClassList& classes, std::size_t frame_index,
-                            SemanticMeasurements* measurements) {
+Status LabelHistogramBuilder::Build(const SuperpixelImage& superpixels, const cv::Mat& labels,
+                                    const ClassList& classes, std::size_t frame_index,
+                                    SemanticMeasurements* measurements) {
   ResetMeasurements(MeasurementKind::kLabelHistogram, frame_index, 0, 0, measurements);
+  const std::string frame = "frame " + std::to_string(frame_index) + ": ";
   if (labels.empty() || labels.type() != CV_16UC1) {
-    return Status::Error("frame " + std::to_string(frame_index) +
-                         ": label image must be a non-empty CV_16UC1 image (has OpenCV type " +
-                         std::to_string(labels.type()) + ")");
+    return Status::Error(frame + "label image must be a non-empty CV_16UC1 image (has OpenCV " +
+                         "type " + std::to_string(labels.type()) + ")");
   }
   if (classes.empty() || classes.size() > 255) {
-    return Status::Error("frame " + std::to_string(frame_index) + ": class list has " +
-                         std::to_string(classes.size()) + " classes, expected 1..255");
+    return Status::Error(frame + "class list has " + std::to_string(classes.size()) +
+                         " classes, expected 1..255");
   }
   Status s = CheckAssignment(superpixels, labels, "label", frame_index);
   if (!s.ok()) return s;
 
-  // Class index of every possible id (128 KiB): a direct lookup keeps the per-pixel loop
-  // free of range checks, which measured 2× faster than a table sized to the id span.
-  constexpr std::int16_t kUnknown = -1;
-  constexpr std::int16_t kNotInList = -2;
-  std::vector<std::int16_t> lut(std::size_t(kUnknownClassId) + 1, kNotInList);
-  for (std::size_t i = 0; i < classes.size(); ++i) lut[classes[i].id] = std::int16_t(i);
-  lut[kUnknownClassId] = kUnknown;
-
   const int k = int(classes.size());
   const std::size_t num_sp = superpixels.superpixels.size();
-  if (num_sp * std::size_t(k) + 2 > std::size_t(std::numeric_limits<std::int32_t>::max())) {
-    return Status::Error("frame " + std::to_string(frame_index) + ": " +
-                         std::to_string(num_sp) + " superpixels × " + std::to_string(k) +
+  // Counts are class-major: plane p holds, at index 0, the pixels outside every superpixel
+  // (assignment −1) and at 1 + s those of superpixel s. Planes 0..k−1 are the classes, plane k
+  // the unknown id and plane k+1 the ids not in the class list. Every pixel is then a single
+  // increment at plane_offset[id] + assignment + 1: no branch, no multiply by k (the per-pixel
+  // multiply and the unknown/unassigned selects of a superpixel-major layout cost a third more).
+  const std::size_t stride = num_sp + 1;
+  const std::size_t num_planes = std::size_t(k) + 2;
+  if (num_planes * stride > std::size_t(std::numeric_limits<std::int32_t>::max())) {
+    return Status::Error(frame + std::to_string(num_sp) + " superpixels × " + std::to_string(k) +
                          " classes exceed the histogram index range");
   }
   ResetMeasurements(MeasurementKind::kLabelHistogram, frame_index, k, num_sp, measurements);
-  // Two extra bins past the histograms count unassigned and unknown pixels, so every pixel is
-  // one branch-free integer increment.
-  const std::int32_t unassigned_bin = std::int32_t(num_sp) * k;
-  const std::int32_t unknown_bin = unassigned_bin + 1;
-  std::vector<std::uint32_t> counts(std::size_t(unknown_bin) + 1, 0);
+  // Signed offsets: offset + assignment must stay signed for the assignment −1.
+  const std::int32_t unknown_offset = std::int32_t(k * stride);
+  const std::int32_t not_in_list_offset = std::int32_t((k + 1) * stride);
+  // Plane offset of every possible id (256 KiB, only the listed ids' lines get hot), kept while
+  // the class ids and the superpixel count stay the same.
+  std::vector<std::uint16_t> ids(classes.size());
+  for (std::size_t i = 0; i < classes.size(); ++i) ids[i] = classes[i].id;
+  if (ids != table_ids_ || stride != table_stride_) {
+    offset_of_id_.assign(std::size_t(kUnknownClassId) + 1, not_in_list_offset);
+    for (std::size_t i = 0; i < ids.size(); ++i) offset_of_id_[ids[i]] = std::int32_t(i * stride);
+    offset_of_id_[kUnknownClassId] = unknown_offset;
+    table_ids_ = std::move(ids);
+    table_stride_ = stride;
+  }
+  const std::size_t copy_size = num_planes * stride;
+  counts_.assign(2 * copy_size, 0);
 
-  // Per row: first the bin of every pixel (flagging bad ids and assignments without
-  // branching), then the increments. Mixed labels inside superpixels, e.g. from segmentation
-  // noise, would make a branchy per-pixel loop mispredict constantly.
-  std::vector<std::int32_t> bin_row(std::size_t(labels.cols));
-  std::int32_t* bins = bin_row.data();
-  std::uint32_t* bin_counts = counts.data();
-  const std::int16_t* class_of_id = lut.data();
-  const std::uint32_t num_sp_u32 = std::uint32_t(num_sp);
-  for (int v = 0; v < labels.rows; ++v) {
-    const std::uint16_t* ids = labels.ptr<std::uint16_t>(v);
-    const std::int32_t* assignment = superpixels.assignment.data() + std::size_t(v) * labels.cols;
-    int bad = 0;
-    for (int u = 0; u < labels.cols; ++u) {
-      const std::int32_t c = class_of_id[ids[u]];
-      const std::int32_t sp = assignment[u];
-      bad |= (c == kNotInList) | (std::uint32_t(sp + 1) > num_sp_u32);
-      std::int32_t bin = sp * k + c;
-      bin = c < 0 ? unknown_bin : bin;
-      bins[u] = sp < 0 ? unassigned_bin : bin;
-    }
-    if (bad) {
-      for (int u = 0; u < labels.cols; ++u) {
-        const std::uint16_t id = ids[u];
-        const std::int32_t sp = assignment[u];
-        if (lut[id] == kNotInList) {
-          std::ostringstream msg;
-          msg << "frame " << frame_index << ": label image pixel (u=" << u << ", v=" << v
-              << ") has class id " << id << ", which is not in the class list";
-          return Status::Error(msg.str());
-        }
-        if (sp < -1 || (sp >= 0 && std::size_t(sp) >= num_sp)) {
-          return BadAssignment(frame_index, u, v, sp, num_sp);
+  // Locals only in the loops: stores through a member's pointer could alias the bounds and
+  // would keep the compiler from vectorising the validation.
+  std::uint32_t* const counts_after_unassigned = counts_.data() + 1;
+  std::uint32_t* const second_copy = counts_after_unassigned + copy_size;
+  const std::int32_t* const offset = offset_of_id_.data();
+  const std::int32_t* const assignment_data = superpixels.assignment.data();
+  const int cols = labels.cols, rows = labels.rows;
+  const std::int32_t last_sp = std::int32_t(num_sp) - 1;
+  for (int v = 0; v < rows; ++v) {
+    const std::uint16_t* row_ids = labels.ptr<std::uint16_t>(v);
+    const std::int32_t* assignment = assignment_data + std::size_t(v) * cols;
+    // The row's assignment is validated (vectorised) before it indexes the counts.
+    if (!AssignmentRowInRange(assignment, cols, last_sp)) {
+      for (int u = 0; u < cols; ++u) {
+        if (assignment[u] < -1 || assignment[u] > last_sp) {
+          return BadAssignment(frame_index, u, v, assignment[u], num_sp);
         }
       }
     }
-    for (int u = 0; u < labels.cols; ++u) ++bin_counts[bins[u]];
-  }
-  measurements->num_unassigned_pixels = counts[unassigned_bin];
-  measurements->num_unknown_pixels = counts[unknown_bin];
-  float* values = measurements->values.data();
-  for (std::size_t e = 0; e < num_sp; ++e) {
-    std::uint32_t total = 0;
-    for (int c = 0; c < k; ++c) {
-      const std::uint32_t n = counts[e * k + c];
-      values[e * k + c] = float(n);
-      total += n;
+    // Even and odd pixels count into two copies: neighbours mostly share a bin, and one copy
+    // would chain every increment on the previous one's store.
+    int u = 0;
+    for (; u + 1 < cols; u += 2) {
+      ++counts_after_unassigned[assignment[u] + offset[row_ids[u]]];
+      ++second_copy[assignment[u + 1] + offset[row_ids[u + 1]]];
     }
-    measurements->num_pixels[e] = total;
+    if (u < cols) ++counts_after_unassigned[assignment[u] + offset[row_ids[u]]];
+  }
+
+  std::uint32_t* const counts = counts_.data();
+  for (std::size_t i = 0; i < copy_size; ++i) counts[i] += counts[copy_size + i];
+  const std::uint32_t* not_in_list = counts + not_in_list_offset;
+  if (std::any_of(not_in_list, not_in_list + stride, [](std::uint32_t n) { return n > 0; })) {
+    for (int v = 0; v < rows; ++v) {
+      const std::uint16_t* row_ids = labels.ptr<std::uint16_t>(v);
+      for (int u = 0; u < cols; ++u) {
+        if (offset[row_ids[u]] != not_in_list_offset) continue;
+        std::ostringstream msg;
+        msg << frame << "label image pixel (u=" << u << ", v=" << v << ") has class id "
+            << row_ids[u] << ", which is not in the class list";
+        return Status::Error(msg.str());
+      }
+    }
+  }
+  for (std::size_t p = 0; p <= std::size_t(k); ++p) {
+    measurements->num_unassigned_pixels += counts[p * stride];
+  }
+  measurements->num_unknown_pixels =
+      std::accumulate(counts + unknown_offset + 1, counts + unknown_offset + stride, std::size_t(0));
+  float* values = measurements->values.data();
+  std::uint32_t* num_pixels = measurements->num_pixels.data();
+  for (int c = 0; c < k; ++c) {
+    const std::uint32_t* class_counts = counts + std::size_t(c) * stride + 1;
+    for (std::size_t e = 0; e < num_sp; ++e) {
+      values[e * k + c] = float(class_counts[e]);
+      num_pixels[e] += class_counts[e];
+    }
   }
   return Status::Ok();
+}
+
+Status BuildLabelHistograms(const SuperpixelImage& superpixels, const cv::Mat& labels,
+                            const ClassList& classes, std::size_t frame_index,
+                            SemanticMeasurements* measurements) {
+  LabelHistogramBuilder builder;
+  return builder.Build(superpixels, labels, classes, frame_index, measurements);
 }
 
 Status BuildProbabilityMeasurements(const SuperpixelImage& superpixels,

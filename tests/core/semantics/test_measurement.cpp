@@ -102,6 +102,48 @@ TEST(LabelHistograms, MatchAPixelByPixelReference) {
   EXPECT_GT(unassigned, 0u);
 }
 
+void ExpectSameMeasurements(const SemanticMeasurements& a, const SemanticMeasurements& b) {
+  EXPECT_EQ(a.num_classes, b.num_classes);
+  EXPECT_EQ(a.values, b.values);
+  EXPECT_EQ(a.num_pixels, b.num_pixels);
+  EXPECT_EQ(a.num_unknown_pixels, b.num_unknown_pixels);
+  EXPECT_EQ(a.num_unassigned_pixels, b.num_unassigned_pixels);
+}
+
+// A mapper keeps one builder for the whole run; its cached id table and counters must never
+// leak one frame into the next when the class list, the superpixel count or an error intervene.
+TEST(LabelHistograms, ReusedBuilderEqualsAFreshBuildEveryFrame) {
+  std::mt19937_64 rng(8);
+  const ClassList three = ThreeClasses();
+  const ClassList reordered({{9, "coral", 4, 5, 6}, {2, "rock", 7, 8, 9}, {4, "sand", 1, 2, 3}});
+  const ClassList with_more({{4, "sand", 1, 2, 3}, {9, "coral", 4, 5, 6}, {2, "rock", 7, 8, 9},
+                             {700, "kelp", 0, 0, 0}});
+  LabelHistogramBuilder builder;
+  const struct {
+    const ClassList* classes;
+    int num_superpixels;
+    bool corrupt;
+  } frames[] = {{&three, 40, false}, {&three, 40, false},     {&three, 7, false},
+                {&reordered, 7, false}, {&with_more, 90, false}, {&three, 90, true},
+                {&three, 90, false}, {&three, 1, false},
+                // Past 16-bit indices: the validation's scalar path.
+                {&three, 40000, false}, {&three, 40000, true}};
+  for (const auto& f : frames) {
+    SuperpixelImage sp = RandomSuperpixels(rng, f.num_superpixels);
+    const cv::Mat labels = RandomLabels(rng);
+    if (f.corrupt) sp.assignment[5] = f.num_superpixels;
+    SemanticMeasurements reused, fresh;
+    const Status a = builder.Build(sp, labels, *f.classes, kFrame, &reused);
+    const Status b = BuildLabelHistograms(sp, labels, *f.classes, kFrame, &fresh);
+    ASSERT_EQ(a.ok(), !f.corrupt) << a.message();
+    ASSERT_EQ(b.ok(), !f.corrupt) << b.message();
+    ExpectSameMeasurements(reused, fresh);
+    if (f.corrupt) {
+      EXPECT_TRUE(HoldsNoObservation(reused));
+    }
+  }
+}
+
 TEST(LabelHistograms, BadInputsAreClearErrors) {
   std::mt19937_64 rng(6);
   const ClassList classes = ThreeClasses();
@@ -136,6 +178,17 @@ TEST(LabelHistograms, BadInputsAreClearErrors) {
               "assignment at pixel (u=1, v=1) is 10, outside -1..9");
   out_of_range.assignment[kWidth + 1] = -3;
   ExpectError(BuildLabelHistograms(out_of_range, labels, classes, kFrame, &m), "is -3");
+  // Beyond 16 bits (the vectorised check packs indices with saturation) and in a row's tail.
+  for (const std::int32_t bad : {70000, -70000, std::numeric_limits<std::int32_t>::min(),
+                                 std::numeric_limits<std::int32_t>::max()}) {
+    out_of_range.assignment[kWidth + 1] = bad;
+    ExpectError(BuildLabelHistograms(out_of_range, labels, classes, kFrame, &m),
+                "(u=1, v=1) is " + std::to_string(bad));
+  }
+  out_of_range.assignment[kWidth + 1] = 0;
+  out_of_range.assignment[3 * kWidth + kWidth - 1] = 10;
+  ExpectError(BuildLabelHistograms(out_of_range, labels, classes, kFrame, &m),
+              "(u=36, v=3) is 10");
 }
 
 cv::Mat RandomProbabilities(std::mt19937_64& rng, int k) {

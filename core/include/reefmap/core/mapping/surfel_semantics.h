@@ -38,6 +38,7 @@ class SurfelSemantics final : public SlotObserver {
  private:
   ClassList classes_;
   SemanticLayer layer_;
+  LabelHistogramBuilder histograms_;
   SemanticMeasurements measurements_;
   bool has_measurements_ = false;
 };

@@ -53,6 +53,22 @@ Status BuildLabelHistograms(const SuperpixelImage& superpixels, const cv::Mat& l
                             const ClassList& classes, std::size_t frame_index,
                             SemanticMeasurements* measurements);
 
+// The same, keeping its id lookup table and counters from frame to frame: a mapper calls it
+// once per frame, and fresh buffers (page faults on a 256 KiB table) would cost a sixth of the
+// histogram. One builder per thread.
+class LabelHistogramBuilder {
+ public:
+  Status Build(const SuperpixelImage& superpixels, const cv::Mat& labels,
+               const ClassList& classes, std::size_t frame_index,
+               SemanticMeasurements* measurements);
+
+ private:
+  std::vector<std::uint16_t> table_ids_;    // class ids offset_of_id_ was built for
+  std::size_t table_stride_ = 0;            // and the plane stride (superpixels + 1)
+  std::vector<std::int32_t> offset_of_id_;   // id → offset of its plane in counts_
+  std::vector<std::uint32_t> counts_;        // (classes + 2) planes × stride
+};
+
 // Mean probabilities: `probabilities` is CV_32FC(num_classes) in class-list order. Every pixel
 // must hold finite values in [0, 1] summing to 1 within the tolerance, including pixels outside
 // every superpixel, so a broken image is reported rather than partly used.
