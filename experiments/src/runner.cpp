@@ -239,7 +239,8 @@ std::set<std::string> RunIds(const ExperimentConfig& config) {
 ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const TableSpec& spec,
                                  const std::set<std::string>* only_runs) {
   const bool per_dataset = spec.rows != "method";
-  std::map<std::pair<std::string, std::string>, RunGroup> groups;
+  std::map<std::pair<std::string, std::string>, RunGroup> groups;  // rows: dataset/method
+  std::map<std::string, std::vector<DatasetSeedRun>> method_runs;  // rows: method
   std::set<std::string> seen;
   for (const fs::path& root : run_folders) {
     if (!fs::is_directory(root)) throw InputError(root.string() + ": runs folder not found");
@@ -258,18 +259,36 @@ ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const
       if (!seen.insert(id).second) continue;  // the same run merged from two shard copies
       std::ifstream in(folder / "metrics.json");
       const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      RunGroup& g = groups[{per_dataset ? dataset : std::string(), method}];
-      g.keys = per_dataset ? std::vector<std::string>{dataset, method} : std::vector<std::string>{method};
-      g.seeds.push_back(FlattenMetricsJson(text, (folder / "metrics.json").string()));
+      auto metrics = FlattenMetricsJson(text, (folder / "metrics.json").string());
+      if (per_dataset) {
+        RunGroup& g = groups[{dataset, method}];
+        g.keys = {dataset, method};
+        g.seeds.push_back(std::move(metrics));
+      } else {
+        method_runs[method].push_back({dataset, config["seed"].as<std::string>("?"),
+                                       std::move(metrics)});
+      }
     }
   }
-  std::vector<RunGroup> list;
-  for (auto& [key, g] : groups) list.push_back(std::move(g));
   const std::vector<MetricColumnSpec> columns = spec.columns.empty() ? DefaultTableColumns() : spec.columns;
+  std::vector<RunGroup> list;
   if (per_dataset) {
+    for (auto& [key, g] : groups) list.push_back(std::move(g));
     ResultsTable table = BuildResultsTable({"dataset", "method"}, columns, list);
     table.group_key_count = 1;  // bold: the best method per dataset
     return table;
+  }
+  // Method rows compare like with like only when every method covers the same datasets.
+  std::set<std::string> first_datasets;
+  for (const auto& [method, runs] : method_runs) {
+    std::set<std::string> datasets;
+    for (const DatasetSeedRun& run : runs) datasets.insert(run.dataset);
+    if (list.empty()) first_datasets = datasets;
+    if (datasets != first_datasets) {
+      throw InputError("table rows: method: methods " + method_runs.begin()->first + " and " +
+                       method + " ran on different datasets; use rows: dataset/method");
+    }
+    list.push_back(AverageSeedsOverDatasets(method, runs));
   }
   return BuildResultsTable({"method"}, columns, list);
 }

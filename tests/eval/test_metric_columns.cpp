@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -39,6 +40,47 @@ TEST(MetricColumns, TableFromMetricsJsonOfSeveralRuns) {
             "|---|---:|---:|\n"
             "| surfel | 1.10 ± 0.14 | 21.0 ± 1.4 |\n"
             "| voxel | – | **30.0** |\n");
+}
+
+// rows: method — a seed's value is the mean over datasets, so ± spreads over seeds only. Two
+// datasets whose accuracy differs by 10 with a seed effect of ±1: pooling all four runs would
+// give a std of about 5.8; the macro average gives exactly the seed spread.
+TEST(MetricColumns, MethodRowsAverageEachSeedOverDatasets) {
+  const auto run = [](const std::string& dataset, const std::string& seed, double accuracy) {
+    DatasetSeedRun r{dataset, seed, {{"/geometry/accuracy_m/mean", accuracy}}};
+    if (dataset == "reef") r.metrics.emplace_back("/only/on/reef", 1.0);
+    return r;
+  };
+  const std::vector<DatasetSeedRun> runs = {run("room", "1", 1.0), run("reef", "1", 11.0),
+                                            run("room", "2", 3.0), run("reef", "2", 13.0)};
+  const RunGroup g = AverageSeedsOverDatasets("surfel", runs);
+  ASSERT_EQ(g.keys, std::vector<std::string>{"surfel"});
+  const std::vector<MetricColumnSpec> columns = {
+      {{"accuracy", "m", MetricDirection::kLowerIsBetter, 2}, "/geometry/accuracy_m/mean", 1.0},
+      {{"reef only", "", MetricDirection::kLowerIsBetter, 2}, "/only/on/reef", 1.0}};
+  const ResultsTable table = BuildResultsTable({"method"}, columns, {g});
+  ASSERT_EQ(table.rows.size(), 1u);
+  EXPECT_EQ(table.rows[0].values[0], (std::vector<double>{6.0, 8.0}));
+  const CellSummary cell = SummariseCell(table.rows[0].values[0]);
+  EXPECT_DOUBLE_EQ(cell.mean, 7.0);
+  EXPECT_DOUBLE_EQ(cell.std_dev, std::sqrt(2.0));
+  // A metric one dataset lacks is missing for the seed, not the other dataset's value.
+  for (double v : table.rows[0].values[1]) EXPECT_TRUE(std::isnan(v));
+
+  // An incomplete matrix names the method, the seed and the dataset.
+  std::vector<DatasetSeedRun> incomplete = runs;
+  incomplete.pop_back();
+  try {
+    AverageSeedsOverDatasets("surfel", incomplete);
+    FAIL() << "an incomplete matrix must be an error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("surfel has no run of seed 2 on dataset reef"), std::string::npos) << m;
+    EXPECT_NE(m.find("rows: dataset/method"), std::string::npos) << m;
+  }
+  std::vector<DatasetSeedRun> doubled = runs;
+  doubled.push_back(run("room", "1", 2.0));
+  EXPECT_THROW(AverageSeedsOverDatasets("surfel", doubled), InputError);
 }
 
 }  // namespace

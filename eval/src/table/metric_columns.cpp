@@ -1,7 +1,11 @@
 #include "reefmap/eval/table/metric_columns.h"
 
 #include <cmath>
+#include <map>
+#include <set>
 #include <unordered_map>
+
+#include "reefmap/core/status.h"
 
 namespace reefmap {
 
@@ -20,6 +24,52 @@ std::vector<MetricColumnSpec> StandardMapColumns() {
       {{"map", "MiB", kLower, 1}, "/runtime/map_bytes", kMiB},
       {{"peak RSS", "MiB", kLower, 0}, "/runtime/peak_rss_bytes", kMiB},
   };
+}
+
+RunGroup AverageSeedsOverDatasets(const std::string& method,
+                                  const std::vector<DatasetSeedRun>& runs) {
+  // seed → dataset → metrics, both in sorted order.
+  std::map<std::string, std::map<std::string, const DatasetSeedRun*>> by_seed;
+  for (const DatasetSeedRun& run : runs) {
+    if (!by_seed[run.seed].emplace(run.dataset, &run).second) {
+      throw InputError("table of method " + method + ": two runs of seed " + run.seed +
+                       " on dataset " + run.dataset);
+    }
+  }
+  RunGroup group;
+  group.keys = {method};
+  if (by_seed.empty()) return group;
+  // Every seed must cover the union of the datasets.
+  std::set<std::string> all_datasets;
+  for (const auto& [seed, datasets] : by_seed) {
+    for (const auto& entry : datasets) all_datasets.insert(entry.first);
+  }
+  for (const auto& [seed, datasets] : by_seed) {
+    for (const std::string& dataset : all_datasets) {
+      if (datasets.count(dataset) == 0) {
+        throw InputError("table rows: method averages each seed over every dataset, but " +
+                         method + " has no run of seed " + seed + " on dataset " + dataset +
+                         " (complete the runs, or use rows: dataset/method)");
+      }
+    }
+  }
+  for (const auto& [seed, datasets] : by_seed) {
+    std::map<std::string, std::pair<double, std::size_t>> sums;  // pointer → (sum, count)
+    for (const auto& [dataset, run] : datasets) {
+      for (const auto& [pointer, value] : run->metrics) {
+        auto& [sum, count] = sums[pointer];
+        sum += value;  // NaN propagates: a metric undefined on one dataset is undefined
+        ++count;
+      }
+    }
+    std::vector<std::pair<std::string, double>> averaged;
+    for (const auto& [pointer, sum_count] : sums) {
+      const auto& [sum, count] = sum_count;
+      averaged.emplace_back(pointer, count == datasets.size() ? sum / double(count) : std::nan(""));
+    }
+    group.seeds.push_back(std::move(averaged));
+  }
+  return group;
 }
 
 ResultsTable BuildResultsTable(const std::vector<std::string>& key_headers,

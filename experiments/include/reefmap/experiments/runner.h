@@ -47,7 +47,9 @@ void ExecuteRun(const RunSpec& run, const std::filesystem::path& sequence,
 
 // A results table over every complete run below the given folders, mean ± std over seeds: one
 // row per (dataset, method), best per dataset in bold; with spec.rows = "method" one row per
-// method over every dataset and seed. Columns: spec.columns, or DefaultTableColumns().
+// method whose value per seed is the mean over the datasets (AverageSeedsOverDatasets), so its
+// ± is the spread over seeds; methods must cover the same datasets and every seed every dataset
+// (InputError otherwise). Columns: spec.columns, or DefaultTableColumns().
 // With `only_runs`, runs whose "<experiment>/<dataset>/<method>/<seed>" is not in the set are
 // left out (a config's current matrix, not stale folders of an earlier sweep).
 ResultsTable CollectResultsTable(const std::vector<std::filesystem::path>& run_folders,

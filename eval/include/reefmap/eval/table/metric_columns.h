@@ -28,6 +28,22 @@ struct RunGroup {
   std::vector<std::vector<std::pair<std::string, double>>> seeds;
 };
 
+// One run of a method for a method-only table: its dataset, seed and flattened metrics.
+struct DatasetSeedRun {
+  std::string dataset;
+  std::string seed;
+  std::vector<std::pair<std::string, double>> metrics;
+};
+
+// The row of a method over several datasets (table rows: method): per seed, every metric is
+// the mean over the datasets of that seed's runs (a macro average, each dataset weighted
+// equally), so the row's ± is the spread over seeds alone, not over datasets. A metric missing
+// or NaN on one dataset is missing for that seed. Throws InputError naming the method, the seed
+// and the dataset when the seeds do not all cover the same datasets (an incomplete matrix
+// cannot be averaged fairly).
+RunGroup AverageSeedsOverDatasets(const std::string& method,
+                                  const std::vector<DatasetSeedRun>& runs);
+
 // A pointer missing from a seed's metrics is a missing value (NaN) for that seed, so a column
 // that a method does not produce shows a dash rather than failing.
 ResultsTable BuildResultsTable(const std::vector<std::string>& key_headers,
