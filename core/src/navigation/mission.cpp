@@ -102,6 +102,7 @@ DiverMissionResult RunDiverMission(const DiverMissionOptions& options,
 
     const Clock::time_point t_sensor = Clock::now();
     const SE3d T_W_Cd = T_W_B * rig.T_B_Cd;
+    sensors->PlaceDiver(diver);  // before the downward camera, which may see it too
     sensors->DownwardPointCloud(T_W_Cd, s.t_s, &cloud);
     const SE3d T_W_Cf = T_W_B * rig.T_B_Cf;
     sensors->ForwardImages(T_W_Cf, diver, s.t_s, &labels, &depth);

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -123,6 +124,35 @@ TEST(RenderedMissionSensors, DepthNoiseFollowsTheSensorModelAndTheSeed) {
   // Off-axis pixels have z-depth 3.9 too (a plane parallel to the image), so one σ for all.
   EXPECT_NEAR(sigma, o.depth_noise.DepthSigma(3.9), 0.1 * o.depth_noise.DepthSigma(3.9));
   EXPECT_NEAR(sum / n, 0.0, 5.0 * sigma / std::sqrt(n));
+}
+
+// The mission places the diver before the downward camera renders, so a diver swimming under
+// the vehicle is in that step's elevation points (it used to be where the previous step's
+// forward render had left it).
+TEST(RenderedMissionSensors, PlacedDiverIsInTheDownwardPointsOfTheSameStep) {
+  const Scene scene = FlatSeabed(-4.0);
+  const Scene diver = BuildDiver(DiverOptions{}, 1);
+  RenderedSensorsOptions o;
+  o.add_depth_noise = false;
+  o.downward_stride_px = 4;
+  RenderedMissionSensors sensors(scene.mesh, &diver.mesh, o, 1);
+  const SE3d T_W_Cd = MakeSE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.0, 0.0, -1.0)) *
+                      o.rig.T_B_Cd;
+  const auto points_above_seabed = [&] {
+    std::vector<Eigen::Vector3d> cloud;
+    sensors.DownwardPointCloud(T_W_Cd, 0.0, &cloud);
+    return std::count_if(cloud.begin(), cloud.end(),
+                         [](const Eigen::Vector3d& p) { return p.z() > -3.5; });
+  };
+  DiverState away, below;
+  away.T_W_D = MakeSE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(10.0, 10.0, -3.0));
+  below.T_W_D = MakeSE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.0, 0.0, -3.0));
+  sensors.PlaceDiver(away);
+  EXPECT_EQ(points_above_seabed(), 0);
+  sensors.PlaceDiver(below);
+  EXPECT_GT(points_above_seabed(), 50) << "the diver under the camera is seen at once";
+  sensors.PlaceDiver(away);
+  EXPECT_EQ(points_above_seabed(), 0);
 }
 
 TEST(RenderedMissionSensors, ForwardCameraSeesTheDiverWithItsClassAndTerrainHidesIt) {

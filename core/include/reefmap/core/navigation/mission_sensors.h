@@ -37,6 +37,11 @@ class MissionSensors {
 
   virtual const SensorRig& rig() const = 0;
 
+  // Moves the diver for the measurements that follow, so that every camera of the step sees it
+  // where it is (a rendered scene shows it in the downward camera too). Sensors without a
+  // diver model ignore it; ForwardImages places the diver it is given as well.
+  virtual void PlaceDiver(const DiverState& /*diver*/) {}
+
   // World-frame points measured by the downward camera at pose T_W_Cd at time t.
   virtual void DownwardPointCloud(const SE3d& T_W_Cd, double t_s,
                                   std::vector<Eigen::Vector3d>* points_W) = 0;

@@ -47,6 +47,7 @@ class RenderedMissionSensors final : public MissionSensors {
                          const RenderedSensorsOptions& options, std::uint64_t seed);
 
   const SensorRig& rig() const override { return options_.rig; }
+  void PlaceDiver(const DiverState& diver) override;
   void DownwardPointCloud(const SE3d& T_W_Cd, double t_s,
                           std::vector<Eigen::Vector3d>* points_W) override;
   void ForwardImages(const SE3d& T_W_Cf, const DiverState& diver, double t_s, cv::Mat* labels,
@@ -60,8 +61,6 @@ class RenderedMissionSensors final : public MissionSensors {
   std::size_t renders() const { return renders_; }
 
  private:
-  void PlaceDiver(const DiverState& diver);
-
   RenderedSensorsOptions options_;
   std::unique_ptr<Renderer> renderer_;
   bool has_diver_ = false;
