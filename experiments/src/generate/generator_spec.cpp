@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -114,9 +115,17 @@ Status ValidateTrajectory(const TrajectorySpec& spec) {
 }
 
 void BindDiver(FieldBinder& b, DiverPlacement& d) {
-  BindVector3(b, "start_m", d.start_m);
-  BindVector3(b, "velocity_mps", d.velocity_mps);
-  b.Field("yaw_deg", d.yaw_deg);
+  // The parser sets a placeholder path_file when the block has one: then the path, not the
+  // constant-velocity fields, is bound (and resolved).
+  if (d.path_file.empty()) {
+    BindVector3(b, "start_m", d.start_m);
+    BindVector3(b, "velocity_mps", d.velocity_mps);
+    b.Field("yaw_deg", d.yaw_deg);
+  } else {
+    std::string path_file = d.path_file.string();
+    b.Field("path_file", path_file);
+    d.path_file = path_file;
+  }
   Bind(b, d.options);
 }
 
@@ -200,6 +209,16 @@ Trajectory MakeTrajectory(const TrajectorySpec& spec) {
 }
 
 SE3d DiverPlacement::PoseAt(double elapsed_s) const {
+  if (!path.empty()) {
+    const double first = path.poses().front().stamp, last = path.poses().back().stamp;
+    const std::optional<SE3d> T_W_D = path.At(first + elapsed_s);
+    if (!T_W_D) {
+      throw InputError(path_file.string() + ": the diver path covers " +
+                       std::to_string(last - first) + " s, a frame " +
+                       std::to_string(elapsed_s) + " s after the first is outside it or in a gap");
+    }
+    return *T_W_D;
+  }
   SE3d T_W_D = SE3d::Identity();
   T_W_D.linear() = Eigen::AngleAxisd(yaw_deg * kPi / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T_W_D.translation() = start_m + velocity_mps * elapsed_s;
@@ -302,8 +321,31 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
   }
   if (root["diver"]) {
     spec.diver.emplace();
-    resolved["diver"] = ReadOptions(root["diver"], file, "diver.", &*spec.diver, BindDiver);
-    ThrowIfInvalid(ValidateDiver(*spec.diver), file, root["diver"], "diver.");
+    const YAML::Node d = root["diver"];
+    if (d.IsMap() && d["path_file"]) {
+      for (const char* key : {"start_m", "velocity_mps", "yaw_deg"}) {
+        if (d[key]) {
+          throw InputError(Where(file, d[key]) + ": diver." + key +
+                           " cannot be combined with diver.path_file (the path sets the pose)");
+        }
+      }
+      spec.diver->path_file = "set";  // binds path_file instead of start, velocity and yaw
+    }
+    resolved["diver"] = ReadOptions(d, file, "diver.", &*spec.diver, BindDiver);
+    ThrowIfInvalid(ValidateDiver(*spec.diver), file, d, "diver.");
+    if (!spec.diver->path_file.empty()) {
+      spec.diver->path_file = ResolveRelative(spec.diver->path_file.string(), file);
+      std::vector<StampedPose> poses = ReadTumTrajectory(spec.diver->path_file);
+      if (poses.size() < 2) {
+        throw InputError(Where(file, d["path_file"]) + ": diver.path_file " +
+                         spec.diver->path_file.string() + " has " +
+                         std::to_string(poses.size()) + " poses, at least 2 needed");
+      }
+      // A recorded path is sampled at the control rate: bracketing samples are never a gap.
+      PoseInterpolationOptions interpolation;
+      interpolation.max_gap_s = std::numeric_limits<double>::infinity();
+      spec.diver->path = PoseInterpolator(std::move(poses), interpolation);
+    }
   }
 
   if (root["depth_scale"]) spec.depth_scale = Scalar<double>(root, "depth_scale", file);

@@ -26,7 +26,7 @@ const std::vector<std::string> kTerrainKeys = {"mission", "seed",    "scene",   
                                                "rig",     "sensors", "options", "sequence"};
 // Generator-spec keys a sequence block may carry (scene, seed and trajectory come from the
 // mission).
-const std::vector<std::string> kSequenceKeys = {"rate_hz",    "camera",      "camera_preset",
+const std::vector<std::string> kSequenceKeys = {"rate_hz", "view", "camera", "camera_preset",
                                                 "render",     "depth_noise", "segmentation_noise",
                                                 "pose_drift", "depth_scale"};
 
@@ -84,6 +84,13 @@ MissionSequenceSpec ReadSequence(const YAML::Node& block, const MissionConfig& c
     const std::string key = kv.first.as<std::string>();
     if (key == "rate_hz") {
       s.rate_hz = Scalar<double>(kv.second, "sequence.rate_hz", c.file);
+    } else if (key == "view") {
+      const std::string view = Scalar<std::string>(kv.second, "sequence.view", c.file);
+      if (view != "downward" && view != "forward") {
+        throw InputError(Where(c.file, kv.second) + ": sequence.view '" + view +
+                         "' must be downward or forward");
+      }
+      s.view = view == "forward" ? SequenceView::kForward : SequenceView::kDownward;
     } else {
       s.generator[key] = kv.second;
     }
@@ -188,6 +195,7 @@ MissionConfig LoadMissionConfig(const fs::path& file, std::optional<std::uint64_
     }
     YAML::Node seq = YAML::Clone(c.sequence->generator);
     seq["rate_hz"] = c.sequence->rate_hz;
+    seq["view"] = c.sequence->view == SequenceView::kForward ? "forward" : "downward";
     r["sequence"] = seq;
   }
   return c;

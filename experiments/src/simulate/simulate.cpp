@@ -79,11 +79,23 @@ void RecordLoop(Clock::time_point start, std::size_t steps, double period_s,
   summary->render_ms_per_step = steps == 0 ? 0.0 : sensors.render_ms() / static_cast<double>(steps);
 }
 
-// Renders the downward camera along the flown path into <staging>/sequence.
-void RenderSequence(const MissionConfig& c, const std::vector<StampedPose>& camera_poses,
+std::vector<StampedPose> CameraPath(const std::vector<StampedPose>& body_poses, const SE3d& T_B_C) {
+  std::vector<StampedPose> path;
+  path.reserve(body_poses.size());
+  for (const StampedPose& p : body_poses) path.push_back({p.stamp, p.T * T_B_C});
+  return path;
+}
+
+// Renders the sequence's camera (downward or forward) along the flown path into
+// <staging>/sequence; a diver mission's diver swims along its recorded diver.tum.
+void RenderSequence(const MissionConfig& c, const std::vector<StampedPose>& body_poses,
                     double control_rate_hz, const fs::path& staging, const fs::path& final_folder,
                     const SimulateOptions& options, SimulateSummary* summary) {
   const auto start = Clock::now();
+  const bool forward = c.sequence->view == SequenceView::kForward;
+  const SensorRig& rig = c.sensors.rig;
+  const std::vector<StampedPose> camera_poses =
+      CameraPath(body_poses, forward ? rig.T_B_Cf : rig.T_B_Cd);
   const int every = std::max(1, static_cast<int>(std::lround(control_rate_hz / c.sequence->rate_hz)));
   std::vector<StampedPose> frames;
   for (std::size_t i = 0; i < camera_poses.size(); i += every) frames.push_back(camera_poses[i]);
@@ -96,8 +108,12 @@ void RenderSequence(const MissionConfig& c, const std::vector<StampedPose>& came
   spec["seed"] = c.seed;
   spec["trajectory"]["type"] = "tum_file";
   spec["trajectory"]["file"] = tum.string();
+  if (c.kind == MissionKind::kDiverFollowing) {
+    spec["diver"] = YAML::Clone(c.resolved["diver_mesh"]);
+    spec["diver"]["path_file"] = (staging / "diver.tum").string();
+  }
   if (!spec["camera"] && !spec["camera_preset"]) {
-    const PinholeCamera& cam = c.sensors.rig.downward_camera;
+    const PinholeCamera& cam = forward ? rig.forward_camera : rig.downward_camera;
     spec["camera"]["fx"] = cam.fx;
     spec["camera"]["fy"] = cam.fy;
     spec["camera"]["cx"] = cam.cx;
@@ -114,13 +130,14 @@ void RenderSequence(const MissionConfig& c, const std::vector<StampedPose>& came
   const fs::path resolved_spec = staging / "sequence" / kResolvedSpecFile;
   YAML::Node r = YAML::LoadFile(resolved_spec.string());
   r["trajectory"]["file"] = (final_folder / "sequence_camera.tum").string();
+  if (r["diver"]) r["diver"]["path_file"] = (final_folder / "diver.tum").string();
   WriteYaml(resolved_spec, r);
   summary->sequence_frames = s.frames;
   summary->sequence_wall_s = SecondsSince(start);
 }
 
 void RunDiver(const MissionConfig& c, const fs::path& dir, SimulateSummary* summary,
-              std::vector<StampedPose>* camera_poses) {
+              std::vector<StampedPose>* body_poses) {
   const auto build_start = Clock::now();
   const Scene scene = BuildScene(c.scene, c.seed);
   const Scene diver = BuildDiver(c.diver_mesh, c.seed);
@@ -155,7 +172,7 @@ void RunDiver(const MissionConfig& c, const fs::path& dir, SimulateSummary* summ
   for (const DiverMissionSample& s : r.samples) {
     robot.push_back({s.t_s, s.T_W_B});
     diver_gt.push_back({s.t_s, s.T_W_D});
-    camera_poses->push_back({s.t_s, s.T_W_B * c.sensors.rig.T_B_Cd});
+    body_poses->push_back({s.t_s, s.T_W_B});
     t.push_back(s.t_s);
     if (s.track_valid) {
       track_t.push_back(s.t_s);
@@ -237,7 +254,7 @@ void RunDiver(const MissionConfig& c, const fs::path& dir, SimulateSummary* summ
 }
 
 void RunTerrain(const MissionConfig& c, const fs::path& dir, SimulateSummary* summary,
-                std::vector<StampedPose>* camera_poses) {
+                std::vector<StampedPose>* body_poses) {
   const auto build_start = Clock::now();
   const Scene scene = BuildScene(c.scene, c.seed);
   RenderedMissionSensors sensors(scene.mesh, nullptr, c.sensors, c.seed);
@@ -262,7 +279,7 @@ void RunTerrain(const MissionConfig& c, const fs::path& dir, SimulateSummary* su
   for (const TerrainFollowingSample& s : r.samples) {
     const SE3d T_W_B = MultirotorPose(s.x);
     robot.push_back({s.t_s, T_W_B});
-    camera_poses->push_back({s.t_s, T_W_B * c.sensors.rig.T_B_Cd});
+    body_poses->push_back({s.t_s, T_W_B});
     t.push_back(s.t_s);
     x.push_back(s.x[0]);
     z.push_back(s.x[2]);
@@ -330,18 +347,18 @@ SimulateSummary RunSimulationOrThrow(const MissionConfig& config, const fs::path
   const fs::path& dir = staged.path();
   SimulateSummary summary;
   WriteYaml(dir / "config.resolved.yaml", config.resolved);
-  std::vector<StampedPose> camera_poses;
+  std::vector<StampedPose> body_poses;  // T_W_B at every control step
   double control_rate_hz = 0.0;
   if (config.kind == MissionKind::kDiverFollowing) {
-    RunDiver(config, dir, &summary, &camera_poses);
+    RunDiver(config, dir, &summary, &body_poses);
     control_rate_hz = 1.0 / config.diver_mission.dt_s;
   } else {
-    RunTerrain(config, dir, &summary, &camera_poses);
+    RunTerrain(config, dir, &summary, &body_poses);
     control_rate_hz = 1.0 / config.terrain_mission.control_period_s;
   }
-  WriteTumTrajectory(dir / "downward_camera.tum", camera_poses);
+  WriteTumTrajectory(dir / "downward_camera.tum", CameraPath(body_poses, config.sensors.rig.T_B_Cd));
   if (config.sequence && options.render_sequence) {
-    RenderSequence(config, camera_poses, control_rate_hz, dir, staged.final_path(), options,
+    RenderSequence(config, body_poses, control_rate_hz, dir, staged.final_path(), options,
                    &summary);
   }
   WriteMetrics(config, summary, dir / "metrics.json");

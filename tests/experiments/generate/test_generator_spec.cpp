@@ -186,5 +186,32 @@ TEST(DiverPlacement, MovesAtConstantVelocityWithItsHeading) {
   EXPECT_LT((T.linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-12);
 }
 
+// A recorded diver path (simulate's diver.tum): poses interpolated by the time since the first
+// frame, the path relative to the spec file, and clear errors.
+TEST(DiverPlacement, FollowsARecordedPath) {
+  TempDir dir;
+  // 0 → 2 s: from x = 0 to x = 2, turning from heading +x to +y (qz = sin 45°).
+  WriteTextFile(dir / "diver.tum", "10.0 0 0 -3 0 0 0 1\n12.0 2 0 -3 0 0 0.7071068 0.7071068\n");
+  const std::string base = "scene: flat_seabed\ntrajectory: {type: line, frames: 3}\n";
+  const GeneratorSpec spec = Load(dir, base + "diver: {path_file: diver.tum, height_m: 1.6}\n");
+  ASSERT_TRUE(spec.diver.has_value());
+  EXPECT_EQ(spec.diver->path_file, dir / "diver.tum");
+  EXPECT_DOUBLE_EQ(spec.diver->options.height_m, 1.6);
+  const SE3d mid = spec.diver->PoseAt(1.0);
+  EXPECT_LT((mid.translation() - Eigen::Vector3d(1, 0, -3)).norm(), 1e-9);
+  const Eigen::Vector3d heading = mid.linear() * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(std::atan2(heading.y(), heading.x()), M_PI / 4, 1e-6) << "slerp half way";
+  ExpectInputError([&] { spec.diver->PoseAt(5.0); }, {"diver.tum", "covers 2.0", "outside"});
+
+  ExpectInputError(
+      [&] { Load(dir, base + "diver: {path_file: diver.tum, start_m: [0, 0, 1]}\n"); },
+      {"spec.yaml:3", "diver.start_m cannot be combined with diver.path_file"});
+  ExpectInputError([&] { Load(dir, base + "diver: {path_file: nowhere.tum}\n"); },
+                   {"nowhere.tum"});
+  WriteTextFile(dir / "one.tum", "0.0 0 0 -3 0 0 0 1\n");
+  ExpectInputError([&] { Load(dir, base + "diver: {path_file: one.tum}\n"); },
+                   {"spec.yaml:3", "1 poses, at least 2"});
+}
+
 }  // namespace
 }  // namespace reefmap

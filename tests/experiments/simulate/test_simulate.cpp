@@ -1,5 +1,6 @@
 // `reefmap simulate`: mission files, the closed loop on rendered scenes, and its outputs.
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -154,6 +155,55 @@ TEST(Simulate, FlatDiverMissionWritesEveryOutputAndKeepsItsAltitude) {
             testing::ReadTextFile(dir / "other" / "samples.csv"));
   // The folder exists now: no silent overwrite.
   ExpectInputError([&] { RunSimulation(c, out); }, {"out"});
+}
+
+// A forward-camera sequence of a diver mission shows the diver where it swam: every frame's
+// ground-truth diver pixels match the mission's own forward camera at that step (same rig
+// camera, same poses; the diver follows the recorded diver.tum).
+TEST(Simulate, ForwardSequenceShowsTheDiverWhereTheMissionSawIt) {
+  testing::TempDir dir;
+  const MissionConfig c = LoadMissionConfig(WriteMission(
+      dir, "fwd.yaml", std::string(kShortFlat) + "sequence: {rate_hz: 5, view: forward}\n"));
+  ASSERT_TRUE(c.sequence.has_value());
+  EXPECT_EQ(c.sequence->view, SequenceView::kForward);
+  const fs::path out = dir / "out";
+  const SimulateSummary s = RunSimulation(c, out);
+  ASSERT_EQ(s.sequence_frames, 100u);  // 20 s at 5 Hz
+
+  std::vector<int> mission_pixels;  // per control step, from detections.csv
+  std::istringstream detections(testing::ReadTextFile(out / "detections.csv"));
+  std::string line;
+  std::getline(detections, line);  // header
+  while (std::getline(detections, line)) {
+    std::istringstream fields(line);
+    std::string field;
+    for (int i = 0; i < 5; ++i) std::getline(fields, field, ',');
+    mission_pixels.push_back(std::stoi(field));
+  }
+  ASSERT_EQ(mission_pixels.size(), 400u);
+  int frames_with_diver = 0;
+  for (int j = 0; j < 100; ++j) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "%06d.png", j);
+    const cv::Mat gt =
+        cv::imread((out / "sequence" / "gt_labels" / name).string(), cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(gt.type(), CV_16UC1) << name;
+    const int pixels = cv::countNonZero(gt == 5);  // scene_classes::kDiver
+    const int expected = mission_pixels[std::size_t(4 * j)];
+    EXPECT_NEAR(pixels, expected, 3 + 0.01 * expected) << "frame " << j;
+    frames_with_diver += pixels > 100;
+  }
+  EXPECT_GT(frames_with_diver, 90) << "the followed diver is in (almost) every forward frame";
+  // The sequence's spec names the diver path in the output folder, not the staging one.
+  ExpectContains(testing::ReadTextFile(out / "sequence" / "spec.resolved.yaml"),
+                 "path_file: " + (out / "diver.tum").string());
+
+  ExpectInputError(
+      [&] {
+        LoadMissionConfig(WriteMission(dir, "bad.yaml", std::string(kShortFlat) +
+                                                            "sequence: {view: sideways}\n"));
+      },
+      {"bad.yaml:12", "sequence.view 'sideways' must be downward or forward"});
 }
 
 TEST(Simulate, StartBelowTheTerrainOrOffTheMapLeavesNothingBehind) {

@@ -28,6 +28,7 @@
 
 #include "reefmap/core/geometry/pinhole_camera.h"
 #include "reefmap/core/geometry/se3.h"
+#include "reefmap/datasets/io/association.h"
 #include "reefmap/datasets/noise/depth_noise.h"
 #include "reefmap/datasets/noise/pose_drift.h"
 #include "reefmap/datasets/noise/segmentation_noise.h"
@@ -59,13 +60,18 @@ struct TrajectorySpec {
 // Throws InputError naming the field or the file and line of a bad TUM line.
 Trajectory MakeTrajectory(const TrajectorySpec& spec);
 
-// A diver moving at constant velocity (zero = static), prone, head along its yaw.
+// A diver moving at constant velocity (zero = static), prone, head along its yaw; or along a
+// recorded path (path_file, e.g. the diver.tum of `reefmap simulate`), which replaces start,
+// velocity and yaw.
 struct DiverPlacement {
   DiverOptions options;                           // the diver mesh
   Eigen::Vector3d start_m{0.0, 0.0, 1.0};         // hip position in W at the first frame
   Eigen::Vector3d velocity_mps{0.0, 0.0, 0.0};    // constant velocity in W
   double yaw_deg = 0.0;                           // heading of the diver's head (x) from W x about z
-  // T_W_D at `elapsed_s` seconds after the first frame.
+  std::filesystem::path path_file;                // TUM file of T_W_D (absolute once parsed)
+  PoseInterpolator path;                          // path_file's poses, loaded by the parser
+  // T_W_D at `elapsed_s` seconds after the first frame: on a path, the path's pose that long
+  // after its first stamp (interpolated). Throws InputError naming path_file past its end.
   SE3d PoseAt(double elapsed_s) const;
 };
 

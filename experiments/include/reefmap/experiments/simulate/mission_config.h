@@ -38,8 +38,11 @@ namespace reefmap {
 enum class MissionKind { kDiverFollowing, kTerrainFollowing };
 const char* ToString(MissionKind kind);  // "diver_following" | "terrain_following"
 
+enum class SequenceView { kDownward, kForward };
+
 struct MissionSequenceSpec {
   double rate_hz = 10.0;  // frames per second of flight (≤ the control rate)
+  SequenceView view = SequenceView::kDownward;  // which camera of the rig is recorded
   YAML::Node generator;   // the generator-spec keys of the block (without rate_hz)
 };
 
