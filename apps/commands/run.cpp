@@ -67,11 +67,23 @@ int RunRun(const RunArgs& a) {
                s.failures.size(), s.seconds);
   for (const std::string& f : s.failures) std::cerr << "failed: " << f << "\n";
   const std::set<std::string> ids = RunIds(config);
-  const ResultsTable table =
-      CollectResultsTable({options.runs_root / config.experiment}, config.table, &ids);
+  const int status = s.failures.empty() ? kExitOk : kExitInputError;
+  ResultsTable table;
+  try {
+    table = CollectResultsTable({options.runs_root / config.experiment}, config.table, &ids);
+  } catch (const InputError& e) {
+    // A method table averages over the whole matrix: one shard, or a run that failed, cannot
+    // fill it. The runs themselves are fine; the table waits for the rest.
+    if (config.table.rows != "method") throw;
+    std::fprintf(stderr,
+                 "note: no table yet: %s\nnote: once every shard has run, `reefmap table <runs "
+                 "folders…> --config %s` prints it\n",
+                 e.what(), a.config.c_str());
+    return status;
+  }
   NoteEmptyColumns(table);
   std::cout << RenderTable(table, TableFormatFromName(a.format));
-  return s.failures.empty() ? kExitOk : kExitInputError;
+  return status;
 }
 
 int RunTable(const TableArgs& a) {

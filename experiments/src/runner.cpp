@@ -265,8 +265,9 @@ ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const
         g.keys = {dataset, method};
         g.seeds.push_back(std::move(metrics));
       } else {
-        method_runs[method].push_back({dataset, config["seed"].as<std::string>("?"),
-                                       std::move(metrics)});
+        // Datasets of different experiments are different datasets of the average.
+        method_runs[method].push_back({config["experiment"].as<std::string>("?") + "/" + dataset,
+                                       config["seed"].as<std::string>("?"), std::move(metrics)});
       }
     }
   }
@@ -278,6 +279,19 @@ ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const
     table.group_key_count = 1;  // bold: the best method per dataset
     return table;
   }
+  // A method row of a config's table averages over its whole matrix: every run must be there.
+  if (only_runs) {
+    std::size_t missing = 0;
+    std::string first_missing;
+    for (const std::string& id : *only_runs) {
+      if (seen.count(id) == 0 && missing++ == 0) first_missing = id;
+    }
+    if (missing > 0) {
+      throw InputError("table rows: method averages over every run of the config, and " +
+                       std::to_string(missing) + " of " + std::to_string(only_runs->size()) +
+                       " are not here (e.g. " + first_missing + ")");
+    }
+  }
   // Method rows compare like with like only when every method covers the same datasets.
   std::set<std::string> first_datasets;
   for (const auto& [method, runs] : method_runs) {
@@ -285,8 +299,16 @@ ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const
     for (const DatasetSeedRun& run : runs) datasets.insert(run.dataset);
     if (list.empty()) first_datasets = datasets;
     if (datasets != first_datasets) {
+      std::string only_one;  // a dataset one of the two methods lacks
+      for (const std::string& d : datasets) {
+        if (first_datasets.count(d) == 0) only_one = d + " (only " + method + ")";
+      }
+      for (const std::string& d : first_datasets) {
+        if (datasets.count(d) == 0) only_one = d + " (only " + method_runs.begin()->first + ")";
+      }
       throw InputError("table rows: method: methods " + method_runs.begin()->first + " and " +
-                       method + " ran on different datasets; use rows: dataset/method");
+                       method + " ran on different datasets, e.g. " + only_one +
+                       "; use rows: dataset/method");
     }
     list.push_back(AverageSeedsOverDatasets(method, runs));
   }

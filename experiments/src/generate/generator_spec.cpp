@@ -322,7 +322,8 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
   if (root["diver"]) {
     spec.diver.emplace();
     const YAML::Node d = root["diver"];
-    if (d.IsMap() && d["path_file"]) {
+    const bool on_path = d.IsMap() && d["path_file"];
+    if (on_path) {
       for (const char* key : {"start_m", "velocity_mps", "yaw_deg"}) {
         if (d[key]) {
           throw InputError(Where(file, d[key]) + ": diver." + key +
@@ -333,7 +334,10 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
     }
     resolved["diver"] = ReadOptions(d, file, "diver.", &*spec.diver, BindDiver);
     ThrowIfInvalid(ValidateDiver(*spec.diver), file, d, "diver.");
-    if (!spec.diver->path_file.empty()) {
+    if (on_path) {
+      if (spec.diver->path_file.empty()) {
+        throw InputError(Where(file, d["path_file"]) + ": diver.path_file is empty");
+      }
       spec.diver->path_file = ResolveRelative(spec.diver->path_file.string(), file);
       std::vector<StampedPose> poses = ReadTumTrajectory(spec.diver->path_file);
       if (poses.size() < 2) {

@@ -91,6 +91,11 @@ MissionSequenceSpec ReadSequence(const YAML::Node& block, const MissionConfig& c
                          "' must be downward or forward");
       }
       s.view = view == "forward" ? SequenceView::kForward : SequenceView::kDownward;
+      if (s.view == SequenceView::kForward && c.kind != MissionKind::kDiverFollowing) {
+        throw InputError(Where(c.file, kv.second) +
+                         ": sequence.view: forward needs a diver_following mission (terrain "
+                         "following flies the downward camera only)");
+      }
     } else {
       s.generator[key] = kv.second;
     }

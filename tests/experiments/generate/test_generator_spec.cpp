@@ -208,6 +208,8 @@ TEST(DiverPlacement, FollowsARecordedPath) {
       {"spec.yaml:3", "diver.start_m cannot be combined with diver.path_file"});
   ExpectInputError([&] { Load(dir, base + "diver: {path_file: nowhere.tum}\n"); },
                    {"nowhere.tum"});
+  ExpectInputError([&] { Load(dir, base + "diver: {path_file: \"\"}\n"); },
+                   {"spec.yaml:3", "diver.path_file is empty"});
   WriteTextFile(dir / "one.tum", "0.0 0 0 -3 0 0 0 1\n");
   ExpectInputError([&] { Load(dir, base + "diver: {path_file: one.tum}\n"); },
                    {"spec.yaml:3", "1 poses, at least 2"});

@@ -63,6 +63,15 @@ TEST(MissionConfig, EveryShippedMissionLoads) {
   const MissionConfig scarp = LoadMissionConfig(kMissions / "terrain_fault_scarp.yaml");
   EXPECT_EQ(scarp.kind, MissionKind::kTerrainFollowing);
   EXPECT_TRUE(scarp.sequence.has_value());
+  // Terrain following flies the downward camera only: a forward sequence is refused.
+  testing::TempDir dir;
+  const std::string text = testing::ReadTextFile(kMissions / "terrain_fault_scarp.yaml");
+  ExpectInputError(
+      [&] {
+        LoadMissionConfig(WriteMission(dir, "scarp.yaml",
+                                       Replace(text, "sequence:\n", "sequence:\n  view: forward\n")));
+      },
+      {"scarp.yaml", "sequence.view: forward needs a diver_following mission"});
 }
 
 TEST(MissionConfig, ImpossibleParametersAndTyposAreErrorsNamingFieldAndLine) {

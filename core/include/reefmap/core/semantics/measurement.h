@@ -48,7 +48,9 @@ struct MeasurementOptions {
 // Label histograms: `labels` is CV_16UC1 class ids of `classes` (kUnknownClassId = ignored),
 // the size of `superpixels`. Errors name `frame_index` and the offending pixel and value: wrong
 // type or size, an id not in the class list, a class list outside 1..255 classes, an
-// assignment of the wrong length or with an index outside the superpixel list.
+// assignment of the wrong length or with an index outside the superpixel list. Of several
+// faults the first reported is, in this order: type or size, an out-of-range assignment (the
+// first in row-major order), an unlisted id (the first in row-major order).
 Status BuildLabelHistograms(const SuperpixelImage& superpixels, const cv::Mat& labels,
                             const ClassList& classes, std::size_t frame_index,
                             SemanticMeasurements* measurements);
