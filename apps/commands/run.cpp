@@ -71,10 +71,10 @@ int RunRun(const RunArgs& a) {
   ResultsTable table;
   try {
     table = CollectResultsTable({options.runs_root / config.experiment}, config.table, &ids);
-  } catch (const InputError& e) {
+  } catch (const IncompleteTableError& e) {
     // A method table averages over the whole matrix: one shard, or a run that failed, cannot
-    // fill it. The runs themselves are fine; the table waits for the rest.
-    if (config.table.rows != "method") throw;
+    // fill it. The runs themselves are fine; the table waits for the rest. Any other error
+    // (an unreadable metrics.json, …) still fails the command.
     std::fprintf(stderr,
                  "note: no table yet: %s\nnote: once every shard has run, `reefmap table <runs "
                  "folders…> --config %s` prints it\n",

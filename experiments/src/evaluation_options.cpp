@@ -58,18 +58,13 @@ EvaluationOptions ReadEvaluationOptions(const YAML::Node& block, const std::file
   EvaluationOptions o;
   const YAML::Node r = ReadOptions(block, file, "evaluation.", &o,
                                    [](FieldBinder& b, EvaluationOptions& e) { Bind(b, e); });
-  const auto where = [&](const char* key) {
-    return yaml_where::Where(file, block && block.IsMap() ? block[key] : YAML::Node());
+  const auto sub = [&](const char* key) {
+    return block && block.IsMap() ? block[key] : YAML::Node();
   };
-  if (Status s = o.geometry.Validate(); !s.ok()) {
-    throw InputError(where("geometry") + ": evaluation.geometry." + s.message());
-  }
-  if (Status s = o.semantics.Validate(); !s.ok()) {
-    throw InputError(where("semantics") + ": evaluation.semantics." + s.message());
-  }
-  if (Status s = o.class_area.Validate(); !s.ok()) {
-    throw InputError(where("class_area") + ": evaluation.class_area." + s.message());
-  }
+  using yaml_where::ThrowIfInvalid;
+  ThrowIfInvalid(o.geometry.Validate(), file, sub("geometry"), "evaluation.geometry.");
+  ThrowIfInvalid(o.semantics.Validate(), file, sub("semantics"), "evaluation.semantics.");
+  ThrowIfInvalid(o.class_area.Validate(), file, sub("class_area"), "evaluation.class_area.");
   if (resolved) *resolved = r;
   return o;
 }

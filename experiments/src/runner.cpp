@@ -287,7 +287,7 @@ ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const
       if (seen.count(id) == 0 && missing++ == 0) first_missing = id;
     }
     if (missing > 0) {
-      throw InputError("table rows: method averages over every run of the config, and " +
+      throw IncompleteTableError("table rows: method averages over every run of the config, and " +
                        std::to_string(missing) + " of " + std::to_string(only_runs->size()) +
                        " are not here (e.g. " + first_missing + ")");
     }

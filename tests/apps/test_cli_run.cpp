@@ -2,6 +2,8 @@
 // macro average, so it notes that the table waits and still exits 0; the full matrix, or
 // `reefmap table` over every shard, prints one row per method.
 
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include "support/expect_error.h"
@@ -67,6 +69,19 @@ TEST(CliRun, MethodTableWaitsForEveryShardAndThenAveragesOverDatasets) {
   ExpectContains(out, "frames n");
   ExpectContains(out, "voxel,");
   ExpectContains(out, ",4,0,1");  // frames: mean 4, std 0, n 1
+
+  // Only a missing run makes the table wait: a broken metrics.json still fails the command.
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir / "a")) {
+    if (e.path().filename() == "metrics.json") {
+      WriteTextFile(e.path(), "{ not json");
+      break;
+    }
+  }
+  EXPECT_EQ(RunCli("run " + config + " --runs " + (dir / "a").string() + " --shard 1/2 --quiet",
+                   &out),
+            1)
+      << out;
+  ExpectContains(out, "metrics.json");
 }
 
 }  // namespace

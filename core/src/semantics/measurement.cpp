@@ -112,25 +112,34 @@ Status LabelHistogramBuilder::Build(const SuperpixelImage& superpixels, const cv
   // the unknown id and plane k+1 the ids not in the class list. Every pixel is then a single
   // increment at plane_offset[id] + assignment + 1: no branch, no multiply by k (the per-pixel
   // multiply and the unknown/unassigned selects of a superpixel-major layout cost a third more).
-  const std::size_t stride = num_sp + 1;
   const std::size_t num_planes = std::size_t(k) + 2;
-  if (num_planes * stride > std::size_t(std::numeric_limits<std::int32_t>::max())) {
+  constexpr std::size_t kMaxIndex = std::size_t(std::numeric_limits<std::int32_t>::max());
+  if (num_planes * (num_sp + 1) > kMaxIndex) {
     return Status::Error(frame + std::to_string(num_sp) + " superpixels × " + std::to_string(k) +
                          " classes exceed the histogram index range");
   }
+  // The stride keeps the largest value seen, so a superpixel count that changes from frame to
+  // frame (pixel blocks without depth are dropped) keeps the id table valid.
+  std::size_t stride = num_sp + 1;
+  if (table_stride_ > stride && num_planes * table_stride_ <= kMaxIndex) stride = table_stride_;
   ResetMeasurements(MeasurementKind::kLabelHistogram, frame_index, k, num_sp, measurements);
   // Signed offsets: offset + assignment must stay signed for the assignment −1.
   const std::int32_t unknown_offset = std::int32_t(k * stride);
   const std::int32_t not_in_list_offset = std::int32_t((k + 1) * stride);
   // Plane offset of every possible id (256 KiB, only the listed ids' lines get hot), kept while
   // the class ids and the superpixel count stay the same.
-  std::vector<std::uint16_t> ids(classes.size());
-  for (std::size_t i = 0; i < classes.size(); ++i) ids[i] = classes[i].id;
-  if (ids != table_ids_ || stride != table_stride_) {
+  bool same_ids = table_ids_.size() == classes.size();
+  for (std::size_t i = 0; same_ids && i < classes.size(); ++i) {
+    same_ids = table_ids_[i] == classes[i].id;
+  }
+  if (!same_ids || stride != table_stride_) {
+    table_ids_.resize(classes.size());
     offset_of_id_.assign(std::size_t(kUnknownClassId) + 1, not_in_list_offset);
-    for (std::size_t i = 0; i < ids.size(); ++i) offset_of_id_[ids[i]] = std::int32_t(i * stride);
+    for (std::size_t i = 0; i < classes.size(); ++i) {
+      table_ids_[i] = classes[i].id;
+      offset_of_id_[classes[i].id] = std::int32_t(i * stride);
+    }
     offset_of_id_[kUnknownClassId] = unknown_offset;
-    table_ids_ = std::move(ids);
     table_stride_ = stride;
   }
   const std::size_t copy_size = num_planes * stride;

@@ -190,8 +190,7 @@ MissionConfig LoadMissionConfig(const fs::path& file, std::optional<std::uint64_
   if (root["sequence"]) {
     c.sequence = ReadSequence(root["sequence"], c);
     // Frames are every k-th control step: the rate must divide the control rate.
-    const double control_hz =
-        1.0 / (diver ? c.diver_mission.dt_s : c.terrain_mission.control_period_s);
+    const double control_hz = ControlRateHz(c);
     const double k = control_hz / c.sequence->rate_hz;
     if (k < 1.0 - 1e-9 || std::abs(k - std::round(k)) > 1e-6) {
       throw InputError(Where(c.file, root["sequence"]["rate_hz"]) + ": sequence.rate_hz " +
@@ -204,6 +203,11 @@ MissionConfig LoadMissionConfig(const fs::path& file, std::optional<std::uint64_
     r["sequence"] = seq;
   }
   return c;
+}
+
+double ControlRateHz(const MissionConfig& config) {
+  return 1.0 / (config.kind == MissionKind::kDiverFollowing ? config.diver_mission.dt_s
+                                                            : config.terrain_mission.control_period_s);
 }
 
 }  // namespace reefmap

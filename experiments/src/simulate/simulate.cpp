@@ -89,14 +89,14 @@ std::vector<StampedPose> CameraPath(const std::vector<StampedPose>& body_poses, 
 // Renders the sequence's camera (downward or forward) along the flown path into
 // <staging>/sequence; a diver mission's diver swims along its recorded diver.tum.
 void RenderSequence(const MissionConfig& c, const std::vector<StampedPose>& body_poses,
-                    double control_rate_hz, const fs::path& staging, const fs::path& final_folder,
+                    const fs::path& staging, const fs::path& final_folder,
                     const SimulateOptions& options, SimulateSummary* summary) {
   const auto start = Clock::now();
   const bool forward = c.sequence->view == SequenceView::kForward;
   const SensorRig& rig = c.sensors.rig;
   const std::vector<StampedPose> camera_poses =
       CameraPath(body_poses, forward ? rig.T_B_Cf : rig.T_B_Cd);
-  const int every = std::max(1, static_cast<int>(std::lround(control_rate_hz / c.sequence->rate_hz)));
+  const int every = std::max(1, static_cast<int>(std::lround(ControlRateHz(c) / c.sequence->rate_hz)));
   std::vector<StampedPose> frames;
   for (std::size_t i = 0; i < camera_poses.size(); i += every) frames.push_back(camera_poses[i]);
   const fs::path tum = staging / "sequence_camera.tum";
@@ -160,7 +160,7 @@ void RunDiver(const MissionConfig& c, const fs::path& dir, SimulateSummary* summ
                       {"steps", static_cast<double>(m.steps)},
                       {"metric_steps", static_cast<double>(m.metric_steps)}};
 
-  std::vector<StampedPose> robot, diver_gt;
+  std::vector<StampedPose> diver_gt;
   std::vector<double> t, track_t;
   std::vector<Eigen::Vector3d> track;
   std::ostringstream samples, detections;
@@ -170,7 +170,6 @@ void RunDiver(const MissionConfig& c, const fs::path& dir, SimulateSummary* summ
   detections << "t_s,detected,false_positive,has_measurement,diver_pixels,x_min,y_min,x_max,"
                 "y_max,num_points,x_m,y_m,z_m\n";
   for (const DiverMissionSample& s : r.samples) {
-    robot.push_back({s.t_s, s.T_W_B});
     diver_gt.push_back({s.t_s, s.T_W_D});
     body_poses->push_back({s.t_s, s.T_W_B});
     t.push_back(s.t_s);
@@ -195,7 +194,7 @@ void RunDiver(const MissionConfig& c, const fs::path& dir, SimulateSummary* summ
                  << Csv(det.p_W.z()) << '\n';
     }
   }
-  WriteTumTrajectory(dir / "robot.tum", robot);
+  WriteTumTrajectory(dir / "robot.tum", *body_poses);
   WriteTumTrajectory(dir / "diver.tum", diver_gt);
   WriteTumTrajectory(dir / "track.tum", PositionsAsPoses(track_t, track));
   WriteText(dir / "samples.csv", samples.str());
@@ -271,14 +270,12 @@ void RunTerrain(const MissionConfig& c, const fs::path& dir, SimulateSummary* su
                       {"mean_iterations", m.mean_iterations},
                       {"steps", static_cast<double>(m.steps)}};
 
-  std::vector<StampedPose> robot;
   std::vector<double> t, x, z, terrain, reference, error, solve_ms;
   std::ostringstream samples;
   samples << "t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_rad,pitch_rad,yaw_rad,roll_cmd_rad,"
              "pitch_cmd_rad,thrust_cmd_N,terrain_z_m,reference_z_m,solve_ms,iterations\n";
   for (const TerrainFollowingSample& s : r.samples) {
     const SE3d T_W_B = MultirotorPose(s.x);
-    robot.push_back({s.t_s, T_W_B});
     body_poses->push_back({s.t_s, T_W_B});
     t.push_back(s.t_s);
     x.push_back(s.x[0]);
@@ -293,7 +290,7 @@ void RunTerrain(const MissionConfig& c, const fs::path& dir, SimulateSummary* su
     samples << ',' << Csv(s.terrain_height_m) << ',' << Csv(s.reference_z_m) << ','
             << Csv(1e3 * s.solve_time_s) << ',' << s.iterations << '\n';
   }
-  WriteTumTrajectory(dir / "robot.tum", robot);
+  WriteTumTrajectory(dir / "robot.tum", *body_poses);
   WriteText(dir / "samples.csv", samples.str());
 
   LinePlot alt;
@@ -348,17 +345,14 @@ SimulateSummary RunSimulationOrThrow(const MissionConfig& config, const fs::path
   SimulateSummary summary;
   WriteYaml(dir / "config.resolved.yaml", config.resolved);
   std::vector<StampedPose> body_poses;  // T_W_B at every control step
-  double control_rate_hz = 0.0;
   if (config.kind == MissionKind::kDiverFollowing) {
     RunDiver(config, dir, &summary, &body_poses);
-    control_rate_hz = 1.0 / config.diver_mission.dt_s;
   } else {
     RunTerrain(config, dir, &summary, &body_poses);
-    control_rate_hz = 1.0 / config.terrain_mission.control_period_s;
   }
   WriteTumTrajectory(dir / "downward_camera.tum", CameraPath(body_poses, config.sensors.rig.T_B_Cd));
   if (config.sequence && options.render_sequence) {
-    RenderSequence(config, body_poses, control_rate_hz, dir, staged.final_path(), options,
+    RenderSequence(config, body_poses, dir, staged.final_path(), options,
                    &summary);
   }
   WriteMetrics(config, summary, dir / "metrics.json");

@@ -52,6 +52,13 @@ void ExecuteRun(const RunSpec& run, const std::filesystem::path& sequence,
 // (InputError otherwise). Columns: spec.columns, or DefaultTableColumns().
 // With `only_runs`, runs whose "<experiment>/<dataset>/<method>/<seed>" is not in the set are
 // left out (a config's current matrix, not stale folders of an earlier sweep).
+// Thrown by CollectResultsTable when a method table (rows: method) of a config's matrix lacks
+// some of its runs (another shard, or a failed run): the table waits, nothing is wrong.
+class IncompleteTableError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 ResultsTable CollectResultsTable(const std::vector<std::filesystem::path>& run_folders,
                                  const TableSpec& spec = {},
                                  const std::set<std::string>* only_runs = nullptr);

@@ -66,7 +66,7 @@ class LabelHistogramBuilder {
 
  private:
   std::vector<std::uint16_t> table_ids_;    // class ids offset_of_id_ was built for
-  std::size_t table_stride_ = 0;            // and the plane stride (superpixels + 1)
+  std::size_t table_stride_ = 0;            // and the plane stride (≥ superpixels + 1)
   std::vector<std::int32_t> offset_of_id_;   // id → offset of its plane in counts_
   std::vector<std::uint32_t> counts_;        // (classes + 2) planes × stride
 };

@@ -68,4 +68,7 @@ struct MissionConfig {
 MissionConfig LoadMissionConfig(const std::filesystem::path& file,
                                 std::optional<std::uint64_t> seed = std::nullopt);
 
+// Control steps per second of the mission's closed loop.
+double ControlRateHz(const MissionConfig& config);
+
 }  // namespace reefmap
