@@ -109,32 +109,6 @@ void SemanticLayer::CopySlot(std::size_t from, std::size_t to) {
   num_updates_[to] = num_updates_[from];
 }
 
-void SemanticLayer::MergeSlot(std::size_t into, std::size_t from) {
-  assert(into < num_slots() && from < num_slots());
-  float* a = MutableState(into);
-  const float* b = SlotState(from);
-  const float lo = options_.min_log_odds, hi = options_.max_log_odds;
-  const int k = options_.num_classes;
-  switch (options_.model) {
-    case FusionModel::kBinaryLogOdds: {
-      const float l0 = initial_state_[0];
-      a[0] = std::clamp(a[0] + b[0] - l0, lo, hi);
-      break;
-    }
-    case FusionModel::kMulticlassLogOdds:
-      for (int c = 0; c < k; ++c) a[c] = std::clamp(a[c] + b[c] - initial_state_[c], lo, hi);
-      break;
-    case FusionModel::kBayesian:
-      for (int c = 0; c < k; ++c) a[c] += b[c] - initial_state_[c];
-      ShiftMaxToZero(a, k);
-      break;
-    case FusionModel::kMajority:
-      for (int c = 0; c < k; ++c) a[c] += b[c];
-      break;
-  }
-  num_updates_[into] += num_updates_[from];
-}
-
 void SemanticLayer::UpdateSlot(std::size_t slot, const float* row, MeasurementKind kind) {
   assert(slot < num_slots());
   const int k = options_.num_classes;

@@ -14,17 +14,8 @@ namespace reefmap {
 namespace {
 
 using testing::MakePlaneSuperpixels;
+using testing::PosedFrame;
 using testing::SmallCamera;
-
-Frame PosedFrame(std::size_t index, const SE3d& T_W_C, const PinholeCamera& camera) {
-  Frame f;
-  f.index = index;
-  f.stamp = 0.1 * index;
-  f.T_W_C = T_W_C;
-  f.has_pose = true;
-  f.depth_m = cv::Mat(camera.height, camera.width, CV_32FC1, cv::Scalar(0.0f));
-  return f;
-}
 
 // Fronto-parallel plane at z = depth_m with vertical colour stripes (so SLIC has some texture).
 Frame PlaneFrame(const PinholeCamera& camera, float depth_m) {

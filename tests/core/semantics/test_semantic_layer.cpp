@@ -103,7 +103,7 @@ TEST(MulticlassLogOdds, EveryClassStaysWithinTheBounds) {
   EXPECT_EQ(layer.Label(0), 2);
 }
 
-// Evidence of two elements: a mix of hard and soft label histograms over 4 classes.
+// Random evidence: a mix of hard and soft label histograms over k classes.
 std::vector<std::vector<float>> RandomEvidence(std::mt19937_64& rng, int count, int k) {
   std::uniform_int_distribution<int> pixels(0, 6);
   std::vector<std::vector<float>> rows;
@@ -115,50 +115,6 @@ std::vector<std::vector<float>> RandomEvidence(std::mt19937_64& rng, int count, 
     rows.push_back(row);
   }
   return rows;
-}
-
-// eq. 4.3 fuses two surfels; their semantic states must combine to what one element would hold
-// had it seen both elements' measurements.
-TEST(SemanticLayer, MergeEqualsSequentialUpdateWithCombinedEvidence) {
-  const int k = 4;
-  for (FusionModel model : kAllModels) {
-    for (HistogramPolicy policy : {HistogramPolicy::kMajorityLabel, HistogramPolicy::kLabelFraction}) {
-      SemanticOptions options = OptionsFor(model, k);
-      options.histogram_policy = policy;
-      options.prior_log_odds = -0.7f;  // a non-zero prior must not be counted twice
-      options.min_log_odds = -1000.0f;  // far away: clamping is a non-linearity merge can't undo
-      options.max_log_odds = 1000.0f;
-      SemanticLayer layer(options);
-      layer.Resize(3);
-      std::mt19937_64 rng(7);
-      const auto a = RandomEvidence(rng, 9, k);
-      const auto b = RandomEvidence(rng, 5, k);
-      for (const auto& row : a) layer.UpdateSlot(0, row.data(), MeasurementKind::kLabelHistogram);
-      for (const auto& row : b) layer.UpdateSlot(1, row.data(), MeasurementKind::kLabelHistogram);
-      for (const auto* rows : {&a, &b}) {
-        for (const auto& row : *rows) layer.UpdateSlot(2, row.data(), MeasurementKind::kLabelHistogram);
-      }
-      const std::vector<float> b_before(layer.SlotState(1), layer.SlotState(1) + layer.stride());
-      layer.MergeSlot(0, 1);
-      const std::string what = std::string(FusionModelName(model)) + "/" + HistogramPolicyName(policy);
-      for (std::size_t i = 0; i < layer.stride(); ++i) {
-        EXPECT_NEAR(layer.SlotState(0)[i], layer.SlotState(2)[i], 1e-4f) << what << " state " << i;
-        EXPECT_EQ(layer.SlotState(1)[i], b_before[i]) << what << ": merge changed its source";
-      }
-      EXPECT_EQ(layer.NumUpdates(0), 14u) << what;
-      EXPECT_EQ(layer.Label(0), layer.Label(2)) << what;
-    }
-  }
-}
-
-TEST(SemanticLayer, MergeOfSaturatedLogOddsIsClamped) {
-  SemanticLayer layer(OptionsFor(FusionModel::kMulticlassLogOdds, 3));
-  layer.Resize(2);
-  Observe(layer, 0, 1, 10);
-  Observe(layer, 1, 1, 10);
-  layer.MergeSlot(0, 1);
-  EXPECT_EQ(layer.SlotState(0)[1], 10.0f);
-  EXPECT_EQ(layer.SlotState(0)[0], -10.0f);
 }
 
 TEST(SemanticLayer, EstimatesOfKnownDistributions) {

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/core.hpp>
+
+#include "reefmap/core/frame.h"
 #include "reefmap/core/geometry/pinhole_camera.h"
 #include "reefmap/core/geometry/se3.h"
 #include "reefmap/core/superpixel/superpixel.h"
@@ -82,6 +85,18 @@ inline PinholeCamera SmallCamera(int width = 160, int height = 120) {
   camera.cx = 0.5 * (width - 1);
   camera.cy = 0.5 * (height - 1);
   return camera;
+}
+
+// A frame for IntegrateSuperpixels: index, stamp (0.1 s per index) and pose; the depth image
+// (all missing) only gives the camera size.
+inline Frame PosedFrame(std::size_t index, const SE3d& T_W_C, const PinholeCamera& camera) {
+  Frame f;
+  f.index = index;
+  f.stamp = 0.1 * static_cast<double>(index);
+  f.T_W_C = T_W_C;
+  f.has_pose = true;
+  f.depth_m = cv::Mat(camera.height, camera.width, CV_32FC1, cv::Scalar(0.0f));
+  return f;
 }
 
 // Camera pose T_W_C from its centre and orientation (identity: looking along +z_W).

@@ -51,11 +51,6 @@ class SemanticLayer {
   void Resize(std::size_t num_slots);
   void ResetSlot(std::size_t slot);
   void CopySlot(std::size_t from, std::size_t to);
-  // Fusion of two elements (eq. 4.3): `into` becomes the state that the sequential update with
-  // both elements' evidence gives (log-odds and log-probabilities add, minus the prior counted
-  // twice; votes and counters add), clamped as usual. Exact while neither state was clamped;
-  // evidence a clamp already discarded cannot be restored. `from` is left unchanged.
-  void MergeSlot(std::size_t into, std::size_t from);
 
   // Fuses one measurement row (num_classes floats of the given kind) into `slot`; the row is
   // normalised by its sum, and a row summing to 0 (no labelled pixel) is ignored.
