@@ -82,6 +82,14 @@ int RunMap(const MapArgs& a) {
   auto reader = OpenSequence(a.sequence, read_options);
   const SequenceInfo& info = reader->info();
 
+  // A label-free recording is mapped geometry only: colourings and per-class clouds that need
+  // classes are refused before anything is written.
+  const std::string geometry_only = GeometryOnlyNote(info.classes);
+  if (!geometry_only.empty() && (a.colour_by != "rgb" || a.per_class)) {
+    throw InputError(a.sequence + ": " + (a.per_class ? "--per-class" : "--colour-by " + a.colour_by) +
+                     " needs classes, but " + geometry_only);
+  }
+
   const YAML::Node block = MethodBlock(a);
   const OptionsSource source{std::filesystem::path(a.config.empty() ? std::string("--set") : a.config), ""};
   CreatedMapper created = CreateMapper(a.method, block["options"], block["semantics"], source,
@@ -118,6 +126,7 @@ int RunMap(const MapArgs& a) {
   WriteMapOutputs(*created.mapper, info.classes, out.path(), output_options);
   {
     std::ofstream log(out.path() / "log.txt");
+    if (!geometry_only.empty()) log << "note: " << geometry_only << "\n";
     for (const std::string& p : result.problems) log << p << "\n";
   }
   out.Commit();
@@ -134,6 +143,7 @@ int RunMap(const MapArgs& a) {
     std::printf("  %-16s median %8.3f ms  p95 %8.3f ms\n", s.stage.c_str(), s.ms.median, s.ms.p95);
   }
   std::printf("written    %s\n", out.final_path().string().c_str());
+  if (!geometry_only.empty()) std::fprintf(stderr, "note: %s\n", geometry_only.c_str());
   for (const std::string& p : result.problems) std::cerr << p << "\n";
   return kExitOk;
 }

@@ -65,6 +65,7 @@ int RunRun(const RunArgs& a) {
   std::fprintf(stderr, "%s: %zu runs in shard %s: %zu run, %zu skipped (complete), %zu failed; %.1f s\n",
                config.experiment.c_str(), s.total, a.shard.c_str(), s.completed, s.skipped,
                s.failures.size(), s.seconds);
+  for (const std::string& n : s.notes) std::cerr << "note: " << n << "\n";
   for (const std::string& f : s.failures) std::cerr << "failed: " << f << "\n";
   const std::set<std::string> ids = RunIds(config);
   const int status = s.failures.empty() ? kExitOk : kExitInputError;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "reefmap/core/status.h"
+#include "reefmap/datasets/io/sequence_metadata.h"
 #include "reefmap/experiments/config_dir.h"
 #include "reefmap/experiments/evaluation_options.h"
 #include "yaml_where.h"
@@ -170,7 +171,9 @@ std::vector<DatasetSpec> ParseDatasets(const YAML::Node& list, const fs::path& f
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node d = list[i];
     const std::string ctx = "datasets[" + std::to_string(i) + "].";
-    CheckKeys(d, {"name", "generate", "sequence", "format", "overrides", "sweep", "max_frames"},
+    CheckKeys(d,
+              {"name", "generate", "sequence", "format", "camera", "overrides", "sweep",
+               "max_frames"},
               file, ctx);
     DatasetSpec base;
     if (!d["name"]) Fail(file, d, ctx + "name is required");
@@ -194,6 +197,21 @@ std::vector<DatasetSpec> ParseDatasets(const YAML::Node& list, const fs::path& f
       static const std::set<std::string> kFormats = {"auto", "reefmap", "tum", "icl"};
       if (kFormats.count(base.format) == 0) {
         Fail(file, d["format"], ctx + "format '" + base.format + "' (expected auto, reefmap, tum or icl)");
+      }
+    }
+    if (d["camera"]) {
+      if (base.sequence.empty()) {
+        Fail(file, d["camera"], ctx + "camera applies to sequence datasets (a generator spec has its own)");
+      }
+      const std::string camera = As<std::string>(d["camera"], file, ctx + "camera");
+      // A preset name (third_party_configs/cameras), or a preset file beside the config.
+      const bool is_file = fs::path(camera).is_absolute() ||
+                           fs::is_regular_file(file.parent_path() / camera);
+      base.camera = is_file ? ResolvePath(camera, file).string() : camera;
+      try {
+        LoadCameraPreset(base.camera);
+      } catch (const InputError& e) {
+        Fail(file, d["camera"], ctx + "camera: " + e.what());
       }
     }
     if (d["max_frames"]) {
@@ -354,6 +372,7 @@ YAML::Node RunSpec::Resolved() const {
   if (!dataset.sequence.empty()) {
     d["sequence"] = dataset.sequence.string();
     d["format"] = dataset.format;
+    if (!dataset.camera.empty()) d["camera"] = dataset.camera;
   }
   d["overrides"] = dataset.overrides ? dataset.overrides : YAML::Node(YAML::NodeType::Map);
   d["max_frames"] = dataset.max_frames;

@@ -5,18 +5,28 @@
 #include "reefmap/core/baselines/pixel_surfel_mapper.h"
 #include "reefmap/core/baselines/voxel_mapper.h"
 #include "reefmap/core/mapping/surfel_mapper.h"
+#include "reefmap/core/semantics/semantic_options.h"
 
 namespace reefmap {
 namespace {
 
 // The semantics block binds to SemanticOptions, plus `class_of_interest: <class name>` for the
 // binary model. The class count always comes from the sequence; a config that states another
-// count is an error.
+// count is an error. A sequence with fewer than two classes (a label-free recording) is mapped
+// geometry only: the block is still read, so unknown keys stay errors, but nothing of it is
+// used and the resolved block is empty.
 SemanticOptions ReadSemantics(const YAML::Node& block, const OptionsSource& source,
                               const ClassList& classes, YAML::Node* resolved) {
   SemanticOptions options;
-  options.num_classes = static_cast<int>(classes.size());
   YAML::Node copy = block ? YAML::Clone(block) : YAML::Node(YAML::NodeType::Map);
+  const auto bind = [](FieldBinder& b, SemanticOptions& o) { Bind(b, o); };
+  if (!HasSemanticClasses(classes)) {
+    if (copy.IsMap()) copy.remove("class_of_interest");
+    ReadOptions(copy, source.file, source.context + "semantics.", &options, bind);
+    *resolved = YAML::Node(YAML::NodeType::Map);
+    return SemanticOptions{};
+  }
+  options.num_classes = static_cast<int>(classes.size());
   if (copy.IsMap() && copy["class_of_interest"]) {
     const std::string name = copy["class_of_interest"].as<std::string>();
     const auto index = classes.IndexOfName(name);
@@ -31,8 +41,7 @@ SemanticOptions ReadSemantics(const YAML::Node& block, const OptionsSource& sour
     options.binary_rest_index = *index == 0 ? 1 : 0;
     copy.remove("class_of_interest");
   }
-  *resolved = ReadOptions(copy, source.file, source.context + "semantics.", &options,
-                          [](FieldBinder& b, SemanticOptions& o) { Bind(b, o); });
+  *resolved = ReadOptions(copy, source.file, source.context + "semantics.", &options, bind);
   if (options.num_classes != static_cast<int>(classes.size())) {
     throw InputError(source.file.string() + ": " + source.context + "semantics.num_classes is " +
                      std::to_string(options.num_classes) + " but the sequence has " +
@@ -122,6 +131,14 @@ const std::vector<MapperEntry>& MapperCatalog() {
 #endif
   };
   return kCatalog;
+}
+
+std::string GeometryOnlyNote(const ClassList& classes) {
+  if (HasSemanticClasses(classes)) return "";
+  const std::string what = classes.empty() ? "no classes"
+                                           : "only 1 class (semantic fusion needs at least 2)";
+  return "the sequence has " + what +
+         ": geometry only (semantic options unused, map labels 65535 = unknown)";
 }
 
 std::vector<std::string> MapperNames() {

@@ -63,6 +63,34 @@ void WriteText(const fs::path& path, const std::string& text) {
   if (!out) throw InputError(path.string() + ": write failed");
 }
 
+// The metric groups of `groups` that the run asks for, as "a, b and c" (empty: none).
+std::string RequestedGroups(const RunSpec& run, const std::vector<std::string>& groups) {
+  std::vector<std::string> wanted;
+  for (const std::string& g : groups) {
+    if (Wants(run, g)) wanted.push_back(g);
+  }
+  std::string text;
+  for (std::size_t i = 0; i < wanted.size(); ++i) {
+    text += (i == 0 ? "" : i + 1 == wanted.size() ? " and " : ", ") + wanted[i];
+  }
+  return text;
+}
+
+// What a run cannot score on this sequence and why, one line each (log.txt; `reefmap run`
+// prints each line once).
+std::vector<std::string> RunNotes(const RunSpec& run, const SequenceInfo& info) {
+  std::vector<std::string> notes;
+  if (const std::string note = GeometryOnlyNote(info.classes); !note.empty()) {
+    const std::string skipped = RequestedGroups(run, {"semantics", "class_area"});
+    notes.push_back(note + (skipped.empty() ? "" : "; not scored: " + skipped));
+  }
+  const std::string need_mesh = RequestedGroups(run, {"geometry", "semantics", "class_area"});
+  if (info.scene_mesh.empty() && !need_mesh.empty()) {
+    notes.push_back("the sequence has no scene mesh; not scored: " + need_mesh);
+  }
+  return notes;
+}
+
 }  // namespace
 
 fs::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t seed, const fs::path& runs_root,
@@ -81,9 +109,10 @@ fs::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t seed, const fs
 }
 
 void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& runs_root,
-                bool replace_existing) {
+                bool replace_existing, std::vector<std::string>* notes_out) {
   SequenceReadOptions read_options;
   read_options.format = ParseSequenceFormat(run.dataset.format);
+  read_options.camera_preset = run.dataset.camera;
   auto reader = OpenSequence(sequence, read_options);
   const SequenceInfo& info = reader->info();
   const OptionsSource source{run.dataset.generate.empty() ? sequence : run.dataset.generate,
@@ -157,8 +186,11 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   log << "sequence " << sequence.string() << "\nframes integrated " << result.frames.size()
       << ", bad " << result.bad_frames << ", rejected " << result.rejected_frames << "\nwall time "
       << result.wall_time_s << " s\n";
+  const std::vector<std::string> notes = RunNotes(run, info);
+  for (const std::string& n : notes) log << "note: " << n << "\n";
   for (const std::string& p : result.problems) log << p << "\n";
   WriteText(staging.folder() / "log.txt", log.str());
+  if (notes_out) notes_out->insert(notes_out->end(), notes.begin(), notes.end());
   staging.Commit();
 }
 
@@ -210,10 +242,12 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
     for (std::size_t i = next++; i < pending.size(); i = next++) {
       const RunSpec& run = *pending[i];
       try {
+        std::vector<std::string> notes;
         ExecuteRun(run, sequences.at(run.dataset.name + "#" + std::to_string(run.seed)),
-                   options.runs_root, options.replace_changed);
+                   options.runs_root, options.replace_changed, &notes);
         std::lock_guard<std::mutex> lock(mutex);
         ++summary.completed;
+        for (const std::string& n : notes) summary.notes.insert("dataset " + run.dataset.name + ": " + n);
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(mutex);
         summary.failures.push_back(run.RelativeFolder().string() + ": " + e.what());

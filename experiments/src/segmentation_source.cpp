@@ -1,5 +1,6 @@
 #include "reefmap/experiments/segmentation_source.h"
 
+#include "reefmap/core/semantics/semantic_options.h"
 #include "reefmap/experiments/config_dir.h"
 #include "reefmap/experiments/options_binding.h"
 
@@ -132,6 +133,14 @@ SegmentationSourceOptions ReadSegmentationSource(const YAML::Node& block,
   SegmentationSourceOptions o;
   *resolved = ReadOptions(block, source.file, source.context + "segmentation.", &o,
                           [](FieldBinder& b, SegmentationSourceOptions& x) { Bind(b, x); });
+  const bool makes_labels = o.source != SegmentationSource::kSequence &&
+                            o.source != SegmentationSource::kNone;
+  if (makes_labels && !HasSemanticClasses(classes)) {
+    throw InputError(KeyWhere(block, source, "source") + ": " + ToString(o.source) +
+                     " gives labels, but the sequence has " +
+                     (classes.empty() ? std::string("no classes") : std::string("only 1 class")) +
+                     " and is mapped geometry only (use source sequence or none)");
+  }
   if (o.source == SegmentationSource::kColourThreshold) {
     if (o.object_class.empty() || o.background_class.empty()) {
       throw InputError(source.file.string() + ": " + source.context +

@@ -25,6 +25,16 @@ void ExpectInputError(Fn&& fn, std::initializer_list<std::string> fragments) {
   }
 }
 
+// Non-overlapping occurrences of `fragment` in `text` (e.g. a note that must appear once).
+inline std::size_t CountOccurrences(const std::string& text, const std::string& fragment) {
+  std::size_t n = 0;
+  for (auto at = text.find(fragment); at != std::string::npos;
+       at = text.find(fragment, at + fragment.size())) {
+    ++n;
+  }
+  return n;
+}
+
 inline void ExpectContains(const std::string& text, const std::string& fragment) {
   EXPECT_NE(text.find(fragment), std::string::npos)
       << "expected to find '" << fragment << "'\n  in: " << text;

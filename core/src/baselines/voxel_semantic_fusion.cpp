@@ -7,7 +7,9 @@
 namespace reefmap {
 
 Status CheckSemanticClassCount(const SemanticOptions& semantics, const ClassList& classes) {
-  if (classes.empty() || std::size_t(semantics.num_classes) == classes.size()) return Status::Ok();
+  if (!HasSemanticClasses(classes) || std::size_t(semantics.num_classes) == classes.size()) {
+    return Status::Ok();
+  }
   return Status::Error("semantics.num_classes is " + std::to_string(semantics.num_classes) +
                        " but the class list has " + std::to_string(classes.size()) + " classes");
 }
@@ -15,7 +17,7 @@ Status CheckSemanticClassCount(const SemanticOptions& semantics, const ClassList
 namespace {
 
 SemanticOptions CheckedOptions(const SemanticOptions& options, const ClassList& classes) {
-  if (classes.empty()) return SemanticOptions{};  // semantics off: any valid options will do
+  if (!HasSemanticClasses(classes)) return SemanticOptions{};  // off: any valid options will do
   options.Validate().WithContext("semantics.").ThrowIfError();
   CheckSemanticClassCount(options, classes).ThrowIfError();
   return options;
@@ -24,7 +26,7 @@ SemanticOptions CheckedOptions(const SemanticOptions& options, const ClassList& 
 }  // namespace
 
 VoxelSemanticFusion::VoxelSemanticFusion(const SemanticOptions& options, const ClassList& classes)
-    : enabled_(!classes.empty()), classes_(classes), layer_(CheckedOptions(options, classes)) {
+    : enabled_(HasSemanticClasses(classes)), classes_(classes), layer_(CheckedOptions(options, classes)) {
   index_of_id_.assign(classes_.IdSpan(), -1);
   for (std::size_t i = 0; i < classes_.size(); ++i) {
     index_of_id_[classes_[i].id] = std::int16_t(i);

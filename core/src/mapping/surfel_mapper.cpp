@@ -42,7 +42,7 @@ SurfelMapper::SurfelMapper(const PinholeCamera& camera, const ClassList& classes
   options_.Validate().WithContext("surfel mapper options: ").ThrowIfError();
   slic_ = std::make_unique<SlicSuperpixels>(options_.superpixels);
   grey_rgb_ = cv::Mat(camera_.height, camera_.width, CV_8UC3, cv::Scalar(128, 128, 128));
-  if (classes_.size() >= 2) {
+  if (HasSemanticClasses(classes_)) {
     // The class list is authoritative for the class count (configs are checked against it).
     options_.semantics.num_classes = static_cast<int>(classes_.size());
     options_.semantics.Validate().WithContext("surfel mapper options: semantics.").ThrowIfError();

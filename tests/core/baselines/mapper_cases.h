@@ -1,6 +1,8 @@
 #pragma once
 // The mappers the shared property suite runs over. Adding a mapper to the suite is one line in
 // AllMapperCases() (e.g. the surfel and pixel-surfel mappers once they meet its contract).
+// LabelFreeMapperCases() are the same mappers made for a sequence without classes (a TUM or
+// ICL-NUIM recording): they must map geometry only.
 
 #include <functional>
 #include <memory>
@@ -27,6 +29,7 @@ struct MapperCase {
   MapperFactory make;
   float resolution_m = 0.0f; // voxel size / element spacing the tolerances scale with
   bool fuses_labels = true;  // false for geometry-only peers
+  bool label_free = false;   // made with an empty class list and fed frames without labels
 };
 
 inline std::ostream& operator<<(std::ostream& os, const MapperCase& c) { return os << c.name; }
@@ -38,6 +41,7 @@ inline std::vector<MapperCase> AllMapperCases() {
                    [](const PinholeCamera& camera, const ClassList& classes) {
                      OctoMapMapperOptions o;
                      o.resolution_m = kRes;
+                     if (HasSemanticClasses(classes)) o.semantics.num_classes = int(classes.size());
                      return std::make_unique<OctoMapMapper>(camera, classes, o);
                    },
                    kRes, true});
@@ -46,6 +50,7 @@ inline std::vector<MapperCase> AllMapperCases() {
                      VoxelMapperOptions o;
                      o.voxel_size_m = kRes;
                      o.truncation_distance_m = 3 * kRes;
+                     if (HasSemanticClasses(classes)) o.semantics.num_classes = int(classes.size());
                      return std::make_unique<VoxelMapper>(camera, classes, o);
                    },
                    kRes, true});
@@ -76,6 +81,15 @@ inline std::vector<MapperCase> AllMapperCases() {
                    },
                    kRes, false});
 #endif
+  return cases;
+}
+
+inline std::vector<MapperCase> LabelFreeMapperCases() {
+  std::vector<MapperCase> cases = AllMapperCases();
+  for (MapperCase& c : cases) {
+    c.name += "_label_free";
+    c.label_free = true;
+  }
   return cases;
 }
 

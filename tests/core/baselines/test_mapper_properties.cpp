@@ -1,4 +1,5 @@
-// The property suite every Mapper passes (issue 6 §5), run over AllMapperCases().
+// The property suite every Mapper passes, run over AllMapperCases() and, without classes and
+// labels, over LabelFreeMapperCases().
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,9 @@
 #include "core/baselines/mapper_cases.h"
 #include "core/baselines/plane_scene.h"
 #include "reefmap/datasets/map_io/ply_io.h"
+#include "reefmap/datasets/sequence_reader.h"
 #include "support/fixtures.h"
+#include "support/label_free.h"
 #include "support/temp_dir.h"
 
 namespace reefmap::testing {
@@ -21,12 +24,18 @@ constexpr int kFrames = 4;
 
 class MapperPropertyTest : public ::testing::TestWithParam<MapperCase> {
  protected:
-  std::unique_ptr<Mapper> Make() const { return GetParam().make(PlaneCamera(), TwoClasses()); }
+  // Label-free cases: no classes, and frames without labels.
+  ClassList Classes() const { return GetParam().label_free ? ClassList() : TwoClasses(); }
+  std::unique_ptr<Mapper> Make() const { return GetParam().make(PlaneCamera(), Classes()); }
+  Frame Input(Frame frame) const {
+    if (GetParam().label_free) frame.labels.release();
+    return frame;
+  }
 
   // Integrates the plane frames, expecting each to be accepted.
   void IntegratePlane(Mapper* mapper) const {
     for (int i = 0; i < kFrames; ++i) {
-      const IntegrateResult r = mapper->Integrate(PlaneFrame(PlaneCamera(), i));
+      const IntegrateResult r = mapper->Integrate(Input(PlaneFrame(PlaneCamera(), i)));
       ASSERT_TRUE(r.status.ok()) << r.status.message();
     }
     mapper->Finish();
@@ -79,7 +88,7 @@ TEST_P(MapperPropertyTest, EmptyFrameChangesNothing) {
   IntegratePlane(mapper.get());
   const MapCloud before = mapper->ExportCloud();
   const MapperStats stats_before = mapper->Stats();
-  const IntegrateResult r = mapper->Integrate(EmptyFrame(PlaneCamera(), 1));
+  const IntegrateResult r = mapper->Integrate(Input(EmptyFrame(PlaneCamera(), 1)));
   EXPECT_TRUE(r.status.ok()) << r.status.message();
   ExpectSameCloud(before, mapper->ExportCloud());
   EXPECT_EQ(stats_before.num_elements, mapper->Stats().num_elements);
@@ -102,7 +111,7 @@ TEST_P(MapperPropertyTest, NonFinitePoseIsRejectedNamingTheFrameAndLeavesTheMapU
   auto mapper = Make();
   IntegratePlane(mapper.get());
   const MapCloud before = mapper->ExportCloud();
-  Frame bad = PlaneFrame(PlaneCamera(), 2);
+  Frame bad = Input(PlaneFrame(PlaneCamera(), 2));
   bad.index = 7;
   bad.T_W_C.matrix()(1, 3) = std::numeric_limits<double>::quiet_NaN();
   const IntegrateResult r = mapper->Integrate(bad);
@@ -112,7 +121,7 @@ TEST_P(MapperPropertyTest, NonFinitePoseIsRejectedNamingTheFrameAndLeavesTheMapU
   EXPECT_EQ(mapper->Stats().frames_rejected, 1u);
   EXPECT_EQ(mapper->Stats().frames_integrated, std::size_t(kFrames));
 
-  Frame no_pose = PlaneFrame(PlaneCamera(), 2);
+  Frame no_pose = Input(PlaneFrame(PlaneCamera(), 2));
   no_pose.index = 8;
   no_pose.has_pose = false;
   const IntegrateResult r2 = mapper->Integrate(no_pose);
@@ -123,7 +132,7 @@ TEST_P(MapperPropertyTest, NonFinitePoseIsRejectedNamingTheFrameAndLeavesTheMapU
 
 TEST_P(MapperPropertyTest, WrongImageSizeIsRejectedNamingTheFrame) {
   auto mapper = Make();
-  Frame bad = PlaneFrame(PlaneCamera(), 0);
+  Frame bad = Input(PlaneFrame(PlaneCamera(), 0));
   bad.index = 3;
   bad.depth_m = cv::Mat(10, 10, CV_32FC1, cv::Scalar(1.0f));
   const IntegrateResult r = mapper->Integrate(bad);
@@ -148,7 +157,9 @@ TEST_P(MapperPropertyTest, ExportedPlyReloadsWithPositionsAndLabels) {
 }
 
 TEST_P(MapperPropertyTest, HalfLabelledPlaneEndsLabelledByHalf) {
-  if (!GetParam().fuses_labels) GTEST_SKIP() << GetParam().name << " is geometry only";
+  if (!GetParam().fuses_labels || GetParam().label_free) {
+    GTEST_SKIP() << GetParam().name << " is geometry only";
+  }
   auto mapper = Make();
   IntegratePlane(mapper.get());
   const float margin = 2.0f * GetParam().resolution_m;
@@ -162,10 +173,102 @@ TEST_P(MapperPropertyTest, HalfLabelledPlaneEndsLabelledByHalf) {
   EXPECT_GT(double(correct) / double(judged), 0.95) << correct << " of " << judged;
 }
 
+// The label-free map must be the labelled map's geometry, element by element, with the
+// documented placeholder (label kUnknownClassId, confidence and entropy 0) instead of labels.
+// `labelled_has_labels`: the labelled map must carry some real label, so that the comparison
+// shows the labels were dropped rather than never fused.
+void ExpectSameGeometryWithoutLabels(const Mapper& labelled, const Mapper& label_free,
+                                     bool labelled_has_labels) {
+  const MapCloud a = labelled.ExportCloud(), b = label_free.ExportCloud();
+  ASSERT_FALSE(b.elements.empty());
+  ASSERT_EQ(a.elements.size(), b.elements.size());
+  std::size_t labelled_known = 0;
+  for (std::size_t i = 0; i < a.elements.size(); ++i) {
+    const MapElement& e = a.elements[i];
+    const MapElement& f = b.elements[i];
+    // Colours are left out: OctoMap cells show their class colour, having no RGB of their own.
+    ASSERT_TRUE(e.p_W == f.p_W && e.n_W == f.n_W && e.radius_m == f.radius_m &&
+                e.weight == f.weight)
+        << "element " << i << ": labelled p " << e.p_W.transpose() << " weight " << e.weight
+        << ", label-free p " << f.p_W.transpose() << " weight " << f.weight;
+    ASSERT_EQ(f.label, kUnknownClassId) << "element " << i;
+    ASSERT_EQ(f.confidence, 0.0f) << "element " << i;
+    ASSERT_EQ(f.entropy, 0.0f) << "element " << i;
+    labelled_known += e.label != kUnknownClassId ? 1 : 0;
+  }
+  if (labelled_has_labels) EXPECT_GT(labelled_known, a.elements.size() / 2);
+  const MapMesh ma = labelled.ExportMesh(), mb = label_free.ExportMesh();
+  EXPECT_EQ(ma.vertices_W, mb.vertices_W);
+  EXPECT_EQ(ma.triangles, mb.triangles);
+  for (std::uint16_t label : mb.vertex_labels) ASSERT_EQ(label, kUnknownClassId);
+  EXPECT_EQ(labelled.Stats().num_elements, label_free.Stats().num_elements);
+}
+
+TEST_P(MapperPropertyTest, LabelFreeMapIsTheLabelledGeometryWithUnknownLabels) {
+  if (!GetParam().label_free) GTEST_SKIP() << "label-free cases only";
+  auto label_free = Make();
+  IntegratePlane(label_free.get());
+  auto labelled = GetParam().make(PlaneCamera(), TwoClasses());
+  for (int i = 0; i < kFrames; ++i) {
+    ASSERT_TRUE(labelled->Integrate(PlaneFrame(PlaneCamera(), i)).status.ok());
+  }
+  labelled->Finish();
+  ExpectSameGeometryWithoutLabels(*labelled, *label_free, GetParam().fuses_labels);
+}
+
+// The room rendered by the generator, once, and its label-free copies.
+const LabelFreeSequences& RenderedRoom() {
+  static const TempDir dir;
+  static const LabelFreeSequences sequences = WriteLabelFreeSequences(dir.path(), 6);
+  return sequences;
+}
+
+std::unique_ptr<Mapper> MapWholeSequence(const MapperCase& c, SequenceReader& reader) {
+  auto mapper = c.make(reader.info().camera, reader.info().classes);
+  std::size_t frames = 0;
+  for (ReadResult r = reader.Next(); r.kind != ReadResult::Kind::kEnd; r = reader.Next()) {
+    EXPECT_EQ(r.kind, ReadResult::Kind::kFrame) << r.reason;
+    if (r.kind != ReadResult::Kind::kFrame) continue;
+    const IntegrateResult ir = mapper->Integrate(r.frame);
+    EXPECT_TRUE(ir.status.ok()) << ir.status.message();
+    ++frames;
+  }
+  EXPECT_EQ(frames, reader.info().num_frames);
+  mapper->Finish();
+  return mapper;
+}
+
+// A TUM RGB-D recording has no labels and no classes: written from a rendered sequence, it must
+// give every mapper the geometry of the labelled original, with unknown labels.
+TEST_P(MapperPropertyTest, TumRecordingWithoutLabelsMapsTheGeometryOfItsLabelledOriginal) {
+  if (!GetParam().label_free) GTEST_SKIP() << "label-free cases only";
+  const LabelFreeSequences& room = RenderedRoom();
+  SequenceReadOptions tum_options;
+  tum_options.camera_preset = room.tum_camera.string();
+  auto tum = OpenSequence(room.tum, tum_options);
+  auto labelled = OpenSequence(room.labelled);
+  ASSERT_EQ(tum->info().format, SequenceFormat::kTum);
+  ASSERT_TRUE(tum->info().classes.empty());
+  ASSERT_FALSE(tum->info().has_labels);
+  ASSERT_GE(labelled->info().classes.size(), 2u);
+  ASSERT_TRUE(labelled->info().has_labels);
+  ASSERT_EQ(tum->info().num_frames, labelled->info().num_frames);
+  const PinholeCamera& a = tum->info().camera;
+  const PinholeCamera& b = labelled->info().camera;
+  ASSERT_TRUE(a.fx == b.fx && a.fy == b.fy && a.cx == b.cx && a.cy == b.cy &&
+              a.width == b.width && a.height == b.height);
+  const auto from_labelled = MapWholeSequence(GetParam(), *labelled);
+  const auto from_tum = MapWholeSequence(GetParam(), *tum);
+  ExpectSameGeometryWithoutLabels(*from_labelled, *from_tum, GetParam().fuses_labels);
+}
+
+const auto kCaseName = [](const ::testing::TestParamInfo<MapperCase>& info) {
+  return info.param.name;
+};
 INSTANTIATE_TEST_SUITE_P(AllMappers, MapperPropertyTest, ::testing::ValuesIn(AllMapperCases()),
-                         [](const ::testing::TestParamInfo<MapperCase>& info) {
-                           return info.param.name;
-                         });
+                         kCaseName);
+INSTANTIATE_TEST_SUITE_P(LabelFree, MapperPropertyTest,
+                         ::testing::ValuesIn(LabelFreeMapperCases()), kCaseName);
 
 }  // namespace
 }  // namespace reefmap::testing

@@ -8,6 +8,7 @@
 //     - name: room
 //       generate: scenes/room_small.yaml   # a generator spec (relative to this file), or
 //       # sequence: /data/rgbd_dataset_freiburg1_xyz   with optional format: tum|icl|reefmap
+//       #   and camera: tum_fr1 (preset name or preset file overriding the format's intrinsics)
 //       overrides: {trajectory.frames: 40} # optional, dotted keys into the generator spec
 //       sweep: {depth_noise.preset: [none, kinect_v1]}   # optional matrix axes
 //       max_frames: 0                      # optional cap (0 = all)
@@ -45,6 +46,7 @@ struct DatasetSpec {
   std::filesystem::path generate;    // generator spec file (absolute), or empty
   std::filesystem::path sequence;    // existing sequence folder (absolute), or empty
   std::string format = "auto";       // for `sequence`
+  std::string camera;                // for `sequence`: camera preset name or file; empty = format's
   YAML::Node overrides;              // map of dotted keys → values applied to the generator spec
   std::size_t max_frames = 0;        // 0 = all frames
 };

@@ -41,10 +41,16 @@ struct MapperEntry {
 };
 
 const std::vector<MapperEntry>& MapperCatalog();
+
+// The one-line note `reefmap map` and `reefmap run` give for a sequence that is mapped geometry
+// only (fewer than two classes); empty when the sequence has classes.
+std::string GeometryOnlyNote(const ClassList& classes);
 std::vector<std::string> MapperNames();
 
 // Builds mapper `name`; unknown names, unknown keys and invalid values throw InputError naming
-// the file, key and line.
+// the file, key and line. For a sequence with fewer than two classes (HasSemanticClasses: a
+// label-free TUM or ICL-NUIM recording) every mapper maps geometry only; the semantics block is
+// still checked for unknown keys but not used, and resolved["semantics"] is empty.
 CreatedMapper CreateMapper(const std::string& name, const YAML::Node& options,
                            const YAML::Node& semantics, const OptionsSource& source,
                            const MapperContext& context);

@@ -29,6 +29,9 @@ struct RunnerSummary {
   std::size_t skipped = 0;    // complete with the same config
   std::size_t completed = 0;  // run now
   std::vector<std::string> failures;  // "<run folder>: <reason>"
+  // "dataset <name>: <note>" for what runs of that dataset could not score (e.g. a label-free
+  // recording: no semantic metrics), each line once however many runs gave it.
+  std::set<std::string> notes;
   double seconds = 0.0;
 };
 
@@ -41,9 +44,11 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
 std::filesystem::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t seed,
                                      const std::filesystem::path& runs_root, bool show_progress);
 
-// Executes one run into its folder (staged and renamed).
+// Executes one run into its folder (staged and renamed). Its notes (metrics it could not score
+// on this sequence and why) go to log.txt and are appended to `notes` when given.
 void ExecuteRun(const RunSpec& run, const std::filesystem::path& sequence,
-                const std::filesystem::path& runs_root, bool replace_existing);
+                const std::filesystem::path& runs_root, bool replace_existing,
+                std::vector<std::string>* notes = nullptr);
 
 // A results table over every complete run below the given folders, mean ± std over seeds: one
 // row per (dataset, method), best per dataset in bold; with spec.rows = "method" one row per

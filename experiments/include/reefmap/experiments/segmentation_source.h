@@ -45,7 +45,8 @@ struct SegmentationSourceOptions {
 };
 
 // Reads the block (null = defaults) and resolves class names against `classes`; errors name
-// the file, key and line. `resolved` receives every field. For source files, relative folder
+// the file, key and line. A sequence with fewer than two classes is mapped geometry only
+// (HasSemanticClasses): every source but sequence and none is then an error. `resolved` receives every field. For source files, relative folder
 // and class_map paths resolve against the folder of source.file (see ResolveSegmentationPaths
 // for experiment configs), and the class map is loaded here, so its errors come before mapping.
 SegmentationSourceOptions ReadSegmentationSource(const YAML::Node& block,

@@ -22,14 +22,15 @@ struct VoxelObservation {
   std::int32_t pixel = 0;       // row-major pixel index into the frame's label image
 };
 
-// Error unless semantics.num_classes equals the class list size (an empty list disables
-// semantics and is always accepted). The message names the field.
+// Error unless semantics.num_classes equals the class list size (a list of fewer than two
+// classes disables semantics, HasSemanticClasses, and is always accepted). The message names
+// the field.
 Status CheckSemanticClassCount(const SemanticOptions& semantics, const ClassList& classes);
 
 class VoxelSemanticFusion {
  public:
-  // Semantics are enabled when `classes` is not empty. Throws InputError when the options are
-  // invalid or their class count differs from the list.
+  // Semantics are enabled when `classes` has at least two classes (HasSemanticClasses). Throws
+  // InputError when they are and the options are invalid or their class count differs.
   VoxelSemanticFusion(const SemanticOptions& options, const ClassList& classes);
 
   bool enabled() const { return enabled_; }

@@ -2,10 +2,17 @@
 // Options of the semantic fusion (thesis §4.4): which model, how measurements enter it, the fixed
 // inverse sensor model and its clamping.
 
+#include "reefmap/core/class_list.h"
 #include "reefmap/core/semantics/fusion_model.h"
 #include "reefmap/core/status.h"
 
 namespace reefmap {
+
+// Semantic fusion needs at least two classes. Every mapper given a class list with fewer (a
+// label-free recording such as TUM RGB-D or ICL-NUIM) maps geometry only: it ignores its
+// SemanticOptions and the frames' labels, and exports every element with label kUnknownClassId,
+// confidence 0 and entropy 0.
+inline bool HasSemanticClasses(const ClassList& classes) { return classes.size() >= 2; }
 
 struct SemanticOptions {
   FusionModel model = FusionModel::kBinaryLogOdds;  // fusion model, see fusion_model.h
