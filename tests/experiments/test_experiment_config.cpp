@@ -161,6 +161,41 @@ TEST(ExperimentConfig, EvaluationBlockScoresRunsAndEntersTheirHash) {
       {"exp.yaml:6", "pixels"});
 }
 
+// camera: of a sequence dataset (a TUM or ICL-NUIM folder recorded with another sensor): a preset
+// name or a preset file beside the config, checked when the config is read, and part of the hash
+// only when given (runs of configs without it keep their hash).
+TEST(ExperimentConfig, SequenceDatasetCameraIsAPresetOrAFileBesideTheConfig) {
+  TempDir dir;
+  std::filesystem::create_directories(dir / "seq");
+  const auto config = [&](const std::string& camera) {
+    return LoadExperimentConfig(
+        WriteConfig(dir, "experiment: x\ndatasets:\n  - {name: a, sequence: seq, format: tum" +
+                             camera + "}\nmethods:\n  - {mapper: voxel}\n"),
+        kMappers);
+  };
+  const RunSpec plain = config("").Runs()[0];
+  EXPECT_FALSE(plain.Resolved()["dataset"]["camera"].IsDefined());
+  const RunSpec preset = config(", camera: tum_fr2").Runs()[0];
+  EXPECT_EQ(preset.dataset.camera, "tum_fr2");
+  EXPECT_EQ(preset.Resolved()["dataset"]["camera"].as<std::string>(), "tum_fr2");
+  EXPECT_NE(preset.Hash(), plain.Hash());
+  WriteTextFile(dir / "cams" / "d435.yaml",
+                "camera: {fx: 380, fy: 380, cx: 319.5, cy: 239.5, width: 640, height: 480}\n"
+                "depth_scale: 1000\n");
+  const RunSpec file = config(", camera: cams/d435.yaml").Runs()[0];
+  EXPECT_EQ(fs::path(file.dataset.camera), fs::absolute(dir / "cams" / "d435.yaml"));
+  ExpectInputError([&] { config(", camera: cams/missing.yaml"); },
+                   {"exp.yaml:3", "datasets[0].camera", "missing.yaml"});
+  ExpectInputError(
+      [&] {
+        LoadExperimentConfig(WriteConfig(dir, "experiment: x\ndatasets:\n  - {name: a, generate: "
+                                              "scene.yaml, camera: tum_fr1}\nmethods:\n"
+                                              "  - {mapper: voxel}\n"),
+                             kMappers);
+      },
+      {"exp.yaml:3", "camera applies to sequence datasets"});
+}
+
 RunSpec SmallRun(std::uint64_t seed, double resolution) {
   RunSpec r;
   r.experiment = "e";

@@ -7,8 +7,9 @@
 //   map.ot + map_labels.ply   OctoMap mapper: the octree for octovis, labels beside it
 //   classes/<name>.ply        with per_class: one cloud per fused class (thesis Fig. 4.5)
 // A map of a sequence without classes (a label-free recording, mapped geometry only) has the same
-// files with the same fields; its placeholder values are label 65535 (kUnknownClassId, "unknown"
-// in every reader), confidence 0 and entropy 0 on every element and mesh vertex.
+// files with the same fields and placeholder values: label 65535 (kUnknownClassId, "unknown" in
+// every reader) on every element and mesh vertex, confidence 0 and entropy 0 on every element;
+// OctoMap cells, which have no colour of their own, are grey (200, 200, 200).
 
 #include <filesystem>
 #include <string>
