@@ -204,8 +204,10 @@ void ExpectSameGeometryWithoutLabels(const Mapper& labelled, const Mapper& label
   EXPECT_EQ(labelled.Stats().num_elements, label_free.Stats().num_elements);
 }
 
-TEST_P(MapperPropertyTest, LabelFreeMapIsTheLabelledGeometryWithUnknownLabels) {
-  if (!GetParam().label_free) GTEST_SKIP() << "label-free cases only";
+// The properties only label-free mappers have, run over LabelFreeMapperCases() alone.
+class LabelFreeMapperTest : public MapperPropertyTest {};
+
+TEST_P(LabelFreeMapperTest, MapIsTheLabelledGeometryWithUnknownLabels) {
   auto label_free = Make();
   IntegratePlane(label_free.get());
   auto labelled = GetParam().make(PlaneCamera(), TwoClasses());
@@ -240,8 +242,7 @@ std::unique_ptr<Mapper> MapWholeSequence(const MapperCase& c, SequenceReader& re
 
 // A TUM RGB-D recording has no labels and no classes: written from a rendered sequence, it must
 // give every mapper the geometry of the labelled original, with unknown labels.
-TEST_P(MapperPropertyTest, TumRecordingWithoutLabelsMapsTheGeometryOfItsLabelledOriginal) {
-  if (!GetParam().label_free) GTEST_SKIP() << "label-free cases only";
+TEST_P(LabelFreeMapperTest, TumRecordingWithoutLabelsMapsTheGeometryOfItsLabelledOriginal) {
   const LabelFreeSequences& room = RenderedRoom();
   SequenceReadOptions tum_options;
   tum_options.camera_preset = room.tum_camera.string();
@@ -268,6 +269,8 @@ const auto kCaseName = [](const ::testing::TestParamInfo<MapperCase>& info) {
 INSTANTIATE_TEST_SUITE_P(AllMappers, MapperPropertyTest, ::testing::ValuesIn(AllMapperCases()),
                          kCaseName);
 INSTANTIATE_TEST_SUITE_P(LabelFree, MapperPropertyTest,
+                         ::testing::ValuesIn(LabelFreeMapperCases()), kCaseName);
+INSTANTIATE_TEST_SUITE_P(LabelFree, LabelFreeMapperTest,
                          ::testing::ValuesIn(LabelFreeMapperCases()), kCaseName);
 
 }  // namespace
