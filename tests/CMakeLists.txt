@@ -34,3 +34,18 @@ add_test(NAME smoke_quickstart_experiment
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(smoke_quickstart_experiment PROPERTIES
   TIMEOUT 900 PASS_REGULAR_EXPRESSION "\\| room \\| surfel \\|")
+
+# Sweeps under a real scheduler (tests/cluster/): a 4-task Slurm job array with its afterok
+# merge job on a single-node Slurm the test starts and stops, and the same sweep through GNU
+# parallel; each merged table must equal the unsharded run's. Off by default (they need
+# scripts/install_cluster_test_deps.sh and root); .ci/run turns them on and runs `ctest -L cluster`.
+option(REEFMAP_CLUSTER_TESTS "Register the Slurm and GNU parallel sweep tests (CTest label cluster)" OFF)
+if(REEFMAP_CLUSTER_TESTS)
+  foreach(kind slurm parallel)
+    add_test(NAME cluster_${kind}_sweep
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/${kind}_sweep_test.sh
+                     $<TARGET_FILE:reefmap> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cluster_${kind})
+    set_tests_properties(cluster_${kind}_sweep PROPERTIES
+      LABELS cluster TIMEOUT 1800 RUN_SERIAL TRUE PASS_REGULAR_EXPRESSION "PASS: ")
+  endforeach()
+endif()

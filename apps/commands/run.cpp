@@ -10,6 +10,8 @@
 
 #include "commands/commands.h"
 #include "reefmap/experiments/mapper_registry.h"
+#include "reefmap/datasets/io/tum_files.h"
+#include "reefmap/experiments/mission_table.h"
 #include "reefmap/experiments/runner.h"
 
 namespace reefmap::cli {
@@ -29,6 +31,7 @@ struct RunArgs {
   std::string format = "md";
   bool replace_changed = false;
   bool quiet = false;
+  bool dry_run = false;
 };
 
 struct TableArgs {
@@ -36,6 +39,8 @@ struct TableArgs {
   std::string format = "md";
   std::string out;
   std::string config;  // optional: its table block (rows, metrics)
+  std::string name;    // macros: the table's name in \reefmapvalue{name}{…}{…}
+  bool missions = false;  // the folders are `reefmap simulate` outputs
 };
 
 // A column no run has a value for is almost always a pointer or threshold that does not exist
@@ -61,6 +66,10 @@ int RunRun(const RunArgs& a) {
   options.shard = ParseShard(a.shard);
   options.replace_changed = a.replace_changed;
   options.show_progress = !a.quiet;
+  // Before anything runs: how much there is, and what it will cost (for a scheduler's time limit).
+  std::fprintf(stderr, "%s\n",
+               DescribeSweepPlan(config.experiment, options.shard, PlanSweep(config, options)).c_str());
+  if (a.dry_run) return kExitOk;
   const RunnerSummary s = RunExperiment(config, options);
   std::fprintf(stderr, "%s: %zu runs in shard %s: %zu run, %zu skipped (complete), %zu failed; %.1f s\n",
                config.experiment.c_str(), s.total, a.shard.c_str(), s.completed, s.skipped,
@@ -90,14 +99,23 @@ int RunRun(const RunArgs& a) {
 int RunTable(const TableArgs& a) {
   std::vector<std::filesystem::path> folders(a.folders.begin(), a.folders.end());
   TableSpec spec;
-  if (!a.config.empty()) spec = LoadExperimentConfig(a.config, MapperNames()).table;
-  const ResultsTable table = CollectResultsTable(folders, spec);
+  std::string name = a.name;
+  if (!a.config.empty()) {
+    const ExperimentConfig config = LoadExperimentConfig(a.config, MapperNames());
+    spec = config.table;
+    if (name.empty()) name = config.experiment;
+  }
+  if (name.empty()) name = std::filesystem::path(a.folders.front()).lexically_normal().filename().string();
+  if (name.empty()) name = std::filesystem::path(a.folders.front()).lexically_normal().parent_path().filename().string();
+  if (a.missions && !a.config.empty()) throw InputError("--missions takes no --config");
+  const ResultsTable table = a.missions ? CollectMissionTable(folders) : CollectResultsTable(folders, spec);
   NoteEmptyColumns(table);
-  const TableFormat format = TableFormatFromName(a.format);
+  const std::string text = a.format == "macros" ? RenderLatexMacros(table, name)
+                                                : RenderTable(table, TableFormatFromName(a.format));
   if (a.out.empty()) {
-    std::cout << RenderTable(table, format);
+    std::cout << text;
   } else {
-    WriteTable(a.out, table, format);
+    WriteFileAtomically(a.out, text);
     std::fprintf(stderr, "written %s\n", a.out.c_str());
   }
   return kExitOk;
@@ -121,6 +139,8 @@ void RegisterRunCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--replace-changed", a->replace_changed,
                 "Re-run complete runs whose resolved config changed (default: refuse)");
   cmd->add_flag("--quiet", a->quiet, "No progress bars");
+  cmd->add_flag("--dry-run", a->dry_run,
+                "Print the number of runs, this shard's share and the estimated CPU time, then stop");
   cmd->callback([a, exit_code] { *exit_code = RunRun(*a); });
 }
 
@@ -130,12 +150,20 @@ void RegisterTableCommand(CLI::App& app, int* exit_code) {
       "table", "Table of every complete run below the folders: mean ± std over seeds, best in bold");
   cmd->add_option("folders", a->folders, "Runs folders (e.g. runs/quickstart, or one per shard)")
       ->required();
-  cmd->add_option("--format", a->format, "md, tex or csv")
-      ->check(CLI::IsMember({"md", "tex", "csv"}))
+  cmd->add_option("--format", a->format,
+                  "md, tex, csv, or macros: every cell as a LaTeX macro for sentences "
+                  "(\\reefmapvalue{name}{dataset/method}{column})")
+      ->check(CLI::IsMember({"md", "tex", "csv", "macros"}))
       ->capture_default_str();
   cmd->add_option("--out", a->out, "Write to this file (atomically) instead of stdout");
   cmd->add_option("--config", a->config,
                   "Experiment YAML whose table block (rows, metrics) lays out the table");
+  cmd->add_flag("--missions", a->missions,
+                "The folders are `reefmap simulate` outputs: one row per mission with its "
+                "navigation metrics");
+  cmd->add_option("--name", a->name,
+                  "macros: the table's name (default: the config's experiment, else the "
+                  "folder's name)");
   cmd->callback([a, exit_code] { *exit_code = RunTable(*a); });
 }
 

@@ -1,6 +1,7 @@
 #include "reefmap/experiments/run_store.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -41,10 +42,14 @@ RunStaging::RunStaging(const fs::path& root, const RunSpec& run, bool replace_ex
   std::ofstream(staging_.path() / "config.resolved.yaml") << YAML::Dump(run.Resolved()) << "\n";
 }
 
-void RunStaging::Commit() {
+void RunStaging::Commit(const RunTiming* timing) {
   nlohmann::json j;
   j["config_hash"] = hash_;
   j["status"] = "complete";
+  if (timing != nullptr) {
+    j["wall_s"] = timing->wall_s;
+    j["threads"] = timing->threads;
+  }
   {
     std::ofstream out(staging_.path() / kRunFile);
     out << j.dump(2) << "\n";
@@ -71,6 +76,23 @@ std::vector<RunSpec> SelectShard(const std::vector<RunSpec>& runs, const Shard& 
     out.push_back(runs[k]);
   }
   return out;
+}
+
+bool ReadRunTiming(const fs::path& run_folder, RunTiming* timing) {
+  std::ifstream in(run_folder / kRunFile);
+  if (!in) return false;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (!j.contains("wall_s") || !j["wall_s"].is_number()) return false;
+    RunTiming t;
+    t.wall_s = j["wall_s"].get<double>();
+    t.threads = j.value("threads", 1);
+    if (!std::isfinite(t.wall_s) || t.wall_s < 0.0 || t.threads < 1) return false;
+    *timing = t;
+    return true;
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
 }
 
 std::vector<fs::path> FindCompleteRuns(const fs::path& root) {

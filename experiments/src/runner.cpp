@@ -109,7 +109,8 @@ fs::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t seed, const fs
 }
 
 void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& runs_root,
-                bool replace_existing, std::vector<std::string>* notes_out) {
+                bool replace_existing, std::vector<std::string>* notes_out, int threads) {
+  const auto start = std::chrono::steady_clock::now();
   SequenceReadOptions read_options;
   read_options.format = ParseSequenceFormat(run.dataset.format);
   read_options.camera_preset = run.dataset.camera;
@@ -191,7 +192,108 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   for (const std::string& p : result.problems) log << p << "\n";
   WriteText(staging.folder() / "log.txt", log.str());
   if (notes_out) notes_out->insert(notes_out->end(), notes.begin(), notes.end());
-  staging.Commit();
+  RunTiming timing;
+  timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  timing.threads = std::max(1, threads);
+  staging.Commit(&timing);
+}
+
+SweepPlan PlanSweep(const ExperimentConfig& config, const RunnerOptions& options) {
+  SweepPlan plan;
+  const std::vector<RunSpec> all = config.Runs();
+  const std::vector<RunSpec> runs = SelectShard(all, options.shard);
+  plan.matrix_runs = all.size();
+  plan.shard_runs = runs.size();
+
+  // Earlier timings below runs/<experiment>/<dataset>/<method>/<seed>/, by folder.
+  struct Mean {
+    double sum = 0.0;
+    std::size_t n = 0;
+    void Add(double v) { sum += v, ++n; }
+  };
+  std::map<std::string, double> by_folder;
+  std::map<std::pair<std::string, std::string>, Mean> by_dataset_method;
+  std::map<std::string, Mean> by_method;
+  const fs::path root = options.runs_root / config.experiment;
+  for (const fs::path& folder : FindCompleteRuns(root)) {
+    RunTiming t;
+    if (!ReadRunTiming(folder, &t)) continue;
+    const fs::path rel = fs::relative(folder, root);
+    std::vector<std::string> parts;
+    for (const fs::path& p : rel) parts.push_back(p.string());
+    if (parts.size() != 3) continue;  // not <dataset>/<method>/<seed>
+    const double cpu_s = t.wall_s * t.threads;
+    ++plan.earlier_timings;
+    by_folder[rel.generic_string()] = cpu_s;
+    by_dataset_method[{parts[0], parts[1]}].Add(cpu_s);
+    by_method[parts[1]].Add(cpu_s);
+  }
+
+  for (const RunSpec& run : runs) {
+    if (InspectRun(options.runs_root, run) == RunState::kComplete) {
+      ++plan.complete;
+      continue;
+    }
+    ++plan.to_run;
+    const std::string dataset = run.dataset.name, method = run.method.name;
+    double estimate = -1.0;
+    if (const auto it = by_folder.find(dataset + "/" + method + "/" + std::to_string(run.seed));
+        it != by_folder.end()) {
+      estimate = it->second;
+    } else if (const auto dm = by_dataset_method.find({dataset, method});
+               dm != by_dataset_method.end()) {
+      estimate = dm->second.sum / dm->second.n;
+    } else if (const auto m = by_method.find(method); m != by_method.end()) {
+      estimate = m->second.sum / m->second.n;
+    }
+    if (estimate >= 0.0) {
+      ++plan.timed;
+      plan.estimated_cpu_s += estimate;
+    }
+  }
+  return plan;
+}
+
+namespace {
+
+std::string Duration(double seconds) {
+  char buffer[64];
+  if (seconds < 120.0) {
+    std::snprintf(buffer, sizeof(buffer), "%.0f s", seconds);
+  } else if (seconds < 7200.0) {
+    std::snprintf(buffer, sizeof(buffer), "%.1f min", seconds / 60.0);
+  } else {
+    std::snprintf(buffer, sizeof(buffer), "%.1f h", seconds / 3600.0);
+  }
+  return buffer;
+}
+
+}  // namespace
+
+std::string DescribeSweepPlan(const std::string& experiment, const Shard& shard,
+                              const SweepPlan& plan) {
+  std::ostringstream out;
+  out << experiment << ": " << plan.matrix_runs << " runs";
+  if (shard.count > 1) {
+    char share[32];
+    std::snprintf(share, sizeof(share), "%.1f", plan.matrix_runs == 0 ? 0.0
+                  : 100.0 * static_cast<double>(plan.shard_runs) / plan.matrix_runs);
+    out << "; shard " << shard.index << "/" << shard.count << ": " << plan.shard_runs
+        << " runs (" << share << " %)";
+  }
+  out << ", " << plan.complete << " complete, " << plan.to_run << " to run";
+  if (plan.to_run == 0) return out.str();
+  if (plan.timed == 0) {
+    out << "; no earlier timings to estimate the CPU time from";
+    return out.str();
+  }
+  out << "; estimated CPU time " << Duration(plan.estimated_cpu_s);
+  if (plan.timed < plan.to_run) {
+    out << " for " << plan.timed << " of them (" << plan.to_run - plan.timed
+        << " without an earlier timing)";
+  }
+  out << ", from " << plan.earlier_timings << " earlier runs' timings";
+  return out.str();
 }
 
 RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions& options) {
@@ -244,7 +346,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
       try {
         std::vector<std::string> notes;
         ExecuteRun(run, sequences.at(run.dataset.name + "#" + std::to_string(run.seed)),
-                   options.runs_root, options.replace_changed, &notes);
+                   options.runs_root, options.replace_changed, &notes, ThreadsPerJob(jobs));
         std::lock_guard<std::mutex> lock(mutex);
         ++summary.completed;
         for (const std::string& n : notes) summary.notes.insert("dataset " + run.dataset.name + ": " + n);

@@ -73,6 +73,52 @@ TEST(ResultsTable, LatexUsesBooktabsAndEscapes) {
   EXPECT_EQ(RenderTable(SmallTable(), TableFormat::kLatex), expected);
 }
 
+TEST(ResultsTable, LatexSeparatesDatasetGroupsAndNamesEachDatasetOnce) {
+  ResultsTable table;
+  table.key_headers = {"dataset", "method"};
+  table.columns = {{"accuracy", "cm", MetricDirection::kLowerIsBetter, 1}};
+  table.rows = {{{"room", "surfel"}, {{1.0}}},
+                {{"room", "octomap"}, {{2.0}}},
+                {{"reef", "surfel"}, {{4.0}}},
+                {{"reef", "octomap"}, {{3.0}}}};
+  table.group_key_count = 1;
+  EXPECT_EQ(RenderTable(table, TableFormat::kLatex),
+            "\\begin{tabular}{llr}\n\\toprule\n"
+            "dataset & method & accuracy [cm] $\\downarrow$ \\\\\n\\midrule\n"
+            "room & surfel & \\textbf{1.0} \\\\\n"
+            " & octomap & 2.0 \\\\\n"
+            "\\midrule\n"
+            "reef & surfel & 4.0 \\\\\n"
+            " & octomap & \\textbf{3.0} \\\\\n"
+            "\\bottomrule\n\\end{tabular}\n");
+}
+
+TEST(ResultsTable, MacrosDefineEveryCellAsTheTablePrintsIt) {
+  const std::string macros = RenderLatexMacros(SmallTable(), "demo");
+  const auto has = [&macros](const std::string& line) {
+    EXPECT_NE(macros.find(line + "\n"), std::string::npos) << line << "\nin\n" << macros;
+  };
+  // Means rounded to the column's decimals, the sample std, the seed count, a dash when empty.
+  has("\\expandafter\\def\\csname reefmap@v@\\detokenize{demo/room/surfel/accuracy}\\endcsname{1.10}");
+  has("\\expandafter\\def\\csname reefmap@s@\\detokenize{demo/room/surfel/accuracy}\\endcsname{0.14}");
+  has("\\expandafter\\def\\csname reefmap@n@\\detokenize{demo/room/surfel/accuracy}\\endcsname{2}");
+  has("\\expandafter\\def\\csname reefmap@v@\\detokenize{demo/room/octomap/completeness}\\endcsname{96.0}");
+  has("\\expandafter\\def\\csname reefmap@v@\\detokenize{demo/room/voxel_5cm/accuracy}\\endcsname{--}");
+  has("\\expandafter\\def\\csname reefmap@n@\\detokenize{demo/room/voxel_5cm/completeness}\\endcsname{1}");
+  has("\\providecommand{\\reefmapvalue}[3]{\\reefmapcell{v}{#1}{#2}{#3}}");
+  std::size_t definitions = 0;
+  for (std::size_t at = macros.find("\\expandafter\\def"); at != std::string::npos;
+       at = macros.find("\\expandafter\\def", at + 1)) {
+    ++definitions;
+  }
+  EXPECT_EQ(definitions, 3u * 2u * 3u);  // rows × columns × (value, std, seeds)
+
+  ResultsTable bad = SmallTable();
+  bad.rows[0].keys[1] = "surfel{2}";
+  testing::ExpectInputError([&] { RenderLatexMacros(bad, "demo"); }, {"row key", "surfel{2}"});
+  testing::ExpectInputError([&] { RenderLatexMacros(SmallTable(), "50%"); }, {"table name", "50%"});
+}
+
 TEST(ResultsTable, CsvKeepsFullPrecisionAndSeedCounts) {
   const std::string expected =
       "dataset,method,accuracy [cm] mean,accuracy [cm] std,accuracy [cm] n,"

@@ -1,5 +1,6 @@
 // The experiment runner end to end on a tiny generated room: resume, shards, stale folders.
 
+#include <regex>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@ namespace reefmap {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::ExpectContains;
 using testing::ExpectInputError;
 using testing::TempDir;
 using testing::WriteTextFile;
@@ -68,6 +70,14 @@ TEST(Runner, WritesTheFixedLayoutAndResumes) {
   EXPECT_EQ(resolved["method"]["options"]["superpixels"]["grid_size_px"].as<int>(), 4);
   EXPECT_TRUE(resolved["method"]["options"]["fusion"]["max_normal_angle_deg"].IsDefined());
 
+  // Each run records its wall time and threads for later estimates.
+  for (const fs::path& folder : FindCompleteRuns(dir / "runs")) {
+    RunTiming timing;
+    ASSERT_TRUE(ReadRunTiming(folder, &timing)) << folder;
+    EXPECT_GT(timing.wall_s, 0.0) << folder;
+    EXPECT_GE(timing.threads, 1) << folder;
+  }
+
   const RunnerSummary second = RunExperiment(config, Quiet(dir / "runs"));
   EXPECT_EQ(second.completed, 0u);
   EXPECT_EQ(second.skipped, 4u) << "complete runs with the same config are skipped";
@@ -100,6 +110,70 @@ TEST(Runner, WritesTheFixedLayoutAndResumes) {
                                        "table: {metrics: [{name: x, pointer: runtime}]}\n");
   ExpectInputError([&] { LoadExperimentConfig(dir / "bad2.yaml", MapperNames()); },
                    {"bad2.yaml", "JSON pointer"});
+}
+
+// A run.json written by hand (not by RunStaging), with or without a timing.
+void WriteRunJson(const fs::path& folder, const std::string& hash, double wall_s, int threads) {
+  fs::create_directories(folder);
+  std::string text = "{\"config_hash\": \"" + hash + "\", \"status\": \"complete\"";
+  if (wall_s >= 0.0) {
+    text += ", \"wall_s\": " + std::to_string(wall_s) + ", \"threads\": " + std::to_string(threads);
+  }
+  WriteTextFile(folder / "run.json", text + "}\n");
+}
+
+TEST(Runner, PlanEstimatesCpuTimeFromEarlierTimings) {
+  TempDir dir;
+  fs::path file = WriteTinyExperiment(dir);
+  WriteTextFile(file, std::regex_replace(testing::ReadTextFile(file), std::regex("seeds: \\[1, 2\\]"),
+                                         "seeds: [1, 2, 3]"));
+  const ExperimentConfig config = LoadExperimentConfig(file, MapperNames());
+  const fs::path runs = dir / "runs";
+  SweepPlan empty = PlanSweep(config, Quiet(runs));
+  EXPECT_EQ(empty.matrix_runs, 6u);
+  EXPECT_EQ(empty.to_run, 6u);
+  EXPECT_EQ(empty.timed, 0u);
+  ExpectContains(DescribeSweepPlan("tiny", Shard{}, empty), "no earlier timings");
+
+  // Matrix order: surfel 1 2 3, voxel 1 2 3.
+  const std::vector<RunSpec> matrix = config.Runs();
+  ASSERT_EQ(matrix[3].method.name, "voxel");
+  ASSERT_EQ(matrix[3].seed, 1u);
+  const fs::path tiny = runs / "tiny";
+  WriteRunJson(tiny / "room/voxel/1", matrix[3].Hash(), 4.0, 2);  // complete: 8 CPU s, skipped
+  WriteRunJson(tiny / "room/voxel/2", "0123", 2.0, 1);  // changed config: its own 2 s
+  // voxel 3: the mean of voxel on room, (8 + 2) / 2.
+  WriteRunJson(tiny / "room/surfel/1", "0123", -1.0, 0);  // no timing recorded
+  WriteRunJson(tiny / "old_reef/surfel/7", "0123", 5.0, 2);  // surfel elsewhere: (10 + 6) / 2
+  WriteRunJson(tiny / "old_reef/surfel/8", "0123", 3.0, 2);
+  RunnerOptions options = Quiet(runs);
+  options.replace_changed = true;
+  const SweepPlan plan = PlanSweep(config, options);
+  EXPECT_EQ(plan.matrix_runs, 6u);
+  EXPECT_EQ(plan.shard_runs, 6u);
+  EXPECT_EQ(plan.complete, 1u);
+  EXPECT_EQ(plan.to_run, 5u);
+  EXPECT_EQ(plan.timed, 5u);
+  EXPECT_EQ(plan.earlier_timings, 4u);
+  EXPECT_DOUBLE_EQ(plan.estimated_cpu_s, 3 * 8.0 + 2.0 + 5.0);
+
+  // Shard 2/2 holds surfel 2, voxel 1 (complete) and voxel 3.
+  options.shard = ParseShard("2/2");
+  const SweepPlan shard = PlanSweep(config, options);
+  EXPECT_EQ(shard.shard_runs, 3u);
+  EXPECT_EQ(shard.complete, 1u);
+  EXPECT_EQ(shard.to_run, 2u);
+  EXPECT_DOUBLE_EQ(shard.estimated_cpu_s, 8.0 + 5.0);
+  const std::string text = DescribeSweepPlan("tiny", options.shard, shard);
+  ExpectContains(text, "tiny: 6 runs; shard 2/2: 3 runs (50.0 %), 1 complete, 2 to run");
+  ExpectContains(text, "estimated CPU time 13 s");
+  ExpectContains(text, "from 4 earlier runs' timings");
+
+  // Without any surfel timing, surfel runs are untimed and the line says how many.
+  fs::remove_all(tiny / "old_reef");
+  const SweepPlan partial = PlanSweep(config, Quiet(runs));
+  EXPECT_EQ(partial.timed, 2u);
+  ExpectContains(DescribeSweepPlan("tiny", Shard{}, partial), "for 2 of them (3 without an earlier timing)");
 }
 
 TEST(Runner, UnionOfShardsEqualsTheFullRun) {

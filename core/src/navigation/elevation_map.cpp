@@ -234,6 +234,21 @@ ElevationUpdateSummary ElevationMap::Integrate(const std::vector<Eigen::Vector3d
   return summary;
 }
 
+ElevationGrid ElevationMap::Snapshot() const {
+  ElevationGrid g;
+  g.cells_per_side = n_;
+  g.resolution_m = options_.resolution_m;
+  g.x_min_m = static_cast<double>(start_ix_) * options_.resolution_m;
+  g.y_min_m = static_cast<double>(start_iy_) * options_.resolution_m;
+  g.height_m.assign(static_cast<std::size_t>(n_) * n_, kNaN);
+  for (int row = 0; row < n_; ++row) {
+    for (int col = 0; col < n_; ++col) {
+      g.height_m[static_cast<std::size_t>(row) * n_ + col] = height_[Slot(start_ix_ + col, start_iy_ + row)];
+    }
+  }
+  return g;
+}
+
 HeightQuery ElevationMap::Cell(std::int64_t ix, std::int64_t iy) const {
   HeightQuery q;
   if (!InWindow(ix, iy)) return q;

@@ -176,6 +176,7 @@ DiverMissionResult RunDiverMission(const DiverMissionOptions& options,
                          ? std::sqrt(track_sq / static_cast<double>(tracked))
                          : std::numeric_limits<double>::infinity();
   m.total_time_s = Seconds(start, Clock::now());
+  result.elevation_map = map.Snapshot();
   return result;
 }
 

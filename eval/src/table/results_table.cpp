@@ -172,6 +172,7 @@ std::string RenderMarkdown(const ResultsTable& table) {
 
 std::string RenderLatex(const ResultsTable& table) {
   const auto bold = BoldCells(table);
+  const std::vector<std::size_t> group = RowGroups(table);
   const Markup markup{" $\\pm$ ", "--", "\\textbf{", "}"};
   std::ostringstream out;
   out << "\\begin{tabular}{" << std::string(table.key_headers.size(), 'l')
@@ -190,8 +191,16 @@ std::string RenderLatex(const ResultsTable& table) {
   emit_row(cells);
   out << "\\midrule\n";
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    // Row groups (one dataset) are separated by a rule and name their keys once.
+    const bool continues_group =
+        table.group_key_count > 0 && r > 0 && group[r] == group[r - 1];
+    if (table.group_key_count > 0 && r > 0 && !continues_group) out << "\\midrule\n";
     cells.clear();
-    for (const std::string& key : table.rows[r].keys) cells.push_back(EscapeLatex(key));
+    for (std::size_t k = 0; k < table.rows[r].keys.size(); ++k) {
+      cells.push_back(continues_group && k < table.group_key_count
+                          ? std::string()
+                          : EscapeLatex(table.rows[r].keys[k]));
+    }
     for (std::size_t c = 0; c < table.columns.size(); ++c) {
       cells.push_back(FormatCell(table, r, c, bold, markup));
     }
@@ -229,7 +238,56 @@ std::string RenderCsv(const ResultsTable& table) {
   return out.str();
 }
 
+// A key of a macro: detokenized by TeX, so only its own braces, comment and parameter
+// characters and backslashes could break the file.
+void CheckMacroKey(const std::string& key, const std::string& what) {
+  if (key.find_first_of("\\{}%#") != std::string::npos || key.empty()) {
+    throw InputError("macros: " + what + " '" + key +
+                     "' is empty or holds one of \\ { } % # (it names a LaTeX macro)");
+  }
+}
+
 }  // namespace
+
+std::string RenderLatexMacros(const ResultsTable& table, const std::string& name) {
+  table.Validate().WithContext("results table: ").ThrowIfError();
+  CheckMacroKey(name, "table name");
+  std::ostringstream out;
+  out << "% Every cell of the results table '" << name
+      << "', written by reefmap table --format macros.\n"
+         "% \\reefmapvalue{" << name
+      << "}{<row keys joined by />}{<column>}: the mean as the table prints it;\n"
+         "% \\reefmapstd{...}: the std over seeds; \\reefmapseeds{...}: the number of seeds.\n"
+         "% An undefined key stops LaTeX with an error naming it.\n"
+         "\\providecommand{\\reefmapcell}[4]{\\ifcsname reefmap@#1@\\detokenize{#2/#3/#4}\\endcsname"
+         "\\csname reefmap@#1@\\detokenize{#2/#3/#4}\\endcsname\\else"
+         "\\PackageError{reefmap}{no table cell #2 / #3 / #4 (#1)}{Regenerate the macros "
+         "files, or fix the key.}\\fi}\n"
+         "\\providecommand{\\reefmapvalue}[3]{\\reefmapcell{v}{#1}{#2}{#3}}\n"
+         "\\providecommand{\\reefmapstd}[3]{\\reefmapcell{s}{#1}{#2}{#3}}\n"
+         "\\providecommand{\\reefmapseeds}[3]{\\reefmapcell{n}{#1}{#2}{#3}}\n";
+  const auto define = [&out](const char* kind, const std::string& key, const std::string& value) {
+    out << "\\expandafter\\def\\csname reefmap@" << kind << "@\\detokenize{" << key
+        << "}\\endcsname{" << value << "}\n";
+  };
+  for (const TableRow& row : table.rows) {
+    std::string row_key;
+    for (const std::string& k : row.keys) {
+      CheckMacroKey(k, "row key");
+      row_key += (row_key.empty() ? "" : "/") + k;
+    }
+    for (std::size_t c = 0; c < table.columns.size(); ++c) {
+      const TableColumn& column = table.columns[c];
+      CheckMacroKey(column.name, "column");
+      const CellSummary s = SummariseCell(row.values[c]);
+      const std::string key = name + "/" + row_key + "/" + column.name;
+      define("v", key, s.count ? Fixed(s.mean, column.decimals) : "--");
+      define("s", key, s.count ? Fixed(s.std_dev, column.decimals) : "--");
+      define("n", key, std::to_string(s.count));
+    }
+  }
+  return out.str();
+}
 
 Status ResultsTable::Validate() const {
   for (std::size_t c = 0; c < columns.size(); ++c) {

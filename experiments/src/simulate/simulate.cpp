@@ -1,5 +1,6 @@
 #include "reefmap/experiments/simulate/simulate.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "reefmap/datasets/io/staged_folder.h"
 #include "reefmap/datasets/io/tum_files.h"
 #include "reefmap/datasets/scenes/scene_registry.h"
+#include "reefmap/eval/plot/heat_map.h"
 #include "reefmap/eval/plot/plot.h"
 #include "reefmap/experiments/generate/generate_sequence.h"
 #include "reefmap/experiments/generate/generator_spec.h"
@@ -250,6 +252,36 @@ void RunDiver(const MissionConfig& c, const fs::path& dir, SimulateSummary* summ
   top.series.push_back(Series("robot", column([](auto& s) { return s.T_W_B.translation().x(); }),
                               column([](auto& s) { return s.T_W_B.translation().y(); })));
   WritePlot(top, dir / "fig_top_view");
+
+  // Thesis Fig. 3.5: the robot-centric elevation map at the end, with the robot's recent path.
+  const ElevationGrid& g = r.elevation_map;
+  if (std::any_of(g.height_m.begin(), g.height_m.end(), [](double h) { return std::isfinite(h); })) {
+    HeatMapPlot map;
+    map.frame.title = "Elevation map at t = " + Csv(r.samples.empty() ? 0.0 : r.samples.back().t_s) +
+                      " s (" + c.name + ")";
+    map.frame.x_label = "x [m]";
+    map.frame.y_label = "y [m]";
+    map.frame.width_px = 800;
+    map.frame.height_px = 640;
+    map.value_label = "z [m]";
+    map.cols = map.rows = g.cells_per_side;
+    map.x_min = g.x_min_m;
+    map.y_min = g.y_min_m;
+    map.cell_size = g.resolution_m;
+    map.values = g.height_m;
+    const double extent = g.cells_per_side * g.resolution_m;
+    std::vector<double> px, py;
+    for (const DiverMissionSample& s : r.samples) {
+      const Eigen::Vector3d p = s.T_W_B.translation();
+      const bool inside = p.x() >= g.x_min_m && p.x() <= g.x_min_m + extent &&
+                          p.y() >= g.y_min_m && p.y() <= g.y_min_m + extent;
+      px.push_back(inside ? p.x() : kNaN);
+      py.push_back(inside ? p.y() : kNaN);
+    }
+    map.frame.series.push_back(Series("robot path", px, py));
+    WriteHeatMap(map, dir / "fig_elevation_map.png");
+    WriteHeatMap(map, dir / "fig_elevation_map.svg");
+  }
 }
 
 void RunTerrain(const MissionConfig& c, const fs::path& dir, SimulateSummary* summary,

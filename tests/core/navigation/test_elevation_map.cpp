@@ -121,6 +121,33 @@ TEST(ElevationMap, WindowShiftKeepsWorldFixedCellsWithoutCopying) {
   EXPECT_FALSE(map.Height(100.0, -50.0).valid);
 }
 
+TEST(ElevationMap, SnapshotUnrollsTheCircularBufferInWorldOrder) {
+  ElevationMap map(SmallMap());
+  map.MoveTo(0.0, 0.0);
+  map.MoveTo(0.83, -0.41);  // the window's origin no longer sits at slot 0
+  // Heights fused at world points come back in the cell that contains them.
+  const double points[][3] = {{0.85, -0.35, 1.5}, {-1.05, 1.45, -2.0}, {2.6, -2.27, 0.25}};
+  for (const auto& p : points) ASSERT_TRUE(map.FuseHeight(p[0], p[1], p[2], 0.01));
+  const ElevationGrid g = map.Snapshot();
+  ASSERT_EQ(g.cells_per_side, 40);
+  ASSERT_EQ(g.height_m.size(), 1600u);
+  int observed = 0;
+  for (double h : g.height_m) observed += std::isfinite(h);
+  EXPECT_EQ(observed, 3);
+  for (const auto& p : points) {
+    const int col = static_cast<int>(std::floor((p[0] - g.x_min_m) / g.resolution_m));
+    const int row = static_cast<int>(std::floor((p[1] - g.y_min_m) / g.resolution_m));
+    ASSERT_GE(col, 0);
+    ASSERT_LT(col, 40);
+    ASSERT_GE(row, 0);
+    ASSERT_LT(row, 40);
+    EXPECT_DOUBLE_EQ(g.height_m[row * 40 + col], p[2]) << p[0] << ", " << p[1];
+  }
+  // The window is centred on the cell of the last MoveTo.
+  EXPECT_NEAR(g.x_min_m + 20 * g.resolution_m, 0.8, 1e-9);
+  EXPECT_NEAR(g.y_min_m + 20 * g.resolution_m, -0.5, 1e-9);
+}
+
 TEST(ElevationMap, BilinearInterpolationIsExactOnAPlane) {
   ElevationMap map(SmallMap());
   map.MoveTo(0.3, -0.2);

@@ -126,7 +126,7 @@ TEST(Simulate, FlatDiverMissionWritesEveryOutputAndKeepsItsAltitude) {
   for (const char* f : {"config.resolved.yaml", "metrics.json", "robot.tum", "diver.tum",
                         "track.tum", "samples.csv", "detections.csv", "downward_camera.tum",
                         "fig_diver_y.png", "fig_diver_y.svg", "fig_terrain_z.png",
-                        "fig_top_view.svg"}) {
+                        "fig_top_view.svg", "fig_elevation_map.png", "fig_elevation_map.svg"}) {
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   }
   EXPECT_FALSE(fs::exists(out / "sequence"));  // no sequence block

@@ -24,17 +24,23 @@ enum class RunState {
 RunState InspectRun(const std::filesystem::path& root, const RunSpec& run,
                     std::string* hash_on_disk = nullptr);
 
+// How long a run took, recorded in its run.json so later sweeps can estimate their cost.
+struct RunTiming {
+  double wall_s = 0.0;  // the run's wall time: mapping, evaluation and writing
+  int threads = 1;      // threads its parallel regions could use (cores it held)
+};
+
 // A run being written. Files go to folder(), which starts with config.resolved.yaml; Commit()
-// writes run.json and renames the staging folder to the final path. An existing run there is
-// replaced only when `replace_existing` was given. Destroying an uncommitted RunStaging removes
-// what it wrote.
+// writes run.json (config hash, and the timing when given) and renames the staging folder to
+// the final path. An existing run there is replaced only when `replace_existing` was given.
+// Destroying an uncommitted RunStaging removes what it wrote.
 class RunStaging {
  public:
   RunStaging(const std::filesystem::path& root, const RunSpec& run, bool replace_existing = false);
 
   const std::filesystem::path& folder() const { return staging_.path(); }
   const std::filesystem::path& final_folder() const { return staging_.final_path(); }
-  void Commit();
+  void Commit(const RunTiming* timing = nullptr);
 
  private:
   StagedFolder staging_;
@@ -51,6 +57,10 @@ Shard ParseShard(const std::string& text);
 // The runs of shard i/N: every N-th run of the stable matrix order, starting at i − 1, so the
 // union of all shards is the full matrix and no run is in two shards.
 std::vector<RunSpec> SelectShard(const std::vector<RunSpec>& runs, const Shard& shard);
+
+// The timing a complete run's run.json records; false when it records none (runs written
+// before timings were kept) or the file is unreadable.
+bool ReadRunTiming(const std::filesystem::path& run_folder, RunTiming* timing);
 
 // Every complete run folder (one holding run.json) below `root`.
 std::vector<std::filesystem::path> FindCompleteRuns(const std::filesystem::path& root);

@@ -45,10 +45,34 @@ std::filesystem::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t s
                                      const std::filesystem::path& runs_root, bool show_progress);
 
 // Executes one run into its folder (staged and renamed). Its notes (metrics it could not score
-// on this sequence and why) go to log.txt and are appended to `notes` when given.
+// on this sequence and why) go to log.txt and are appended to `notes` when given; its run.json
+// records its wall time and `threads`, the threads its parallel regions were given.
 void ExecuteRun(const RunSpec& run, const std::filesystem::path& sequence,
                 const std::filesystem::path& runs_root, bool replace_existing,
-                std::vector<std::string>* notes = nullptr);
+                std::vector<std::string>* notes = nullptr, int threads = 1);
+
+// What a `reefmap run` is about to do, before it starts: the matrix, this shard's part of it,
+// and the CPU time of the runs still to do, estimated from the run.json timings of complete
+// runs already in the runs folder (an earlier sweep, another shard, a run of a changed config):
+// a run to do costs what its own folder's earlier run cost, else the mean of the same method on
+// the same dataset (other seeds), else the mean of the same method on any dataset; runs with
+// none of these are counted as untimed. CPU time is wall time × threads held, which is what a
+// scheduler charges an allocation.
+struct SweepPlan {
+  std::size_t matrix_runs = 0;  // the whole config
+  std::size_t shard_runs = 0;   // this shard
+  std::size_t complete = 0;     // of the shard's: complete with the same config (skipped)
+  std::size_t to_run = 0;       // of the shard's: missing, or changed and to be replaced
+  std::size_t timed = 0;        // of to_run: with an estimate
+  double estimated_cpu_s = 0.0; // sum of the estimates of the timed runs
+  std::size_t earlier_timings = 0;  // timed complete runs the estimate is drawn from
+};
+SweepPlan PlanSweep(const ExperimentConfig& config, const RunnerOptions& options);
+
+// One or two lines for the terminal, e.g. "comparison: 972 runs; shard 2/8: 122 runs (12.6 %),
+// 10 complete, 112 to run; estimated CPU time 3.1 h (112 runs, from 40 earlier runs' timings)".
+std::string DescribeSweepPlan(const std::string& experiment, const Shard& shard,
+                              const SweepPlan& plan);
 
 // A results table over every complete run below the given folders, mean ± std over seeds: one
 // row per (dataset, method), best per dataset in bold; with spec.rows = "method" one row per

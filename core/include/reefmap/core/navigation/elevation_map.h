@@ -86,6 +86,15 @@ struct ElevationUpdateSummary {
   std::size_t rejected_lower = 0;  // lower beyond the gate: dropped, variance inflated
 };
 
+// A copy of the window's cells, for figures (thesis Fig. 3.5): cell (col, row) covers
+// x ∈ [x_min_m + col·r, x_min_m + (col+1)·r), y ∈ [y_min_m + row·r, …), r = resolution_m.
+struct ElevationGrid {
+  int cells_per_side = 0;
+  double resolution_m = 0.0;
+  double x_min_m = 0.0, y_min_m = 0.0;  // lower corner of the window, world frame
+  std::vector<double> height_m;         // row-major (row = y), NaN = not observed
+};
+
 class ElevationMap {
  public:
   explicit ElevationMap(const ElevationMapOptions& options);  // options must Validate()
@@ -119,6 +128,9 @@ class ElevationMap {
   // Window extent in world cell indices: [start, start + cells_per_side()).
   std::int64_t start_ix() const { return start_ix_; }
   std::int64_t start_iy() const { return start_iy_; }
+
+  // The window's heights in world order (the circular buffer unrolled).
+  ElevationGrid Snapshot() const;
 
   // Address of the storage slot of a world cell (for tests that check no data moves).
   const double* SlotAddress(std::int64_t ix, std::int64_t iy) const;

@@ -76,6 +76,7 @@ struct DiverMissionMetrics {
 struct DiverMissionResult {
   std::vector<DiverMissionSample> samples;
   DiverMissionMetrics metrics;
+  ElevationGrid elevation_map;  // the robot-centric map at the end of the mission
 };
 
 // Runs the mission. Throws InputError for invalid options, no terrain under the robot's start,

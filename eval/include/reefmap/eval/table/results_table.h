@@ -46,13 +46,23 @@ struct CellSummary {
 };
 CellSummary SummariseCell(const std::vector<double>& values);
 
-// The table as text. Markdown and LaTeX print "mean ± std" (just the mean for one seed, a dash
+// The table as text. LaTeX tables with row groups separate the groups by a rule and print the
+// group's keys (e.g. the dataset) on its first row only. Markdown and LaTeX print "mean ± std" (just the mean for one seed, a dash
 // for none) rounded to the column's decimals; the best rounded mean of a column within a row
 // group (group_key_count) is bold in every row of the group that reaches it, when at least two
 // rows of the group have a value. CSV prints per metric the
 // columns "<name> [unit] mean", "… std" and "… n" at full precision, without markup.
 // Throws InputError when the table is invalid.
 std::string RenderTable(const ResultsTable& table, TableFormat format);
+
+// Every cell of the table as LaTeX definitions, so sentences quote the numbers of the tables
+// rather than typing them: \reefmapvalue{name}{room/surfel}{F@2cm} expands to the cell's mean
+// exactly as the table prints it (the column's decimals, "--" when missing), \reefmapstd to its
+// std over seeds, \reefmapseeds to the number of seeds; the row key joins the row's keys with
+// "/". An undefined cell stops LaTeX with an error naming it. Several files (one per table,
+// each with its own name) can be \input together. Throws InputError when the table is
+// invalid or a name or key holds one of \ { } % #.
+std::string RenderLatexMacros(const ResultsTable& table, const std::string& name);
 
 // Writes RenderTable atomically; throws InputError naming the file when it cannot be written.
 void WriteTable(const std::filesystem::path& file, const ResultsTable& table, TableFormat format);
