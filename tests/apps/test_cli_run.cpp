@@ -47,6 +47,23 @@ TEST(CliRun, MethodTableWaitsForEveryShardAndThenAveragesOverDatasets) {
       << out;
   ExpectContains(out, "no table yet");
   ExpectContains(out, "reefmap table");
+  // Before running: the matrix, the shard's share, nothing to estimate from yet.
+  ExpectContains(out, "two_rooms: 4 runs; shard 1/2: 2 runs (50.0 %), 0 complete, 2 to run; "
+                      "no earlier timings");
+  // A dry run counts what is complete and estimates from the timings run.json files record:
+  // a stale run in octomap's folder (a copy of a voxel run) prices that run; the other
+  // octomap run has no timing of its own method anywhere.
+  {
+    const std::filesystem::path base = dir / "c" / "two_rooms" / "room_a";
+    std::filesystem::create_directories(base);
+    std::filesystem::copy(dir / "a" / "two_rooms" / "room_a" / "voxel", base / "octomap",
+                          std::filesystem::copy_options::recursive);
+  }
+  ASSERT_EQ(RunCli("run " + config + " --runs " + (dir / "c").string() + " --dry-run", &out), 0) << out;
+  ExpectContains(out, "two_rooms: 4 runs, 0 complete, 4 to run; estimated CPU time");
+  ExpectContains(out, "for 1 of them (3 without an earlier timing), from 1 earlier runs' timings");
+  EXPECT_EQ(out.find("| method |"), std::string::npos) << "a dry run prints no table";
+  EXPECT_FALSE(std::filesystem::exists(dir / "c" / "two_rooms" / "room_b")) << "a dry run runs nothing";
   ASSERT_EQ(RunCli("run " + config + " --runs " + (dir / "b").string() + " --shard 2/2 --quiet",
                    &out),
             0)
@@ -69,6 +86,14 @@ TEST(CliRun, MethodTableWaitsForEveryShardAndThenAveragesOverDatasets) {
   ExpectContains(out, "frames n");
   ExpectContains(out, "voxel,");
   ExpectContains(out, ",4,0,1");  // frames: mean 4, std 0, n 1
+  // The macros of the same table, named after the config's experiment.
+  ASSERT_EQ(RunCli("table " + (dir / "a" / "two_rooms").string() + " " +
+                       (dir / "b" / "two_rooms").string() + " --config " + config +
+                       " --format macros",
+                   &out),
+            0)
+      << out;
+  ExpectContains(out, "\\csname reefmap@v@\\detokenize{two_rooms/voxel/frames}\\endcsname{4}");
 
   // Only a missing run makes the table wait: a broken metrics.json still fails the command.
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir / "a")) {
