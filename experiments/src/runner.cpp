@@ -1,6 +1,8 @@
 #include "reefmap/experiments/runner.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <chrono>
 #include <fstream>
 #include <map>

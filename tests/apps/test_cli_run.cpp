@@ -51,8 +51,8 @@ TEST(CliRun, MethodTableWaitsForEveryShardAndThenAveragesOverDatasets) {
   ExpectContains(out, "two_rooms: 4 runs; shard 1/2: 2 runs (50.0 %), 0 complete, 2 to run; "
                       "no earlier timings");
   // A dry run counts what is complete and estimates from the timings run.json files record:
-  // a stale run in octomap's folder (a copy of a voxel run) prices that run; the other
-  // octomap run has no timing of its own method anywhere.
+  // a stale run in octomap's folder on room_a (a copy of a voxel run) prices that run and, as
+  // the same method's mean, octomap on room_b; the voxel runs have no timing anywhere.
   {
     const std::filesystem::path base = dir / "c" / "two_rooms" / "room_a";
     std::filesystem::create_directories(base);
@@ -61,7 +61,7 @@ TEST(CliRun, MethodTableWaitsForEveryShardAndThenAveragesOverDatasets) {
   }
   ASSERT_EQ(RunCli("run " + config + " --runs " + (dir / "c").string() + " --dry-run", &out), 0) << out;
   ExpectContains(out, "two_rooms: 4 runs, 0 complete, 4 to run; estimated CPU time");
-  ExpectContains(out, "for 1 of them (3 without an earlier timing), from 1 earlier runs' timings");
+  ExpectContains(out, "for 2 of them (2 without an earlier timing), from 1 earlier runs' timings");
   EXPECT_EQ(out.find("| method |"), std::string::npos) << "a dry run prints no table";
   EXPECT_FALSE(std::filesystem::exists(dir / "c" / "two_rooms" / "room_b")) << "a dry run runs nothing";
   ASSERT_EQ(RunCli("run " + config + " --runs " + (dir / "b").string() + " --shard 2/2 --quiet",
