@@ -137,6 +137,16 @@ mission terrain_fault_scarp
 
 # --- The comparisons the thesis lacked (section NAME SMALL FULL).
 section baseline quickstart.yaml comparison.yaml
+# Its runtime and IoU figures, of whichever datasets the config has (the small build: the room
+# and the reef; the full build: the sweep's dataset variants).
+if [ -d "$build/figures/baseline" ]; then
+  for kind in runtime iou; do
+    pick=$(ls "$build/figures/baseline/${kind}_"*.png 2> /dev/null | grep -m 1 "_room" || ls "$build/figures/baseline/${kind}_"*.png | head -n 1)
+    cp "$pick" "$build/figures/baseline_$kind.png"
+    dataset=$(basename "$pick" .png | sed "s/^${kind}_//" | escape_tex)
+    printf '\\newcommand{\\baseline%sDataset}{%s}\n' "$kind" "$dataset" >> "$flags"
+  done
+fi
 section drift drift.yaml drift.yaml
 section ablation ablation_surfel.yaml ablation_surfel.yaml
 # The fusion gain is a column of comparison.yaml's table (noisy segmentation in, fused map out).

@@ -69,8 +69,9 @@ struct SweepPlan {
 };
 SweepPlan PlanSweep(const ExperimentConfig& config, const RunnerOptions& options);
 
-// One or two lines for the terminal, e.g. "comparison: 972 runs; shard 2/8: 122 runs (12.6 %),
-// 10 complete, 112 to run; estimated CPU time 3.1 h (112 runs, from 40 earlier runs' timings)".
+// One line for the terminal, e.g. "comparison: 351 runs; shard 2/8: 44 runs (12.5 %), 4
+// complete, 40 to run; estimated CPU time 3.1 h, from 40 earlier runs' timings" (with "for k of
+// them (m without an earlier timing)" when some runs have no estimate).
 std::string DescribeSweepPlan(const std::string& experiment, const Shard& shard,
                               const SweepPlan& plan);
 
