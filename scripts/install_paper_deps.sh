@@ -5,22 +5,4 @@
 # (poppler-utils) to count and look at the pages. Debian 12 packages; idempotent; run as root.
 set -euo pipefail
 
-if [ "$(id -u)" -ne 0 ]; then
-  echo "install_paper_deps.sh: must run as root (it calls apt-get install)" >&2
-  exit 1
-fi
-packages=(latexmk texlive-latex-base texlive-latex-recommended poppler-utils)
-missing=()
-for p in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
-    missing+=("$p")
-  fi
-done
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "install_paper_deps.sh: all ${#packages[@]} packages already installed"
-  exit 0
-fi
-echo "install_paper_deps.sh: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-apt-get update -qq
-apt-get install -y -qq --no-install-recommends "${missing[@]}"
+exec bash "$(dirname "$0")/apt_install_missing.sh" "$(basename "$0")" latexmk texlive-latex-base texlive-latex-recommended poppler-utils

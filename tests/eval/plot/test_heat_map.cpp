@@ -55,7 +55,8 @@ TEST(HeatMap, EachKnownCellIsOneSquareInItsColourAtItsPlace) {
   EXPECT_NEAR(cells[1].x - cells[0].x, cells[0].width - 0.5, 1e-6);
   EXPECT_NEAR(cells[2].x, cells[1].x, 1e-6);
   EXPECT_LT(cells[2].y, cells[1].y);
-  EXPECT_NEAR(cells[0].width, cells[0].height, 1e-6);  // equal axes: squares
+  // Equal axes: squares (up to the half-pixel rounding of the plot area).
+  EXPECT_NEAR(cells[0].width, cells[0].height, 0.01 * cells[0].width);
 }
 
 TEST(HeatMap, WritesPngAndSvgAndRejectsMalformedGrids) {
