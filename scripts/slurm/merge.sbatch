@@ -2,7 +2,7 @@
 # After every shard of a sweep succeeded (submitted with --dependency=afterok:<array job>):
 # merges the runs into one table (Markdown, LaTeX, CSV and the LaTeX macros of every cell) and
 # draws the figures. Submitted by scripts/slurm/submit.sh; by hand:
-#   sbatch --dependency=afterok:JOBID scripts/slurm/merge.sbatch CONFIG RUNS OUT
+#   sbatch --dependency=afterok:JOBID --kill-on-invalid-dep=yes scripts/slurm/merge.sbatch CONFIG RUNS OUT
 #SBATCH --job-name=reefmap-merge
 #SBATCH --cpus-per-task=1
 #SBATCH --output=slurm-%x-%j.out

@@ -44,7 +44,8 @@ out=${out:-$runs/merged}
 array=$(sbatch --parsable --array="1-$shards" --cpus-per-task="$cpus" --export=ALL "${extra[@]}" \
   "$here/sweep.sbatch" "$config" "$runs")
 array=${array%%;*}
-merge=$(sbatch --parsable --dependency="afterok:$array" --export=ALL "${extra[@]}" \
+# --kill-on-invalid-dep: when a shard fails, the merge is cancelled instead of pending forever.
+merge=$(sbatch --parsable --dependency="afterok:$array" --kill-on-invalid-dep=yes --export=ALL "${extra[@]}" \
   "$here/merge.sbatch" "$config" "$runs" "$out")
 merge=${merge%%;*}
 echo "sweep array job $array ($shards shards), merge job $merge (after all succeed) -> $out"
