@@ -49,3 +49,12 @@ if(REEFMAP_CLUSTER_TESTS)
       LABELS cluster TIMEOUT 1800 RUN_SERIAL TRUE PASS_REGULAR_EXPRESSION "PASS: ")
   endforeach()
 endif()
+
+# Smoke run of a 2-run slice of drift.yaml (surfel mapper with loop closure on the drifting room
+# and reef): pose source odometry, pose graph and deformation end to end, and the table's two
+# ATE columns finite. About half a minute on 2 cores.
+add_test(NAME smoke_drift_experiment
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/smoke/drift_slice.sh $<TARGET_FILE:reefmap>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/smoke_drift)
+set_tests_properties(smoke_drift_experiment PROPERTIES
+  TIMEOUT 900 ENVIRONMENT "OMP_WAIT_POLICY=passive")

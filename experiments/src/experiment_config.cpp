@@ -12,6 +12,7 @@
 #include "reefmap/datasets/io/sequence_metadata.h"
 #include "reefmap/experiments/config_dir.h"
 #include "reefmap/experiments/evaluation_options.h"
+#include "reefmap/experiments/generate/generator_spec.h"
 #include "yaml_where.h"
 #include "reefmap/experiments/segmentation_source.h"
 
@@ -20,8 +21,7 @@ namespace fs = std::filesystem;
 
 std::vector<MetricColumnSpec> DefaultTableColumns() {
   std::vector<MetricColumnSpec> columns = StandardMapColumns();
-  columns.push_back({{"keyframe ATE", "cm", MetricDirection::kLowerIsBetter, 2},
-                     "/ate/translation_error_m/rmse", 100.0});
+  for (MetricColumnSpec& c : StandardTrajectoryColumns()) columns.push_back(std::move(c));
   return columns;
 }
 
@@ -173,7 +173,7 @@ std::vector<DatasetSpec> ParseDatasets(const YAML::Node& list, const fs::path& f
     const std::string ctx = "datasets[" + std::to_string(i) + "].";
     CheckKeys(d,
               {"name", "generate", "sequence", "format", "camera", "overrides", "sweep",
-               "max_frames"},
+               "max_frames", "pose_source"},
               file, ctx);
     DatasetSpec base;
     if (!d["name"]) Fail(file, d, ctx + "name is required");
@@ -219,6 +219,20 @@ std::vector<DatasetSpec> ParseDatasets(const YAML::Node& list, const fs::path& f
       if (n < 0) Fail(file, d["max_frames"], ctx + "max_frames must be ≥ 0");
       base.max_frames = static_cast<std::size_t>(n);
     }
+    if (d["pose_source"]) {
+      const std::string source = As<std::string>(d["pose_source"], file, ctx + "pose_source");
+      if (source != "groundtruth" && source != "odometry") {
+        Fail(file, d["pose_source"],
+             ctx + "pose_source '" + source + "' (expected groundtruth or odometry)");
+      }
+      base.pose_source = ParsePoseSource(source);
+    }
+    if (base.pose_source == PoseSource::kOdometry && !base.sequence.empty() &&
+        !fs::is_regular_file(base.sequence / "odometry.txt")) {
+      Fail(file, d["pose_source"],
+           ctx + "pose_source: odometry needs " + (base.sequence / "odometry.txt").string() +
+               " (a reefmap sequence generated with pose_drift)");
+    }
     base.overrides = d["overrides"] ? DeepCopy(d["overrides"]) : YAML::Node(YAML::NodeType::Map);
     if (!base.overrides.IsMap()) Fail(file, d["overrides"], ctx + "overrides must be a mapping");
     if (d["sweep"] && !base.sequence.empty()) {
@@ -229,6 +243,13 @@ std::vector<DatasetSpec> ParseDatasets(const YAML::Node& list, const fs::path& f
       v.overrides = DeepCopy(base.overrides);
       for (const auto& [key, value] : assign) v.overrides[key] = value;
       v.name = FolderSafe(base.name + suffix);
+      if (v.pose_source == PoseSource::kOdometry && !v.generate.empty() &&
+          !LoadGeneratorSpec(v.generate, v.overrides, 1).pose_drift) {
+        Fail(file, d["pose_source"],
+             ctx + "pose_source: odometry needs a drifting odometry: give the generator spec " +
+                 v.generate.filename().string() +
+                 " a pose_drift block (or overrides: {pose_drift.translation_sigma_m_per_sqrt_m: …})");
+      }
       out.push_back(std::move(v));
     });
   }
@@ -376,6 +397,8 @@ YAML::Node RunSpec::Resolved() const {
   }
   d["overrides"] = dataset.overrides ? dataset.overrides : YAML::Node(YAML::NodeType::Map);
   d["max_frames"] = dataset.max_frames;
+  // Only a non-default pose source enters the hash, so runs made before the key existed resume.
+  if (dataset.pose_source != PoseSource::kGroundTruth) d["pose_source"] = ToString(dataset.pose_source);
   n["dataset"] = d;
   YAML::Node m;
   m["name"] = method.name;

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "reefmap/core/baselines/pixel_surfel_mapper.h"
 #include "reefmap/core/mapping/surfel_mapper.h"
 #include "reefmap/core/parallelism.h"
 #include "reefmap/datasets/sequence_reader.h"
@@ -43,12 +44,25 @@ bool Wants(const RunSpec& run, const std::string& group) {
   return std::find(run.metrics.begin(), run.metrics.end(), group) != run.metrics.end();
 }
 
-// Keyframe trajectory of a surfel run against ground truth (after pose-graph optimisation).
-void AddTrajectoryMetrics(const Mapper& mapper, MetricsReport* report) {
-  const auto* surfel = dynamic_cast<const SurfelMapper*>(&mapper);
-  if (surfel == nullptr) return;
+// The keyframe graph of a pose-graph mapper (surfel, pixel_surfel), or null.
+const KeyframeGraph* KeyframeGraphOf(const Mapper& mapper) {
+  if (const auto* surfel = dynamic_cast<const SurfelMapper*>(&mapper)) return &surfel->keyframe_graph();
+  if (const auto* pixel = dynamic_cast<const PixelSurfelMapper*>(&mapper)) {
+    return &pixel->surfel_mapper().keyframe_graph();
+  }
+  return nullptr;
+}
+
+// /ate_input: the poses the mapper was given against ground truth (every integrated frame);
+// /ate, /rpe: a pose-graph mapper's keyframes after its last optimisation. Mappers without a
+// keyframe graph get no /ate: they map with the input poses, whose error /ate_input is.
+void AddTrajectoryMetrics(const Mapper& mapper, const std::vector<StampedPose>& input_truth,
+                          const std::vector<StampedPose>& input_estimate, MetricsReport* report) {
+  if (input_estimate.size() >= 3) report->ate_input = ComputeAte(input_truth, input_estimate, AteOptions{});
+  const KeyframeGraph* graph = KeyframeGraphOf(mapper);
+  if (graph == nullptr) return;
   std::vector<StampedPose> estimate, truth;
-  for (const Keyframe& k : surfel->keyframe_graph().keyframes()) {
+  for (const Keyframe& k : graph->keyframes()) {
     if (!k.T_W_K_gt) continue;
     estimate.push_back({k.stamp, k.T_W_K});
     truth.push_back({k.stamp, *k.T_W_K_gt});
@@ -116,6 +130,7 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   SequenceReadOptions read_options;
   read_options.format = ParseSequenceFormat(run.dataset.format);
   read_options.camera_preset = run.dataset.camera;
+  read_options.pose_source = run.dataset.pose_source;
   auto reader = OpenSequence(sequence, read_options);
   const SequenceInfo& info = reader->info();
   const OptionsSource source{run.dataset.generate.empty() ? sequence : run.dataset.generate,
@@ -126,6 +141,7 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   RunStaging staging(runs_root, run, replace_existing);
   YAML::Node resolved = run.Resolved();
   resolved["dataset"]["sequence_folder"] = sequence.string();
+  resolved["dataset"]["pose_source"] = ToString(run.dataset.pose_source);
   resolved["method"]["options"] = created.resolved["options"];
   resolved["method"]["semantics"] = created.resolved["semantics"];
   YAML::Node resolved_segmentation;
@@ -144,9 +160,14 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   map_options.max_frames = run.dataset.max_frames;
   map_options.show_progress = false;
   map_options.prepare_frame = [&](Frame* f) { return ApplySegmentationSource(segmentation_source, f); };
-  if (evaluate_segmentation) {
-    map_options.on_frame = [&](const Frame& f) { segmentation.Add(f); };
-  }
+  // The poses every mapper of the dataset is given, and the exact ones beside them (the
+  // frame's own pose when the pose source is ground truth).
+  std::vector<StampedPose> input_truth, input_estimate;
+  map_options.on_frame = [&](const Frame& f) {
+    if (evaluate_segmentation) segmentation.Add(f);
+    input_estimate.push_back({f.stamp, f.T_W_C});
+    input_truth.push_back({f.stamp, f.T_W_C_gt ? *f.T_W_C_gt : f.T_W_C});
+  };
   const MapSequenceResult result = MapSequence(*reader, *created.mapper, map_options);
 
   MetricsReport report;
@@ -177,7 +198,9 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
     }
   }
   if (evaluate_segmentation) report.frame_segmentation = segmentation.Result();
-  if (Wants(run, "trajectory")) AddTrajectoryMetrics(*created.mapper, &report);
+  if (Wants(run, "trajectory")) {
+    AddTrajectoryMetrics(*created.mapper, input_truth, input_estimate, &report);
+  }
 
   WriteMetricsJson(staging.folder() / "metrics.json", report);
   WriteTimingsCsv(staging.folder() / "timings.csv", timings);

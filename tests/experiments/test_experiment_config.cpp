@@ -196,6 +196,58 @@ TEST(ExperimentConfig, SequenceDatasetCameraIsAPresetOrAFileBesideTheConfig) {
       {"exp.yaml:3", "camera applies to sequence datasets"});
 }
 
+TEST(ExperimentConfig, PoseSourceChoosesTheTrajectoryAndEntersTheRunHash) {
+  TempDir dir;
+  WriteTextFile(dir / "drifting.yaml",
+                "scene: flat_seabed\npose_drift: {translation_sigma_m_per_sqrt_m: 0.01}\n");
+  const auto config = [&](const std::string& dataset) {
+    return WriteConfig(dir, "experiment: x\ndatasets:\n  - " + dataset +
+                                "\nmethods:\n  - {mapper: voxel}\n  - {mapper: surfel}\n");
+  };
+  const ExperimentConfig plain = LoadExperimentConfig(config("{name: a, generate: drifting.yaml}"), kMappers);
+  EXPECT_EQ(plain.datasets[0].pose_source, PoseSource::kGroundTruth) << "the default";
+  const ExperimentConfig explicit_gt = LoadExperimentConfig(
+      config("{name: a, generate: drifting.yaml, pose_source: groundtruth}"), kMappers);
+  EXPECT_EQ(explicit_gt.Runs()[0].Hash(), plain.Runs()[0].Hash())
+      << "spelling out the default must not re-run old runs";
+  EXPECT_FALSE(plain.Runs()[0].Resolved()["dataset"]["pose_source"].IsDefined());
+
+  const ExperimentConfig odometry = LoadExperimentConfig(
+      config("{name: a, generate: drifting.yaml, pose_source: odometry}"), kMappers);
+  ASSERT_EQ(odometry.Runs().size(), 2u);
+  for (const RunSpec& run : odometry.Runs()) {
+    SCOPED_TRACE(run.method.name);
+    EXPECT_EQ(run.dataset.pose_source, PoseSource::kOdometry) << "every method of the dataset";
+    EXPECT_EQ(run.Resolved()["dataset"]["pose_source"].as<std::string>(), "odometry");
+  }
+  EXPECT_NE(odometry.Runs()[0].Hash(), plain.Runs()[0].Hash());
+  EXPECT_NE(odometry.Runs()[1].Hash(), plain.Runs()[1].Hash());
+
+  // A bad value, and odometry where there is none, name the file and the line.
+  ExpectInputError(
+      [&] { LoadExperimentConfig(config("{name: a, generate: drifting.yaml, pose_source: vio}"), kMappers); },
+      {"exp.yaml:3", "datasets[0].pose_source 'vio'", "groundtruth or odometry"});
+  ExpectInputError(
+      [&] { LoadExperimentConfig(config("{name: a, generate: drifting.yaml, pose_source: [odometry]}"), kMappers); },
+      {"exp.yaml:3", "pose_source has the wrong type"});
+  ExpectInputError(
+      [&] { LoadExperimentConfig(config("{name: a, generate: scene.yaml, pose_source: odometry}"), kMappers); },
+      {"exp.yaml:3", "pose_source: odometry", "scene.yaml", "pose_drift"});
+  // An override that adds the drift is enough.
+  const ExperimentConfig overridden = LoadExperimentConfig(
+      config("{name: a, generate: scene.yaml, pose_source: odometry, "
+             "overrides: {pose_drift.yaw_sigma_rad_per_sqrt_m: 0.001}}"),
+      kMappers);
+  EXPECT_EQ(overridden.datasets[0].pose_source, PoseSource::kOdometry);
+  fs::create_directories(dir / "seq");
+  ExpectInputError(
+      [&] {
+        LoadExperimentConfig(config("{name: a, sequence: " + (dir / "seq").string() + ", pose_source: odometry}"),
+                             kMappers);
+      },
+      {"exp.yaml:3", "odometry.txt"});
+}
+
 RunSpec SmallRun(std::uint64_t seed, double resolution) {
   RunSpec r;
   r.experiment = "e";

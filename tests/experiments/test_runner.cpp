@@ -1,10 +1,13 @@
 // The experiment runner end to end on a tiny generated room: resume, shards, stale folders.
 
+#include <cmath>
+#include <map>
 #include <regex>
 #include <set>
 
 #include <gtest/gtest.h>
 
+#include "reefmap/eval/report/metrics_report.h"
 #include "reefmap/experiments/mapper_registry.h"
 #include "reefmap/experiments/runner.h"
 #include "support/expect_error.h"
@@ -19,15 +22,22 @@ using testing::ExpectInputError;
 using testing::TempDir;
 using testing::WriteTextFile;
 
-// 6 frames of the indoor room at 80x60, and a config of two methods × two seeds.
-fs::path WriteTinyExperiment(const TempDir& dir, double voxel_size_m = 0.1) {
-  WriteTextFile(dir / "room.yaml", R"(
+// The indoor room at 80x60 seen from an orbit of `frames` frames and `revolutions` turns, with
+// `extra` appended to the spec.
+void WriteTinyRoom(const fs::path& file, int frames, double revolutions, const std::string& extra = "") {
+  WriteTextFile(file, R"(
 scene: indoor_room
 scene_options: {blue_objects: 2, other_objects: 2}
 seed: 1
 camera: {fx: 66, fy: 66, cx: 39.5, cy: 29.5, width: 80, height: 60}
-trajectory: {type: orbit, frames: 6, rate_hz: 10, centre_m: [0, 0, 0.3], radius_m: 1.5, height_above_m: 1.0, revolutions: 0.25}
-)");
+trajectory: {type: orbit, frames: )" + std::to_string(frames) +
+                        ", rate_hz: 10, centre_m: [0, 0, 0.3], radius_m: 1.5, height_above_m: 1.0, revolutions: " +
+                        std::to_string(revolutions) + "}\n" + extra);
+}
+
+// 6 frames of the indoor room, and a config of two methods × two seeds.
+fs::path WriteTinyExperiment(const TempDir& dir, double voxel_size_m = 0.1) {
+  WriteTinyRoom(dir / "room.yaml", 6, 0.25);
   WriteTextFile(dir / "exp.yaml", R"(
 experiment: tiny
 datasets:
@@ -205,6 +215,83 @@ TEST(Runner, RefusesARunFolderFromADifferentConfig) {
   const RunnerSummary s = RunExperiment(changed, replace);
   EXPECT_EQ(s.completed, 2u) << "only the changed voxel runs are redone";
   EXPECT_EQ(s.skipped, 2u);
+}
+
+// A small room circled twice from drifting odometry: the same poses for every mapper, and the
+// pose graph's loop closures pull the keyframes back towards the truth.
+fs::path WriteDriftExperiment(const TempDir& dir) {
+  WriteTinyRoom(dir / "room.yaml", 40, 2.0,
+                "pose_drift: {translation_sigma_m_per_sqrt_m: 0.003, yaw_sigma_rad_per_sqrt_m: 0.01}\n");
+  WriteTextFile(dir / "exp.yaml", R"(
+experiment: drift
+definitions:
+  surfel: &surfel
+    superpixels: {grid_size_px: 4, min_valid_depth_pixels: 8}
+    odometry_translation_sigma_m: 0.001            # the drift model's σ per edge
+    odometry_translation_sigma_m_per_sqrt_m: 0.003
+    odometry_rotation_sigma_deg: 0.01
+    odometry_rotation_sigma_deg_per_sqrt_m: 0.57
+datasets:
+  - {name: odometry, generate: room.yaml, pose_source: odometry}
+  - {name: exact, generate: room.yaml}
+methods:
+  - {name: loops, mapper: surfel, options: {<<: *surfel, loop_closure: {enabled: true}}}
+  - {name: no_loops, mapper: surfel, options: {<<: *surfel, loop_closure: {enabled: false}}}
+  - {name: voxel, mapper: voxel, options: {voxel_size_m: 0.1, truncation_distance_m: 0.3}}
+seeds: [1]
+metrics: [trajectory]
+)");
+  return dir / "exp.yaml";
+}
+
+std::map<std::string, double> ReadMetrics(const fs::path& run) {
+  const std::string file = (run / "metrics.json").string();
+  const auto flat = FlattenMetricsJson(testing::ReadTextFile(file), file);
+  return {flat.begin(), flat.end()};
+}
+
+TEST(Runner, OdometryPoseSourceFeedsEveryMapperAndScoresInputAndKeyframeAte) {
+  TempDir dir;
+  const ExperimentConfig config = LoadExperimentConfig(WriteDriftExperiment(dir), MapperNames());
+  const RunnerSummary summary = RunExperiment(config, Quiet(dir / "runs"));
+  ASSERT_TRUE(summary.failures.empty()) << summary.failures.front();
+  const fs::path root = dir / "runs" / "drift";
+  const std::string input = "/ate_input/translation_error_m/rmse";
+  const std::string keyframes = "/ate/translation_error_m/rmse";
+  const auto loops = ReadMetrics(root / "odometry" / "loops" / "1");
+  const auto no_loops = ReadMetrics(root / "odometry" / "no_loops" / "1");
+  const auto voxel = ReadMetrics(root / "odometry" / "voxel" / "1");
+  ASSERT_TRUE(loops.count(input) && no_loops.count(input) && voxel.count(input));
+  EXPECT_GT(loops.at(input), 0.01) << "the odometry must drift for the test to mean anything";
+  EXPECT_EQ(loops.at(input), no_loops.at(input)) << "every mapper gets the same poses";
+  EXPECT_EQ(loops.at(input), voxel.at(input));
+  EXPECT_EQ(voxel.count(keyframes), 0u) << "no keyframes, no keyframe ATE (not 0)";
+  ASSERT_TRUE(loops.count(keyframes) && no_loops.count(keyframes));
+  EXPECT_GT(loops.at("/ate/num_pairs"), 10.0);
+  // Without loops the keyframes keep the odometry's error; with them the graph removes most of it.
+  EXPECT_GT(no_loops.at(keyframes), 0.5 * no_loops.at(input));
+  EXPECT_LT(loops.at(keyframes), 0.5 * loops.at(input))
+      << "input ATE " << loops.at(input) << " m, optimised keyframes " << loops.at(keyframes);
+  EXPECT_LT(loops.at(keyframes), 0.5 * no_loops.at(keyframes));
+  const YAML::Node resolved =
+      YAML::LoadFile((root / "odometry" / "voxel" / "1" / "config.resolved.yaml").string());
+  EXPECT_EQ(resolved["dataset"]["pose_source"].as<std::string>(), "odometry");
+
+  // From ground truth the input error is zero by construction, and stays absent for the voxels'
+  // keyframes.
+  const auto exact = ReadMetrics(root / "exact" / "voxel" / "1");
+  EXPECT_LT(exact.at(input), 1e-9);
+  EXPECT_EQ(exact.count(keyframes), 0u);
+  EXPECT_EQ(YAML::LoadFile((root / "exact" / "voxel" / "1" / "config.resolved.yaml").string())["dataset"]
+                ["pose_source"].as<std::string>(),
+            "groundtruth");
+
+  // The default table carries both trajectory columns.
+  const ResultsTable table = CollectResultsTable({dir / "runs"});
+  std::vector<std::string> names;
+  for (const TableColumn& c : table.columns) names.push_back(c.name);
+  EXPECT_NE(std::find(names.begin(), names.end(), "input ATE"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "keyframe ATE"), names.end());
 }
 
 }  // namespace

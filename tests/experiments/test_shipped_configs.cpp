@@ -29,7 +29,7 @@ TEST(ShippedConfigs, EverySceneSpecLoads) {
 }
 
 TEST(ShippedConfigs, EveryExperimentLoadsAndExpands) {
-  for (const char* name : {"quickstart.yaml", "comparison.yaml", "thesis_fig45.yaml"}) {
+  for (const char* name : {"quickstart.yaml", "comparison.yaml", "thesis_fig45.yaml", "drift.yaml"}) {
     SCOPED_TRACE(name);
     const ExperimentConfig c = LoadExperimentConfig(kConfigs / name, MapperNames());
     EXPECT_FALSE(c.Runs().empty());

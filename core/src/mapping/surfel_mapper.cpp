@@ -31,6 +31,14 @@ Status SurfelMapperOptions::Validate() const {
   if (!(odometry_rotation_sigma_deg > 0.0 && std::isfinite(odometry_rotation_sigma_deg))) {
     return Status::Error("odometry_rotation_sigma_deg must be > 0");
   }
+  if (!(odometry_translation_sigma_m_per_sqrt_m >= 0.0 &&
+        std::isfinite(odometry_translation_sigma_m_per_sqrt_m))) {
+    return Status::Error("odometry_translation_sigma_m_per_sqrt_m must be >= 0");
+  }
+  if (!(odometry_rotation_sigma_deg_per_sqrt_m >= 0.0 &&
+        std::isfinite(odometry_rotation_sigma_deg_per_sqrt_m))) {
+    return Status::Error("odometry_rotation_sigma_deg_per_sqrt_m must be >= 0");
+  }
   if (disc_mesh_segments < 3) return Status::Error("disc_mesh_segments must be >= 3");
   return Status::Ok();
 }
@@ -178,8 +186,14 @@ double SurfelMapper::AddKeyframe(const Frame& frame, const SE3d& T_W_C) {
     edge.to = current_keyframe_;
     edge.type = EdgeType::kSequential;
     edge.T_from_to = Inverse(graph_[previous].T_W_K_odom) * keyframe.T_W_K_odom;
-    edge.translation_sigma_m = options_.odometry_translation_sigma_m;
-    edge.rotation_sigma_rad = options_.odometry_rotation_sigma_deg * kDegToRad;
+    const double distance_m = edge.T_from_to.translation().norm();
+    const auto sigma = [distance_m](double fixed, double per_sqrt_m) {
+      return std::sqrt(fixed * fixed + per_sqrt_m * per_sqrt_m * distance_m);
+    };
+    edge.translation_sigma_m = sigma(options_.odometry_translation_sigma_m,
+                                     options_.odometry_translation_sigma_m_per_sqrt_m);
+    edge.rotation_sigma_rad = sigma(options_.odometry_rotation_sigma_deg,
+                                    options_.odometry_rotation_sigma_deg_per_sqrt_m) * kDegToRad;
     graph_.AddEdge(edge);
   }
 

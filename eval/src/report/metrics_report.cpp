@@ -200,6 +200,7 @@ std::string MetricsToJson(const MetricsReport& report) {
   }
   if (report.class_area) j["class_area"] = ToJson(*report.class_area);
   if (report.runtime) j["runtime"] = ToJson(*report.runtime);
+  if (report.ate_input) j["ate_input"] = ToJson(*report.ate_input);
   if (report.ate) j["ate"] = ToJson(*report.ate);
   if (report.rpe) j["rpe"] = ToJson(*report.rpe);
   if (report.navigation) j["navigation"] = ToJson(*report.navigation);

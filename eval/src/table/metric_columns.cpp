@@ -26,6 +26,14 @@ std::vector<MetricColumnSpec> StandardMapColumns() {
   };
 }
 
+std::vector<MetricColumnSpec> StandardTrajectoryColumns() {
+  constexpr auto kLower = MetricDirection::kLowerIsBetter;
+  return {
+      {{"input ATE", "cm", kLower, 2}, "/ate_input/translation_error_m/rmse", 100.0},
+      {{"keyframe ATE", "cm", kLower, 2}, "/ate/translation_error_m/rmse", 100.0},
+  };
+}
+
 RunGroup AverageSeedsOverDatasets(const std::string& method,
                                   const std::vector<DatasetSeedRun>& runs) {
   // seed → dataset → metrics, both in sorted order.

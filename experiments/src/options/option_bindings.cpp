@@ -103,6 +103,8 @@ void BindSurfelPipeline(FieldBinder& b, SurfelMapperOptions& o) {
   b.Field("optimize_in_finish", o.optimize_in_finish);
   b.Field("odometry_translation_sigma_m", o.odometry_translation_sigma_m);
   b.Field("odometry_rotation_sigma_deg", o.odometry_rotation_sigma_deg);
+  b.Field("odometry_translation_sigma_m_per_sqrt_m", o.odometry_translation_sigma_m_per_sqrt_m);
+  b.Field("odometry_rotation_sigma_deg_per_sqrt_m", o.odometry_rotation_sigma_deg_per_sqrt_m);
   b.Field("disc_mesh_segments", o.disc_mesh_segments);
 }
 

@@ -322,6 +322,75 @@ TEST(SurfelMapper, SameSeedGivesTheSameMapWithNoisyLoopClosures) {
   EXPECT_EQ(a.mean_plane_distance_m, b.mean_plane_distance_m);
 }
 
+// Deformation (the pose graph moves each keyframe, every surfel moves with the keyframe it is
+// attached to) together with eq. 4.3's S_i ← S_iⁿ: a surfel created in one keyframe and fused
+// in a later one belongs to the later one, so an optimisation moves it by that keyframe's
+// correction. Frames after an optimisation are integrated at corrected poses.
+TEST(SurfelMapper, FusedSurfelsMoveWithTheirLatestKeyframeAndLaterFramesAreCorrected) {
+  const PinholeCamera camera = SmallCamera();
+  SurfelMapperOptions options;
+  options.loop_closure.max_distance_m = 0.4;
+  options.keyframes.min_translation_m = 0.25;
+  SurfelMapper mapper(camera, ClassList(), options, 99);
+  const CircleRun run = MakeCircleRun(100, 140);
+  std::size_t checked = 0, fused_later = 0, optimising_frames = 0;
+  double odom_error_sum = 0.0, used_error_sum = 0.0;
+  std::size_t corrected_frames = 0;
+  for (std::size_t i = 0; i < run.gt.size(); ++i) {
+    // The map and the keyframe poses before this frame.
+    struct Before {
+      Eigen::Vector3d p_W;
+      KeyframeId keyframe, created;
+    };
+    std::vector<std::pair<SurfelSlot, Before>> surfels;
+    mapper.surfel_map().ForEachLive([&](SurfelSlot slot, const Surfel& s) {
+      surfels.push_back({slot, {s.p_W.cast<double>(), s.keyframe, s.created_keyframe}});
+    });
+    std::vector<SE3d> T_W_K_before;
+    for (const Keyframe& k : mapper.keyframe_graph().keyframes()) T_W_K_before.push_back(k.T_W_K);
+    const std::size_t optimisations = mapper.summary().optimisations;
+
+    Frame frame = PosedFrame(i, run.odom[i], camera);
+    frame.T_W_C_gt = run.gt[i];
+    const SuperpixelImage sp = MakePlaneSuperpixels(camera, run.gt[i], Eigen::Vector3d(0, 0, 1), 0.0, 8);
+    ASSERT_TRUE(mapper.IntegrateSuperpixels(frame, sp).status.ok());
+    if (optimisations > 0) {
+      odom_error_sum += (run.odom[i].translation() - run.gt[i].translation()).norm();
+      used_error_sum += (mapper.last_T_W_C().translation() - run.gt[i].translation()).norm();
+      ++corrected_frames;
+    }
+    if (mapper.summary().optimisations == optimisations) continue;
+    ++optimising_frames;
+
+    // Surfels this frame fused or created moved again after the deformation: leave them out.
+    std::vector<char> touched(mapper.surfel_map().capacity(), 0);
+    for (const SurfelObservation& o : mapper.last_observations()) touched[o.slot] = 1;
+    const KeyframeGraph& graph = mapper.keyframe_graph();
+    const auto correction = [&](KeyframeId k) { return graph[k].T_W_K * Inverse(T_W_K_before[k]); };
+    for (const auto& [slot, before] : surfels) {
+      if (!mapper.surfel_map().IsLive(slot) || touched[slot]) continue;
+      const Surfel& s = mapper.surfel_map()[slot];
+      ASSERT_EQ(s.created_keyframe, before.created) << "slot " << slot << " was reused";
+      const Eigen::Vector3d expected = correction(before.keyframe) * before.p_W;
+      EXPECT_LT((s.p_W.cast<double>() - expected).norm(), 1e-4) << "slot " << slot;
+      ++checked;
+      const Eigen::Vector3d with_creator = correction(before.created) * before.p_W;
+      if (before.keyframe != before.created && (with_creator - expected).norm() > 0.005) {
+        ++fused_later;  // following its creation keyframe would have put it elsewhere
+        EXPECT_EQ(before.keyframe, s.last_update_keyframe) << "attached to its latest fusion";
+      }
+    }
+  }
+  EXPECT_GT(optimising_frames, 0u);
+  EXPECT_GT(checked, 1000u);
+  EXPECT_GT(fused_later, 100u) << "surfels fused in a later keyframe must be re-attached to it";
+  ASSERT_GT(corrected_frames, 10u);
+  EXPECT_LT(used_error_sum, 0.5 * odom_error_sum)
+      << "frames after an optimisation must be integrated at corrected poses (mean error "
+      << used_error_sum / corrected_frames << " m against the odometry's "
+      << odom_error_sum / corrected_frames << " m)";
+}
+
 TEST(SurfelMapper, LastObservationsNameFusedAndCreatedSurfels) {
   const PinholeCamera camera = SmallCamera();
   SurfelMapper mapper(camera, ClassList(), SurfelMapperOptions());

@@ -12,6 +12,9 @@
 //       overrides: {trajectory.frames: 40} # optional, dotted keys into the generator spec
 //       sweep: {depth_noise.preset: [none, kinect_v1]}   # optional matrix axes
 //       max_frames: 0                      # optional cap (0 = all)
+//       pose_source: groundtruth           # or odometry: the drifting odometry.txt (a generator
+//       # spec with pose_drift, or a reefmap sequence that has the file); every method of the
+//       # dataset gets these poses, metrics.json scores them as /ate_input
 //   methods:
 //     - name: octomap
 //       mapper: octomap                    # registry name
@@ -37,6 +40,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "reefmap/datasets/sequence_reader.h"
 #include "reefmap/eval/table/metric_columns.h"
 
 namespace reefmap {
@@ -49,6 +53,7 @@ struct DatasetSpec {
   std::string camera;                // for `sequence`: camera preset name or file; empty = format's
   YAML::Node overrides;              // map of dotted keys → values applied to the generator spec
   std::size_t max_frames = 0;        // 0 = all frames
+  PoseSource pose_source = PoseSource::kGroundTruth;  // which trajectory gives Frame::T_W_C
 };
 
 struct MethodSpec {
@@ -80,7 +85,8 @@ struct TableSpec {
   std::vector<MetricColumnSpec> columns; // empty = DefaultTableColumns()
 };
 
-// The standard columns of `reefmap run` / `table`: StandardMapColumns() and the keyframe ATE.
+// The standard columns of `reefmap run` / `table`: StandardMapColumns() and
+// StandardTrajectoryColumns() (the ATE of the poses given and of the optimised keyframes).
 std::vector<MetricColumnSpec> DefaultTableColumns();
 // Header names of DefaultTableColumns(), the names `table.metrics` accepts.
 std::vector<std::string> TableColumnNames();

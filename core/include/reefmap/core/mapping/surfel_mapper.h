@@ -44,9 +44,14 @@ struct SurfelMapperOptions {
   PoseGraphOptimizerOptions optimizer;
   bool optimize_on_loop_closure = true;  // optimise + deform as soon as a loop is closed
   bool optimize_in_finish = true;        // optimise + deform in Finish() if loops were added since
-  // Assumed odometry noise between consecutive keyframes (σ of the sequential edges).
+  // Assumed odometry noise between consecutive keyframes (σ of each sequential edge's translation
+  // and rotation-vector components): σ² = σ_fixed² + σ_walk²·Δs, with Δs the odometry distance
+  // between the two keyframes in metres. The per-√m terms match a random-walk drift (as
+  // pose_drift generates: σ per √m travelled); with them 0 every edge gets the fixed σ.
   double odometry_translation_sigma_m = 0.01;
   double odometry_rotation_sigma_deg = 0.5;
+  double odometry_translation_sigma_m_per_sqrt_m = 0.0;
+  double odometry_rotation_sigma_deg_per_sqrt_m = 0.0;
   int disc_mesh_segments = 8;  // polygon corners per surfel in ExportMesh()
   // Label fusion per surfel (thesis §4.4). Active when the class list has ≥ 2 classes, whose size
   // then replaces semantics.num_classes. Frames without labels or probabilities leave the

@@ -3,7 +3,7 @@
 // result struct lives in metrics_report.cpp and nowhere else.
 //
 // Layout: one object per present metric ("geometry", "map_semantics", "frame_segmentation",
-// "class_area", "runtime", "ate", "rpe", "navigation"); per-class entries are keyed by class
+// "class_area", "runtime", "ate_input", "ate", "rpe", "navigation"); per-class entries are keyed by class
 // name, thresholds by τ in metres ("0.01"), stages by stage name, so that JSON pointers such as
 // "/geometry/thresholds/0.02/completeness" or "/map_semantics/area_weighted/mean_iou" name one
 // number stably. NaN and infinity are written as null.
@@ -38,6 +38,10 @@ struct MetricsReport {
   std::optional<FrameSegmentationResult> frame_segmentation;
   std::optional<ClassAreaResult> class_area;
   std::optional<RuntimeResult> runtime;
+  // ATE of the poses the mapper was given (its input trajectory, every integrated frame).
+  std::optional<AteResult> ate_input;
+  // ATE and RPE of a pose-graph mapper's keyframes after its last optimisation; absent for
+  // mappers without keyframes (they map with the input poses, whose error is ate_input).
   std::optional<AteResult> ate;
   std::optional<RpeResult> rpe;
   std::optional<NavigationMetrics> navigation;

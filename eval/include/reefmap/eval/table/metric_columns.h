@@ -21,6 +21,12 @@ struct MetricColumnSpec {
 // frames per second, map size (MiB) and peak RSS (MiB).
 std::vector<MetricColumnSpec> StandardMapColumns();
 
+// The trajectory columns (cm, RMSE after SE(3) alignment, metrics.json's /ate_input and /ate):
+// "input ATE", the poses the mapper was given (the dataset's pose source, the same for every
+// method of a dataset), and "keyframe ATE", a pose-graph mapper's keyframes after its last
+// optimisation (a dash for mappers without keyframes).
+std::vector<MetricColumnSpec> StandardTrajectoryColumns();
+
 // One table row's runs: its keys and, per seed, the flattened metrics of that run
 // (FlattenMetricsJson).
 struct RunGroup {
