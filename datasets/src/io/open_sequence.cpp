@@ -325,6 +325,10 @@ std::unique_ptr<SequenceReader> OpenSequence(const fs::path& folder,
   if (!fs::is_directory(folder)) throw InputError(folder.string() + ": sequence folder not found");
   SequenceFormat format = options.format;
   if (format == SequenceFormat::kAuto) format = DetectSequenceFormat(folder);
+  if (options.pose_source == PoseSource::kOdometry && format != SequenceFormat::kReefmap) {
+    throw InputError(folder.string() + ": pose source 'odometry' needs a reefmap sequence (this is " +
+                     ToString(format) + ", which has only its ground-truth trajectory)");
+  }
   switch (format) {
     case SequenceFormat::kReefmap:
       return OpenReefmap(folder, options);

@@ -171,6 +171,9 @@ TEST(BadInput, OdometryRequestedButAbsent) {
   SequenceReadOptions o;
   o.pose_source = PoseSource::kOdometry;
   ExpectInputError([&] { OpenSequence(seq, o); }, {"odometry.txt", "needs this file"});
+  // TUM and ICL-NUIM recordings carry only their ground truth: odometry is refused, not replaced.
+  testing::WriteTumFixture(dir / "tum");
+  ExpectInputError([&] { OpenSequence(dir / "tum", o); }, {"tum", "pose source 'odometry'", "reefmap sequence"});
 }
 
 TEST(BadInput, IclRawDepthWithTooFewValuesAndPoseWithoutDirection) {
