@@ -14,6 +14,18 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(REEFMAP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(REEFMAP_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(REEFMAP_WITH_OPEN3D "Build the Open3D TSDF peer when libopen3d-dev is present" ON)
+# Hardening builds (scripts/sanitize_and_fuzz.sh): AddressSanitizer + UndefinedBehaviorSanitizer
+# for the whole tree, and the libFuzzer harnesses of tests/fuzz/ (clang only).
+option(REEFMAP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(REEFMAP_FUZZ "Build the libFuzzer harnesses of tests/fuzz/ (needs clang)" OFF)
+if(REEFMAP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(REEFMAP_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "REEFMAP_FUZZ=ON needs clang (libFuzzer): configure with CXX=clang++")
+endif()
 
 find_program(REEFMAP_CCACHE ccache)
 if(REEFMAP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)

@@ -19,6 +19,15 @@ list(REMOVE_DUPLICATES test_dirs)
 foreach(d ${test_dirs})
   reefmap_add_test_dir(${d} reefmap::experiments)
 endforeach()
+# The fuzz targets' replay test (tests/fuzz/test_fuzz_corpus.cpp) runs the targets themselves;
+# with REEFMAP_FUZZ the libFuzzer binaries are built from the same targets.
+if(TARGET test_fuzz)
+  target_sources(test_fuzz PRIVATE fuzz/fuzz_targets.cpp)
+  target_include_directories(test_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/datasets/src)
+endif()
+if(REEFMAP_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 # CLI tests run the built binary.
 if(TARGET test_apps)
   add_dependencies(test_apps reefmap)

@@ -1,6 +1,9 @@
 #pragma once
 // Every CLI verb registers itself here, explicitly, from main.cpp (no static registration).
 
+#include <string>
+#include <vector>
+
 #include <CLI/CLI.hpp>
 
 namespace reefmap::cli {
@@ -9,6 +12,11 @@ namespace reefmap::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInputError = 1;  // bad file, bad config, bad frame
 inline constexpr int kExitUsage = 2;       // bad command line (CLI11 reports it)
+inline constexpr int kExitInterrupted = 130;  // Ctrl-C / SIGTERM: stopped after cleaning up
+
+// The repeatable `--limit name=value` option of every verb that can run long (limits.h); the
+// verb calls SetLimitsFromCommandLine(*settings) before it starts.
+void AddLimitOption(CLI::App* cmd, std::vector<std::string>* settings);
 
 // Each Register* adds one subcommand; its callback stores the verb's exit code in *exit_code.
 void RegisterInfoCommand(CLI::App& app, int* exit_code);

@@ -10,6 +10,10 @@
 
 #include "commands/commands.h"
 #include "reefmap/core/status.h"
+#include "reefmap/datasets/io/output_path.h"
+#include "reefmap/datasets/io/yaml_load.h"
+#include "reefmap/experiments/interrupt.h"
+#include "reefmap/experiments/limits.h"
 #include "reefmap/experiments/generate/generate_sequence.h"
 
 namespace reefmap::cli {
@@ -22,6 +26,7 @@ struct GenerateArgs {
   bool overwrite = false;
   bool quiet = false;
   std::vector<std::string> sets;
+  std::vector<std::string> limits;
 };
 
 // "--set depth_noise.preset=none" → overrides["depth_noise.preset"] = none (value parsed as YAML).
@@ -32,16 +37,15 @@ YAML::Node ParseOverrides(const std::vector<std::string>& sets) {
     if (eq == std::string::npos || eq == 0) {
       throw InputError("--set '" + s + "' must have the form key=value (e.g. depth_noise.preset=none)");
     }
-    try {
-      overrides[s.substr(0, eq)] = YAML::Load(s.substr(eq + 1));
-    } catch (const YAML::Exception& e) {
-      throw InputError("--set '" + s + "': the value is not valid YAML: " + e.msg);
-    }
+    overrides[s.substr(0, eq)] = ParseYamlStrict(s.substr(eq + 1), "--set '" + s + "'");
   }
   return overrides;
 }
 
 int RunGenerate(const GenerateArgs& a) {
+  SetLimitsFromCommandLine(a.limits);
+  InstallInterruptHandlers();
+  ProtectInputPath(a.spec);
   const GeneratorSpec spec = LoadGeneratorSpec(a.spec, ParseOverrides(a.sets), a.seed);
   GenerateOptions options;
   options.overwrite = a.overwrite;
@@ -70,7 +74,10 @@ void RegisterGenerateCommand(CLI::App& app, int* exit_code) {
       ->required();
   cmd->add_option("--out", args->out, "Output sequence folder")->required();
   cmd->add_option("--seed", args->seed, "Seed overriding the spec's seed");
-  cmd->add_flag("--overwrite", args->overwrite, "Replace an existing output folder");
+  cmd->add_flag("--overwrite", args->overwrite,
+                "Replace an existing output folder (only one reefmap wrote; never an input, the "
+                "current or home folder)");
+  AddLimitOption(cmd, &args->limits);
   cmd->add_option("--set", args->sets, "Override a spec field: dotted.key=value (repeatable)");
   cmd->add_flag("--quiet", args->quiet, "No progress bar");
   cmd->callback([args, exit_code] { *exit_code = RunGenerate(*args); });

@@ -8,13 +8,18 @@
 #include <vector>
 
 #include "commands/commands.h"
+#include "reefmap/datasets/io/output_path.h"
 #include "reefmap/datasets/io/staged_folder.h"
+#include "reefmap/datasets/io/yaml_load.h"
 #include "reefmap/datasets/sequence_reader.h"
 #include "reefmap/eval/runtime/runtime_metrics.h"
 #include "reefmap/experiments/experiment_config.h"
+#include "reefmap/experiments/interrupt.h"
+#include "reefmap/experiments/limits.h"
 #include "reefmap/experiments/map_outputs.h"
 #include "reefmap/experiments/map_sequence.h"
 #include "reefmap/experiments/mapper_registry.h"
+#include "reefmap/experiments/preflight.h"
 #include "reefmap/experiments/segmentation_source.h"
 
 namespace reefmap::cli {
@@ -34,7 +39,9 @@ struct MapArgs {
   std::string colour_by = "rgb";
   bool per_class = false;
   bool overwrite = false;
+  bool allow_bad_frames = false;
   bool quiet = false;
+  std::vector<std::string> limits;
 };
 
 // The method block: {options: …, semantics: …} from --config, then --set key=value overrides
@@ -43,12 +50,7 @@ YAML::Node MethodBlock(const MapArgs& a) {
   YAML::Node block(YAML::NodeType::Map);
   if (!a.config.empty()) {
     if (!std::filesystem::is_regular_file(a.config)) throw InputError(a.config + ": file not found");
-    try {
-      block = YAML::LoadFile(a.config);
-    } catch (const YAML::ParserException& e) {
-      throw InputError(a.config + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML (" +
-                       e.msg + ")");
-    }
+    block = LoadYamlFileStrict(a.config);
     if (block.IsNull()) block = YAML::Node(YAML::NodeType::Map);
     if (!block.IsMap()) throw InputError(a.config + ": expected a mapping with options/semantics");
     for (const auto& kv : block) {
@@ -69,12 +71,17 @@ YAML::Node MethodBlock(const MapArgs& a) {
         key.rfind("segmentation.", 0) != 0) {
       throw InputError("--set '" + kv + "': key must start with options., semantics. or segmentation.");
     }
-    SetDotted(block, key, YAML::Load(kv.substr(eq + 1)));
+    SetDotted(block, key, ParseYamlStrict(kv.substr(eq + 1), "--set " + key));
   }
   return block;
 }
 
 int RunMap(const MapArgs& a) {
+  SetLimitsFromCommandLine(a.limits);
+  InstallInterruptHandlers();
+  ProtectInputPath(a.sequence);
+  if (!a.config.empty()) ProtectInputPath(a.config);
+  if (!a.camera.empty() && std::filesystem::exists(a.camera)) ProtectInputPath(a.camera);
   SequenceReadOptions read_options;
   read_options.format = ParseSequenceFormat(a.format);
   read_options.pose_source = ParsePoseSource(a.pose_source);
@@ -98,6 +105,13 @@ int RunMap(const MapArgs& a) {
   const SegmentationSourceOptions segmentation = ReadSegmentationSource(
       block["segmentation"], source, info.classes, &resolved_segmentation);
   const MapOutputOptions output_options{ParseColourBy(a.colour_by), a.per_class, true, true};
+  {
+    // Absurd resolutions fail now, not after the machine's memory is gone.
+    ObservedRegion region;
+    region.camera = info.camera;
+    region.frames = a.max_frames > 0 ? std::min(a.max_frames, info.num_frames) : info.num_frames;
+    CheckMapMemory("--method " + a.method, a.method, created.resolved["options"], region, false);
+  }
 
   StagedFolder out(a.out, a.overwrite);
   {
@@ -111,7 +125,11 @@ int RunMap(const MapArgs& a) {
     resolved["options"] = created.resolved["options"];
     resolved["semantics"] = created.resolved["semantics"];
     resolved["segmentation"] = resolved_segmentation;
-    std::ofstream(out.path() / "config.resolved.yaml") << YAML::Dump(resolved) << "\n";
+    const std::filesystem::path file = out.path() / "config.resolved.yaml";
+    std::ofstream stream(file);
+    stream << YAML::Dump(resolved) << "\n";
+    stream.flush();
+    if (!stream) throw InputError(file.string() + ": write failed");
   }
   MapSequenceOptions map_options;
   map_options.max_frames = a.max_frames;
@@ -119,15 +137,23 @@ int RunMap(const MapArgs& a) {
   map_options.progress_label = a.method;
   map_options.prepare_frame = [&](Frame* f) { return ApplySegmentationSource(segmentation, f); };
   const MapSequenceResult result = MapSequence(*reader, *created.mapper, map_options);
+  for (const std::string& p : result.problems) std::cerr << p << "\n";
+  for (const std::string& w : result.warnings) std::cerr << w << "\n";
+  CheckFramePolicy(result, a.allow_bad_frames).WithContext(a.sequence + ": ").ThrowIfError();
 
   std::vector<StageTimings> timings;
   for (const FrameRecord& f : result.frames) timings.push_back(f.timings);
   WriteTimingsCsv(out.path() / "timings.csv", timings);
   WriteMapOutputs(*created.mapper, info.classes, out.path(), output_options);
   {
-    std::ofstream log(out.path() / "log.txt");
-    if (!geometry_only.empty()) log << "note: " << geometry_only << "\n";
+    const std::filesystem::path file = out.path() / "log.txt";
+    std::ofstream log(file);
+    if (!geometry_only.empty()) log << "note: " << geometry_only << "
+";
     for (const std::string& p : result.problems) log << p << "\n";
+    for (const std::string& w : result.warnings) log << w << "\n";
+    log.flush();
+    if (!log) throw InputError(file.string() + ": write failed");
   }
   out.Commit();
 
@@ -144,7 +170,6 @@ int RunMap(const MapArgs& a) {
   }
   std::printf("written    %s\n", out.final_path().string().c_str());
   if (!geometry_only.empty()) std::fprintf(stderr, "note: %s\n", geometry_only.c_str());
-  for (const std::string& p : result.problems) std::cerr << p << "\n";
   return kExitOk;
 }
 
@@ -179,8 +204,13 @@ void RegisterMapCommand(CLI::App& app, int* exit_code) {
       ->check(CLI::IsMember({"rgb", "label", "confidence", "entropy"}))
       ->capture_default_str();
   cmd->add_flag("--per-class", a->per_class, "Also write classes/<name>.ply per fused class");
-  cmd->add_flag("--overwrite", a->overwrite, "Replace an existing output folder");
+  cmd->add_flag("--overwrite", a->overwrite,
+                "Replace an existing output folder (only one reefmap wrote; never an input, the "
+                "current or home folder)");
+  cmd->add_flag("--allow-bad-frames", a->allow_bad_frames,
+                "Map the readable frames when some cannot be read or are rejected (default: fail)");
   cmd->add_flag("--quiet", a->quiet, "No progress bar");
+  AddLimitOption(cmd, &a->limits);
   cmd->callback([a, exit_code] { *exit_code = RunMap(*a); });
 }
 

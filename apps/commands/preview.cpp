@@ -8,6 +8,7 @@
 #include "commands/commands.h"
 #include "reefmap/core/status.h"
 #include "reefmap/datasets/io/image_io.h"
+#include "reefmap/datasets/io/output_path.h"
 #include "reefmap/datasets/sequence_reader.h"
 #include "reefmap/experiments/generate/contact_sheet.h"
 #include "reefmap/experiments/generate/frame_figures.h"
@@ -20,6 +21,7 @@ struct PreviewArgs {
   std::size_t frame = 0;
   std::string out;
   std::string format = "auto";
+  bool overwrite = false;
   ContactSheetOptions sheet;
   std::string panel;                       // empty: the contact sheet
   std::string segmentation = "colour_threshold";
@@ -56,6 +58,8 @@ FramePanelOptions PanelOptions(const PreviewArgs& a, const ClassList& classes) {
 }
 
 int RunPreview(const PreviewArgs& a) {
+  ProtectInputPath(a.folder);
+  CheckOutputFile(a.out, a.overwrite);
   SequenceReadOptions read_options;
   read_options.format = ParseSequenceFormat(a.format);
   std::unique_ptr<SequenceReader> reader = OpenSequence(a.folder, read_options);
@@ -91,6 +95,7 @@ void RegisterPreviewCommand(CLI::App& app, int* exit_code) {
       ->required();
   cmd->add_option("--frame", args->frame, "Frame index (0-based)")->capture_default_str();
   cmd->add_option("--out", args->out, "Output PNG")->required();
+  cmd->add_flag("--overwrite", args->overwrite, "Replace an existing output file");
   cmd->add_option("--format", args->format, "Folder layout")
       ->check(CLI::IsMember({"auto", "reefmap", "tum", "icl"}))
       ->capture_default_str();

@@ -9,6 +9,9 @@
 #include <vector>
 
 #include "commands/commands.h"
+#include "reefmap/datasets/io/output_path.h"
+#include "reefmap/experiments/interrupt.h"
+#include "reefmap/experiments/limits.h"
 #include "reefmap/experiments/mapper_registry.h"
 #include "reefmap/datasets/io/tum_files.h"
 #include "reefmap/experiments/mission_table.h"
@@ -32,6 +35,7 @@ struct RunArgs {
   bool replace_changed = false;
   bool quiet = false;
   bool dry_run = false;
+  std::vector<std::string> limits;
 };
 
 struct TableArgs {
@@ -59,6 +63,9 @@ void NoteEmptyColumns(const ResultsTable& table) {
 }
 
 int RunRun(const RunArgs& a) {
+  SetLimitsFromCommandLine(a.limits);
+  InstallInterruptHandlers();
+  ProtectInputPath(a.config);
   const ExperimentConfig config = LoadExperimentConfig(a.config, MapperNames());
   RunnerOptions options;
   options.runs_root = a.runs;
@@ -71,13 +78,36 @@ int RunRun(const RunArgs& a) {
                DescribeSweepPlan(config.experiment, options.shard, PlanSweep(config, options)).c_str());
   if (a.dry_run) return kExitOk;
   const RunnerSummary s = RunExperiment(config, options);
+  if (s.stale_removed > 0) {
+    std::fprintf(stderr, "note: removed %zu unfinished folder(s) left by processes that died\n",
+                 s.stale_removed);
+  }
   std::fprintf(stderr, "%s: %zu runs in shard %s: %zu run, %zu skipped (complete), %zu failed; %.1f s\n",
                config.experiment.c_str(), s.total, a.shard.c_str(), s.completed, s.skipped,
                s.failures.size(), s.seconds);
   for (const std::string& n : s.notes) std::cerr << "note: " << n << "\n";
+  if (s.done_elsewhere > 0) {
+    std::fprintf(stderr, "note: %zu run(s) were completed by another process on %s meanwhile\n",
+                 s.done_elsewhere, a.runs.c_str());
+  }
+  std::fprintf(stderr, "datasets: %zu generated, %zu reused\n", s.datasets_generated, s.datasets_reused);
   for (const std::string& f : s.failures) std::cerr << "failed: " << f << "\n";
+  if (s.interrupted) {
+    std::string what;
+    for (const std::string& w : s.interrupted_work) what += (what.empty() ? "" : ", ") + w;
+    std::fprintf(stderr,
+                 "stopped: interrupted%s%s; nothing half-written is left, the %zu complete run(s) "
+                 "are kept; run the same command again to resume\n",
+                 what.empty() ? "" : "; removed the unfinished ", what.c_str(),
+                 s.completed + s.skipped);
+    return kExitInterrupted;
+  }
   const std::set<std::string> ids = RunIds(config);
   const int status = s.failures.empty() ? kExitOk : kExitInputError;
+  if (FindCompleteRuns(options.runs_root / config.experiment).empty()) {
+    std::fprintf(stderr, "note: no complete run of %s to tabulate\n", config.experiment.c_str());
+    return status;
+  }
   ResultsTable table;
   try {
     table = CollectResultsTable({options.runs_root / config.experiment}, config.table, &ids);
@@ -141,6 +171,7 @@ void RegisterRunCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--quiet", a->quiet, "No progress bars");
   cmd->add_flag("--dry-run", a->dry_run,
                 "Print the number of runs, this shard's share and the estimated CPU time, then stop");
+  AddLimitOption(cmd, &a->limits);
   cmd->callback([a, exit_code] { *exit_code = RunRun(*a); });
 }
 

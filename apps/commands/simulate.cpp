@@ -5,8 +5,11 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "commands/commands.h"
+#include "reefmap/datasets/io/output_path.h"
+#include "reefmap/experiments/limits.h"
 #include "reefmap/experiments/simulate/simulate.h"
 
 namespace reefmap::cli {
@@ -19,9 +22,12 @@ struct SimulateArgs {
   bool overwrite = false;
   bool no_sequence = false;
   bool quiet = false;
+  std::vector<std::string> limits;
 };
 
 int RunSimulate(const SimulateArgs& a) {
+  SetLimitsFromCommandLine(a.limits);
+  ProtectInputPath(a.mission);
   const MissionConfig config = LoadMissionConfig(a.mission, a.seed);
   SimulateOptions options;
   options.overwrite = a.overwrite;
@@ -54,7 +60,10 @@ void RegisterSimulateCommand(CLI::App& app, int* exit_code) {
       ->required();
   cmd->add_option("--out", args->out, "Output folder")->required();
   cmd->add_option("--seed", args->seed, "Seed overriding the mission's seed");
-  cmd->add_flag("--overwrite", args->overwrite, "Replace an existing output folder");
+  cmd->add_flag("--overwrite", args->overwrite,
+                "Replace an existing output folder (only one reefmap wrote; never an input, the "
+                "current or home folder)");
+  AddLimitOption(cmd, &args->limits);
   cmd->add_flag("--no-sequence", args->no_sequence, "Skip rendering the recorded sequence");
   cmd->add_flag("--quiet", args->quiet, "No progress bar");
   cmd->callback([args, exit_code] { *exit_code = RunSimulate(*args); });

@@ -10,7 +10,9 @@
 
 #include "reefmap/core/status.h"
 #include "reefmap/datasets/io/sequence_metadata.h"
+#include "reefmap/datasets/io/yaml_load.h"
 #include "reefmap/experiments/config_dir.h"
+#include "reefmap/experiments/limits.h"
 #include "reefmap/experiments/evaluation_options.h"
 #include "yaml_where.h"
 #include "reefmap/experiments/segmentation_source.h"
@@ -35,19 +37,13 @@ namespace {
 
 using yaml_where::Where;
 
+constexpr std::size_t kMaxNameLength = 200;  // of one folder name; file systems take 255 bytes
+
 [[noreturn]] void Fail(const fs::path& file, const YAML::Node& node, const std::string& what) {
   throw InputError(Where(file, node) + ": " + what);
 }
 
-YAML::Node LoadYaml(const fs::path& file) {
-  if (!fs::is_regular_file(file)) throw InputError(file.string() + ": file not found");
-  try {
-    return YAML::LoadFile(file.string());
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": malformed YAML (" + e.msg + ")");
-  }
-}
+YAML::Node LoadYaml(const fs::path& file) { return LoadYamlFileStrict(file); }
 
 // Resolves YAML merge keys (`<<: *anchor` or `<<: [*a, *b]`) in place: yaml-cpp keeps them as
 // plain keys. Nodes are edited rather than rebuilt so that they keep their line numbers.
@@ -161,9 +157,64 @@ void Expand(const std::vector<Axis>& axes,
   }
 }
 
-YAML::Node DeepCopy(const YAML::Node& n) { return n ? YAML::Clone(n) : YAML::Node(); }
+// A copy whose maps and lists are new, so that one variant's edits never reach another, and
+// whose scalars are the parsed nodes themselves: they keep their lines for messages, which
+// YAML::Clone drops.
+YAML::Node DeepCopy(const YAML::Node& n) {
+  if (!n) return YAML::Node();
+  if (n.IsMap()) {
+    YAML::Node out(YAML::NodeType::Map);
+    for (const auto& kv : n) out[kv.first] = DeepCopy(kv.second);
+    return out;
+  }
+  if (n.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (const auto& item : n) out.push_back(DeepCopy(item));
+    return out;
+  }
+  return n;
+}
 
-std::vector<DatasetSpec> ParseDatasets(const YAML::Node& list, const fs::path& file) {
+// A folder name for runs/<experiment>/<dataset>/<method>/: FolderSafe, and never ".", ".." or
+// a hidden name (".cache", staging folders), nor longer than a file system takes.
+std::string CheckedName(const std::string& text, const fs::path& file, const YAML::Node& node,
+                        const std::string& what) {
+  const std::string name = FolderSafe(text);
+  if (name.empty() || name[0] == '.') {
+    Fail(file, node, what + " '" + text + "' cannot name a folder (empty, '.', '..' or starting "
+                     "with '.'); use letters, digits, '_', '-', '+', '='");
+  }
+  if (name.size() > kMaxNameLength) {
+    Fail(file, node, what + " '" + name.substr(0, 40) + "…' is " + std::to_string(name.size()) +
+                     " characters; folder names are limited to " +
+                     std::to_string(kMaxNameLength) + " (shorten the name or the swept values)");
+  }
+  return name;
+}
+
+// Variants of a sweep: the product of its axes' lengths, checked against max_runs before any
+// variant is built.
+std::size_t CheckedVariantCount(const std::vector<Axis>& axes, std::size_t existing,
+                                const ResourceLimits& limits, const fs::path& file,
+                                const YAML::Node& node, const std::string& context) {
+  std::size_t count = 1;
+  for (const Axis& a : axes) {
+    if (a.values.size() > limits.max_runs || count > limits.max_runs / a.values.size()) {
+      count = limits.max_runs + 1;
+      break;
+    }
+    count *= a.values.size();
+  }
+  if (count > limits.max_runs || existing + count > limits.max_runs) {
+    Fail(file, node, context + "sweep: the matrix grows beyond " +
+                         std::to_string(limits.max_runs) + " variants (" +
+                         LimitHint("max_runs", limits) + ")");
+  }
+  return count;
+}
+
+std::vector<DatasetSpec> ParseDatasets(const YAML::Node& list, const fs::path& file,
+                                       const ResourceLimits& limits) {
   if (!list || !list.IsSequence() || list.size() == 0) {
     Fail(file, list ? list : YAML::Node(), "datasets must be a non-empty list");
   }
@@ -173,11 +224,12 @@ std::vector<DatasetSpec> ParseDatasets(const YAML::Node& list, const fs::path& f
     const std::string ctx = "datasets[" + std::to_string(i) + "].";
     CheckKeys(d,
               {"name", "generate", "sequence", "format", "camera", "overrides", "sweep",
-               "max_frames"},
+               "max_frames", "allow_bad_frames"},
               file, ctx);
     DatasetSpec base;
     if (!d["name"]) Fail(file, d, ctx + "name is required");
-    base.name = FolderSafe(As<std::string>(d["name"], file, ctx + "name"));
+    base.name = CheckedName(As<std::string>(d["name"], file, ctx + "name"), file, d["name"], ctx + "name");
+    base.source_where = Where(file, d);
     if (d["generate"].IsDefined() == d["sequence"].IsDefined()) {
       Fail(file, d, ctx + "needs exactly one of 'generate' (a generator spec) or 'sequence'");
     }
@@ -219,16 +271,21 @@ std::vector<DatasetSpec> ParseDatasets(const YAML::Node& list, const fs::path& f
       if (n < 0) Fail(file, d["max_frames"], ctx + "max_frames must be ≥ 0");
       base.max_frames = static_cast<std::size_t>(n);
     }
+    if (d["allow_bad_frames"]) {
+      base.allow_bad_frames = As<bool>(d["allow_bad_frames"], file, ctx + "allow_bad_frames");
+    }
     base.overrides = d["overrides"] ? DeepCopy(d["overrides"]) : YAML::Node(YAML::NodeType::Map);
     if (!base.overrides.IsMap()) Fail(file, d["overrides"], ctx + "overrides must be a mapping");
     if (d["sweep"] && !base.sequence.empty()) {
       Fail(file, d["sweep"], ctx + "sweep applies to generated datasets only");
     }
-    Expand(ParseSweep(d["sweep"], file, ctx), [&](const std::string& suffix, const auto& assign) {
+    const auto axes = ParseSweep(d["sweep"], file, ctx);
+    CheckedVariantCount(axes, out.size(), limits, file, d["sweep"] ? d["sweep"] : d, ctx);
+    Expand(axes, [&](const std::string& suffix, const auto& assign) {
       DatasetSpec v = base;
       v.overrides = DeepCopy(base.overrides);
       for (const auto& [key, value] : assign) v.overrides[key] = value;
-      v.name = FolderSafe(base.name + suffix);
+      v.name = CheckedName(base.name + suffix, file, d, ctx + "name");
       out.push_back(std::move(v));
     });
   }
@@ -236,7 +293,8 @@ std::vector<DatasetSpec> ParseDatasets(const YAML::Node& list, const fs::path& f
 }
 
 std::vector<MethodSpec> ParseMethods(const YAML::Node& list, const fs::path& file,
-                                     const std::vector<std::string>& known_mappers) {
+                                     const std::vector<std::string>& known_mappers,
+                                     const ResourceLimits& limits) {
   if (!list || !list.IsSequence() || list.size() == 0) {
     Fail(file, list ? list : YAML::Node(), "methods must be a non-empty list");
   }
@@ -253,7 +311,9 @@ std::vector<MethodSpec> ParseMethods(const YAML::Node& list, const fs::path& fil
       for (const auto& k : known_mappers) list_text += (list_text.empty() ? "" : ", ") + k;
       Fail(file, m["mapper"], ctx + "mapper: unknown mapper '" + base.mapper + "' (known: " + list_text + ")");
     }
-    base.name = FolderSafe(m["name"] ? As<std::string>(m["name"], file, ctx + "name") : base.mapper);
+    base.name = CheckedName(m["name"] ? As<std::string>(m["name"], file, ctx + "name") : base.mapper,
+                            file, m["name"] ? m["name"] : m, ctx + "name");
+    base.source_where = Where(file, m);
     YAML::Node block(YAML::NodeType::Map);
     block["options"] = m["options"] ? DeepCopy(m["options"]) : YAML::Node(YAML::NodeType::Map);
     block["semantics"] = m["semantics"] ? DeepCopy(m["semantics"]) : YAML::Node(YAML::NodeType::Map);
@@ -270,6 +330,7 @@ std::vector<MethodSpec> ParseMethods(const YAML::Node& list, const fs::path& fil
                                    "' must start with options., semantics. or segmentation.");
       }
     }
+    CheckedVariantCount(axes, out.size(), limits, file, m["sweep"] ? m["sweep"] : m, ctx);
     Expand(axes, [&](const std::string& suffix, const auto& assign) {
       YAML::Node b = DeepCopy(block);
       for (const auto& [key, value] : assign) SetDotted(b, key, value);
@@ -278,7 +339,7 @@ std::vector<MethodSpec> ParseMethods(const YAML::Node& list, const fs::path& fil
       v.semantics = b["semantics"];
       v.segmentation = b["segmentation"];
       ResolveSegmentationPaths(v.segmentation, file);  // folder / class_map beside this config
-      v.name = FolderSafe(base.name + suffix);
+      v.name = CheckedName(base.name + suffix, file, m, ctx + "name");
       out.push_back(std::move(v));
     });
   }
@@ -376,6 +437,8 @@ YAML::Node RunSpec::Resolved() const {
   }
   d["overrides"] = dataset.overrides ? dataset.overrides : YAML::Node(YAML::NodeType::Map);
   d["max_frames"] = dataset.max_frames;
+  // Only when set, so runs made before the key existed keep their hash and resume.
+  if (dataset.allow_bad_frames) d["allow_bad_frames"] = true;
   n["dataset"] = d;
   YAML::Node m;
   m["name"] = method.name;
@@ -485,28 +548,50 @@ ExperimentConfig LoadExperimentConfig(const fs::path& file_in,
   const fs::path file = fs::absolute(file_in).lexically_normal();
   std::set<fs::path> visiting;
   const YAML::Node root = LoadWithIncludes(file, &visiting);
-  CheckKeys(root, {"experiment", "definitions", "datasets", "methods", "seeds", "repeats", "metrics", "evaluation", "table"},
+  CheckKeys(root, {"experiment", "definitions", "datasets", "methods", "seeds", "repeats", "metrics", "evaluation", "table", "limits"},
             file, "");
   ExperimentConfig c;
   c.file = file;
+  c.limits = LimitsWithBlock(root["limits"], file);
   if (!root["experiment"]) Fail(file, root, "experiment (the experiment's name) is required");
-  c.experiment = FolderSafe(As<std::string>(root["experiment"], file, "experiment"));
-  c.datasets = ParseDatasets(root["datasets"], file);
-  c.methods = ParseMethods(root["methods"], file, known_mappers);
+  c.experiment = CheckedName(As<std::string>(root["experiment"], file, "experiment"), file,
+                             root["experiment"], "experiment");
+  c.datasets = ParseDatasets(root["datasets"], file, c.limits);
+  c.methods = ParseMethods(root["methods"], file, known_mappers, c.limits);
 
   if (root["seeds"] && root["repeats"]) Fail(file, root["repeats"], "give seeds or repeats, not both");
   if (root["seeds"]) {
     if (!root["seeds"].IsSequence() || root["seeds"].size() == 0) {
       Fail(file, root["seeds"], "seeds must be a non-empty list");
     }
+    if (root["seeds"].size() > c.limits.max_runs) {
+      Fail(file, root["seeds"], std::to_string(root["seeds"].size()) + " seeds: more runs than " +
+                                    LimitHint("max_runs", c.limits));
+    }
     for (const auto& s : root["seeds"]) c.seeds.push_back(As<std::uint64_t>(s, file, "seeds[]"));
   } else {
     const int repeats = root["repeats"] ? As<int>(root["repeats"], file, "repeats") : 1;
     if (repeats < 1) Fail(file, root["repeats"], "repeats must be ≥ 1");
+    if (static_cast<std::size_t>(repeats) > c.limits.max_runs) {
+      Fail(file, root["repeats"], "repeats: " + std::to_string(repeats) + " seeds: more runs than " +
+                                      LimitHint("max_runs", c.limits));
+    }
     for (int s = 1; s <= repeats; ++s) c.seeds.push_back(static_cast<std::uint64_t>(s));
   }
   if (std::set<std::uint64_t>(c.seeds.begin(), c.seeds.end()).size() != c.seeds.size()) {
     Fail(file, root["seeds"], "seeds must be distinct");
+  }
+  {
+    // The whole matrix, before anything is built from it.
+    const double runs = static_cast<double>(c.datasets.size()) * static_cast<double>(c.methods.size()) *
+                        static_cast<double>(c.seeds.size());
+    if (runs > static_cast<double>(c.limits.max_runs)) {
+      throw InputError(file.string() + ": the matrix has " + std::to_string(c.datasets.size()) +
+                       " datasets × " + std::to_string(c.methods.size()) + " methods × " +
+                       std::to_string(c.seeds.size()) + " seeds = " +
+                       std::to_string(static_cast<unsigned long long>(runs)) + " runs (" +
+                       LimitHint("max_runs", c.limits) + ")");
+    }
   }
 
   if (root["metrics"]) {

@@ -73,9 +73,23 @@ void ColourCloud(const ClassList& classes, ColourBy colour_by, MapCloud* cloud) 
   }
 }
 
+void CheckMapNotEmpty(const MapCloud& cloud) {
+  if (cloud.elements.empty()) {
+    throw InputError("the map is empty: no integrated frame produced a map element (is the depth "
+                     "valid, and within the mapper's depth range?)");
+  }
+  std::size_t bad = 0;
+  for (const MapElement& e : cloud.elements) bad += !(e.p_W.allFinite() && e.n_W.allFinite());
+  if (bad > 0) {
+    throw InputError(std::to_string(bad) + " of " + std::to_string(cloud.elements.size()) +
+                     " map elements have non-finite coordinates (a pose or depth out of range?)");
+  }
+}
+
 void WriteMapOutputs(const Mapper& mapper, const ClassList& classes, const fs::path& folder,
                      const MapOutputOptions& options) {
   MapCloud cloud = mapper.ExportCloud();
+  CheckMapNotEmpty(cloud);
   ColourCloud(classes, options.colour_by, &cloud);
   WriteCloudPly(folder / "map.ply", cloud);
   if (options.pcd) WriteCloudPcd(folder / "map.pcd", cloud);

@@ -115,7 +115,49 @@ CreatedMapper MakePixelSurfel(const YAML::Node& options, const YAML::Node& seman
   return created;
 }
 
+// Binds and validates one mapper's options; Validate() messages start with the field name, so
+// the message is placed at that field's line when the block has it.
+template <typename Options>
+YAML::Node ResolveAndValidate(const YAML::Node& block, const OptionsSource& source,
+                              const std::string& fallback_where) {
+  YAML::Node resolved;
+  const Options o = ReadMapperOptions<Options>(block, source, &resolved);
+  const Status status = o.Validate();
+  if (status.ok()) return resolved;
+  std::string where = fallback_where;
+  if (block && block.IsMap()) {
+    for (const auto& kv : block) {
+      const std::string key = kv.first.as<std::string>();
+      const std::string& m = status.message();
+      if (m.rfind(key, 0) == 0 && (m.size() == key.size() || m[key.size()] == ' ' ||
+                                   m[key.size()] == '.' || m[key.size()] == ':')) {
+        if (kv.first.Mark().line >= 0) {
+          where = source.file.string() + ":" + std::to_string(kv.first.Mark().line + 1);
+        }
+        break;
+      }
+    }
+  }
+  throw InputError(where + ": " + source.context + "options." + status.message());
+}
+
 }  // namespace
+
+YAML::Node ResolveMapperOptions(const std::string& name, const YAML::Node& options,
+                                const OptionsSource& source, const std::string& fallback_where) {
+  if (name == "surfel") return ResolveAndValidate<SurfelMapperOptions>(options, source, fallback_where);
+  if (name == "pixel_surfel") {
+    return ResolveAndValidate<PixelSurfelMapperOptions>(options, source, fallback_where);
+  }
+  if (name == "octomap") return ResolveAndValidate<OctoMapMapperOptions>(options, source, fallback_where);
+  if (name == "voxel") return ResolveAndValidate<VoxelMapperOptions>(options, source, fallback_where);
+#ifdef REEFMAP_HAVE_OPEN3D
+  if (name == "open3d_tsdf") {
+    return ResolveAndValidate<Open3DTsdfMapperOptions>(options, source, fallback_where);
+  }
+#endif
+  throw InputError(fallback_where + ": " + source.context + "mapper: unknown mapper '" + name + "'");
+}
 
 const std::vector<MapperEntry>& MapperCatalog() {
   static const std::vector<MapperEntry> kCatalog = {

@@ -39,7 +39,11 @@ RunState InspectRun(const fs::path& root, const RunSpec& run, std::string* hash_
 
 RunStaging::RunStaging(const fs::path& root, const RunSpec& run, bool replace_existing)
     : staging_(root / run.RelativeFolder(), replace_existing), hash_(run.Hash()) {
-  std::ofstream(staging_.path() / "config.resolved.yaml") << YAML::Dump(run.Resolved()) << "\n";
+  const fs::path file = staging_.path() / "config.resolved.yaml";
+  std::ofstream out(file);
+  out << YAML::Dump(run.Resolved()) << "\n";
+  out.flush();
+  if (!out) throw InputError(file.string() + ": write failed");
 }
 
 void RunStaging::Commit(const RunTiming* timing) {
@@ -53,9 +57,32 @@ void RunStaging::Commit(const RunTiming* timing) {
   {
     std::ofstream out(staging_.path() / kRunFile);
     out << j.dump(2) << "\n";
+    out.flush();
     if (!out) throw InputError((staging_.path() / kRunFile).string() + ": write failed");
   }
   staging_.Commit();
+}
+
+namespace {
+
+fs::path RunLockFile(const fs::path& root, const RunSpec& run) {
+  const fs::path folder = root / run.RelativeFolder();
+  std::error_code ec;
+  fs::create_directories(folder.parent_path(), ec);
+  if (ec) {
+    throw InputError(folder.parent_path().string() + ": cannot create the run's folder: " + ec.message());
+  }
+  return folder.parent_path() / ("." + folder.filename().string() + ".lock");
+}
+
+}  // namespace
+
+std::optional<FileLock> TryLockRun(const fs::path& root, const RunSpec& run) {
+  return FileLock::TryAcquire(RunLockFile(root, run));
+}
+
+FileLock LockRun(const fs::path& root, const RunSpec& run) {
+  return FileLock::Acquire(RunLockFile(root, run));
 }
 
 Shard ParseShard(const std::string& text) {

@@ -28,6 +28,9 @@
 #include "reefmap/experiments/generate/generate_sequence.h"
 #include "reefmap/experiments/generate/generator_spec.h"
 #include "reefmap/experiments/generate/observed_surface.h"
+#include "reefmap/experiments/interrupt.h"
+#include "reefmap/experiments/preflight.h"
+#include "reefmap/datasets/io/output_path.h"
 #include "reefmap/experiments/map_outputs.h"
 #include "reefmap/experiments/map_sequence.h"
 #include "reefmap/experiments/mapper_registry.h"
@@ -59,9 +62,43 @@ void AddTrajectoryMetrics(const Mapper& mapper, MetricsReport* report) {
   report->rpe = ComputeRpe(truth, estimate, rpe);
 }
 
+// The lock of one cache entry (<entry>.lock beside it), held while it is rendered.
+class CacheEntryLock {
+ public:
+  CacheEntryLock(const fs::path& entry, bool show_progress) {
+    std::error_code ec;
+    fs::create_directories(entry.parent_path(), ec);
+    const fs::path file = entry.parent_path() / (entry.filename().string() + ".lock");
+    std::optional<FileLock> lock = FileLock::TryAcquire(file);
+    if (!lock) {
+      if (show_progress) {
+        std::fprintf(stderr, "waiting for another process that renders %s\n", entry.filename().c_str());
+      }
+      lock = FileLock::Acquire(file);
+    }
+    lock_ = std::move(lock);
+  }
+
+ private:
+  std::optional<FileLock> lock_;
+};
+
+// Sets the process-wide limits for the lifetime of the object, then restores the previous ones.
+class ScopedResourceLimits {
+ public:
+  explicit ScopedResourceLimits(const ResourceLimits& limits) : previous_(CurrentResourceLimits()) {
+    SetResourceLimits(limits);
+  }
+  ~ScopedResourceLimits() { SetResourceLimits(previous_); }
+
+ private:
+  ResourceLimits previous_;
+};
+
 void WriteText(const fs::path& path, const std::string& text) {
   std::ofstream out(path);
   out << text;
+  out.flush();
   if (!out) throw InputError(path.string() + ": write failed");
 }
 
@@ -96,17 +133,22 @@ std::vector<std::string> RunNotes(const RunSpec& run, const SequenceInfo& info) 
 }  // namespace
 
 fs::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t seed, const fs::path& runs_root,
-                        bool show_progress) {
+                        bool show_progress, bool* generated) {
+  if (generated != nullptr) *generated = false;
   if (!dataset.sequence.empty()) return dataset.sequence;
   const GeneratorSpec spec = LoadGeneratorSpec(dataset.generate, dataset.overrides, seed);
   const fs::path folder = runs_root / ".cache" /
                           (dataset.name + "-seed" + std::to_string(seed) + "-" +
                            StableHash(spec.resolved));
   if (fs::exists(folder / "sequence.yaml")) return folder;  // committed folders are complete
+  // One process renders a cache entry; another one waits for it and then reuses it.
+  const CacheEntryLock lock(folder, show_progress);
+  if (fs::exists(folder / "sequence.yaml")) return folder;
   GenerateOptions options;
   options.overwrite = true;
   options.show_progress = show_progress;
   GenerateSequence(spec, folder, options);
+  if (generated != nullptr) *generated = true;
   return folder;
 }
 
@@ -148,6 +190,7 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
     map_options.on_frame = [&](const Frame& f) { segmentation.Add(f); };
   }
   const MapSequenceResult result = MapSequence(*reader, *created.mapper, map_options);
+  CheckFramePolicy(result, run.dataset.allow_bad_frames).WithContext(sequence.string() + ": ").ThrowIfError();
 
   MetricsReport report;
   report.classes = info.classes;
@@ -157,6 +200,7 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
     report.runtime = SummariseRuntime(timings, created.mapper->Stats(), ReadPeakRssBytes());
   }
   const MapCloud cloud = created.mapper->ExportCloud();
+  CheckMapNotEmpty(cloud);
   const bool has_mesh = !info.scene_mesh.empty();
   if (has_mesh && (Wants(run, "geometry") || Wants(run, "semantics") || Wants(run, "class_area"))) {
     // The observed part of the scene: accuracy against it, completeness of it.
@@ -192,6 +236,7 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   const std::vector<std::string> notes = RunNotes(run, info);
   for (const std::string& n : notes) log << "note: " << n << "\n";
   for (const std::string& p : result.problems) log << p << "\n";
+  for (const std::string& w : result.warnings) log << w << "\n";
   WriteText(staging.folder() / "log.txt", log.str());
   if (notes_out) notes_out->insert(notes_out->end(), notes.begin(), notes.end());
   RunTiming timing;
@@ -301,6 +346,12 @@ std::string DescribeSweepPlan(const std::string& experiment, const Shard& shard,
 RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   RunnerSummary summary;
+  const ScopedResourceLimits limits(config.limits);
+  // Every dataset's spec and overrides, every method's options and every map's memory are
+  // checked before anything runs, naming the config's lines.
+  PreflightExperiment(config);
+  PrepareRunsFolder(options.runs_root);
+  summary.stale_removed = RemoveStaleStagingFolders(options.runs_root, true);
   const std::vector<RunSpec> runs = SelectShard(config.Runs(), options.shard);
   summary.total = runs.size();
 
@@ -332,30 +383,98 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
   for (const RunSpec* run : pending) {
     const std::string key = run->dataset.name + "#" + std::to_string(run->seed);
     if (sequences.count(key) == 0) {
-      sequences[key] = PrepareDataset(run->dataset, run->seed, options.runs_root, options.show_progress);
+      if (InterruptRequested()) {
+        summary.interrupted = true;
+        return summary;
+      }
+      bool generated = false;
+      try {
+        sequences[key] = PrepareDataset(run->dataset, run->seed, options.runs_root,
+                                        options.show_progress, &generated);
+      } catch (const InterruptedError&) {
+        summary.interrupted = true;
+        summary.interrupted_work.push_back("the dataset " + run->dataset.name + " (seed " +
+                                           std::to_string(run->seed) + ")");
+        return summary;
+      }
+      ++(generated ? summary.datasets_generated : summary.datasets_reused);
     }
+  }
+  {
+    std::vector<RunSpec> pending_runs;
+    for (const RunSpec* run : pending) pending_runs.push_back(*run);
+    PreflightMappers(config, pending_runs, sequences);
   }
 
   ProgressBar progress(config.experiment, pending.size(), options.show_progress);
   std::atomic<std::size_t> next{0};
   std::mutex mutex;
+  std::vector<const RunSpec*> deferred;  // locked by another process when their turn came
   const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(pending.size())));
+  // Runs `run` under its lock: a run another process completed meanwhile is not redone.
+  auto execute_locked = [&](const RunSpec& run) {
+    std::string on_disk;
+    const RunState state = InspectRun(options.runs_root, run, &on_disk);
+    if (state == RunState::kComplete || (state == RunState::kDifferentConfig && !options.replace_changed)) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (state == RunState::kComplete) {
+        ++summary.done_elsewhere;
+      } else {
+        summary.failures.push_back(run.RelativeFolder().string() +
+                                   ": another process wrote a run of a different config (hash " +
+                                   on_disk + ") while this one waited");
+      }
+      return;
+    }
+    std::vector<std::string> notes;
+    ExecuteRun(run, sequences.at(run.dataset.name + "#" + std::to_string(run.seed)),
+               options.runs_root, options.replace_changed, &notes, ThreadsPerJob(jobs));
+    std::lock_guard<std::mutex> lock(mutex);
+    ++summary.completed;
+    for (const std::string& n : notes) summary.notes.insert("dataset " + run.dataset.name + ": " + n);
+  };
+  auto attempt = [&](const RunSpec& run, bool wait) {
+    try {
+      std::optional<FileLock> lock = TryLockRun(options.runs_root, run);
+      if (!lock && !wait) {
+        std::lock_guard<std::mutex> guard(mutex);
+        deferred.push_back(&run);
+        return false;
+      }
+      if (!lock) lock = LockRun(options.runs_root, run);
+      execute_locked(run);
+    } catch (const InterruptedError&) {
+      std::lock_guard<std::mutex> guard(mutex);
+      summary.interrupted = true;
+      summary.interrupted_work.push_back("the run " + run.RelativeFolder().generic_string());
+    } catch (const std::bad_alloc&) {
+      std::lock_guard<std::mutex> guard(mutex);
+      summary.failures.push_back(run.RelativeFolder().string() +
+                                 ": out of memory (the run's map or its evaluation did not fit)");
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> guard(mutex);
+      summary.failures.push_back(run.RelativeFolder().string() + ": " + e.what());
+    }
+    return true;
+  };
   auto worker = [&] {
     // Each concurrent run gets its share of the cores; dynamic teams absorb other load.
     ConfigureParallelismForThisThread(ThreadsPerJob(jobs));
     for (std::size_t i = next++; i < pending.size(); i = next++) {
-      const RunSpec& run = *pending[i];
-      try {
-        std::vector<std::string> notes;
-        ExecuteRun(run, sequences.at(run.dataset.name + "#" + std::to_string(run.seed)),
-                   options.runs_root, options.replace_changed, &notes, ThreadsPerJob(jobs));
-        std::lock_guard<std::mutex> lock(mutex);
-        ++summary.completed;
-        for (const std::string& n : notes) summary.notes.insert("dataset " + run.dataset.name + ": " + n);
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(mutex);
-        summary.failures.push_back(run.RelativeFolder().string() + ": " + e.what());
+      if (InterruptRequested()) break;
+      if (attempt(*pending[i], false)) progress.Advance();
+    }
+    // Then the runs other processes were computing: wait for each, and redo it only when that
+    // process died before completing it.
+    for (;;) {
+      const RunSpec* run = nullptr;
+      {
+        std::lock_guard<std::mutex> guard(mutex);
+        if (deferred.empty() || InterruptRequested()) break;
+        run = deferred.back();
+        deferred.pop_back();
       }
+      attempt(*run, true);
       progress.Advance();
     }
   };
@@ -363,6 +482,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
   for (auto& t : threads) t.join();
+  if (InterruptRequested()) summary.interrupted = true;
   summary.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;

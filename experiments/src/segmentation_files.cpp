@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "reefmap/datasets/io/image_io.h"
+#include "reefmap/datasets/io/yaml_load.h"
 #include "reefmap/datasets/io/npy_io.h"
 
 namespace reefmap {
@@ -80,15 +81,7 @@ void CheckSize(const Frame& frame, const fs::path& file, const char* what, int w
 
 SegmentationClassMap SegmentationClassMap::Load(const fs::path& file, const ClassList& classes) {
   if (!fs::is_regular_file(file)) throw InputError(file.string() + ": class map not found");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) +
-                     ": malformed YAML (" + e.msg + ")");
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string() + ": cannot read class map (" + e.what() + ")");
-  }
+  const YAML::Node root = LoadYamlFileStrict(file);
   if (!root.IsMap() || root.size() == 0) {
     throw InputError(file.string() + ": a class map is a non-empty mapping of segmenter ids to "
                      "class names, e.g. {0: sand, 1: rock, 255: ignore}");
@@ -305,7 +298,7 @@ cv::Mat SegmentationFileSource::ReadProbabilities(const Frame& frame, const fs::
 }
 
 cv::Mat SegmentationFileSource::ReadBinaryMask(const Frame& frame, const fs::path& file) const {
-  const cv::Mat mask = ForFrame(frame, [&] { return ReadRgbImage(file); });
+  const cv::Mat mask = ForFrame(frame, [&] { return ReadMaskImage(file); });
   CheckSize(frame, file, "binary mask", mask.cols, mask.rows);
   cv::Mat labels;
   LabelsFromBinaryMask(mask, mask_, frame.index, &labels).ThrowIfError();

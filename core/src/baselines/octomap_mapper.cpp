@@ -1,8 +1,11 @@
 #include "reefmap/core/baselines/octomap_mapper.h"
 #include "reefmap/core/mapping/stage_clock.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+
+#include "reefmap/core/resource_limits.h"
 #include <string>
 #include <vector>
 
@@ -35,6 +38,56 @@ OctoMapMapper::OctoMapMapper(const PinholeCamera& camera, const ClassList& class
   tree_->setClampingThresMin(options_.clamping_min);
   tree_->setClampingThresMax(options_.clamping_max);
   tree_->setOccupancyThres(options_.occupancy_threshold);
+}
+
+Status OctoMapMapper::CheckRays(const Frame& frame, const octomap::Pointcloud& cloud) const {
+  // Every cell a ray passes is a key in the update's sets: refuse a frame whose rays would take
+  // more memory than the limit allows (the update would abort inside its parallel loop), and
+  // one reaching beyond the octree's key range (OctoMap warns once per point and drops it).
+  const double resolution = tree_->getResolution();
+  const double key_range_m = resolution * 32768.0;  // 16-bit keys centred on the origin
+  const octomap::point3d origin(float(frame.T_W_C.translation().x()),
+                                float(frame.T_W_C.translation().y()),
+                                float(frame.T_W_C.translation().z()));
+  auto inside = [&](const octomap::point3d& p) {
+    return std::abs(p.x()) < key_range_m && std::abs(p.y()) < key_range_m &&
+           std::abs(p.z()) < key_range_m;
+  };
+  if (!inside(origin)) {
+    return Status::Error("frame " + std::to_string(frame.index) + ": the camera at (" +
+                         std::to_string(origin.x()) + ", " + std::to_string(origin.y()) + ", " +
+                         std::to_string(origin.z()) + ") m is outside OctoMap's key range of ±" +
+                         std::to_string(key_range_m) + " m at resolution_m " +
+                         std::to_string(resolution) + " (coarsen the map or move the origin)");
+  }
+  double cells = 0.0;
+  for (const octomap::point3d& p : cloud) {
+    octomap::point3d ray = p - origin;
+    const double length = ray.norm();
+    const double kept = options_.max_range_m > 0.0 ? std::min(length, options_.max_range_m) : length;
+    if (length > kept && length > 0.0) ray *= static_cast<float>(kept / length);
+    if (!inside(origin + ray)) {
+      return Status::Error("frame " + std::to_string(frame.index) + ": depth reaches (" +
+                           std::to_string((origin + ray).x()) + ", " +
+                           std::to_string((origin + ray).y()) + ", " +
+                           std::to_string((origin + ray).z()) + ") m, outside OctoMap's key range of ±" +
+                           std::to_string(key_range_m) + " m at resolution_m " +
+                           std::to_string(resolution) + " (coarsen the map or move the origin)");
+    }
+    cells += std::ceil(kept / resolution) + 1.0;
+  }
+  constexpr double kBytesPerKey = 48.0;  // a hash-set node of an OcTreeKey, with overhead
+  const double limit = static_cast<double>(CurrentResourceLimits().max_map_bytes());
+  if (cells * kBytesPerKey > limit) {
+    return Status::Error("frame " + std::to_string(frame.index) + ": its rays pass " +
+                         std::to_string(static_cast<long long>(cells)) + " cells of " +
+                         std::to_string(resolution) + " m, about " +
+                         std::to_string(cells * kBytesPerKey / (1024.0 * 1024.0 * 1024.0)) +
+                         " GB for one update, above the map memory limit max_map_memory_gb = " +
+                         std::to_string(CurrentResourceLimits().max_map_memory_gb) +
+                         " (coarsen resolution_m, shorten max_range_m or raise the limit)");
+  }
+  return Status::Ok();
 }
 
 std::int32_t OctoMapMapper::SlotOf(const octomap::OcTreeKey& key) const {
@@ -79,6 +132,12 @@ IntegrateResult OctoMapMapper::Integrate(const Frame& frame) {
     }
   }
   result.timings.Add("point_cloud", MsSince(start));
+  status = CheckRays(frame, cloud);
+  if (!status.ok()) {
+    ++frames_rejected_;
+    result.status = status;
+    return result;
+  }
 
   start = Clock::now();
   if (cloud.size() > 0) {

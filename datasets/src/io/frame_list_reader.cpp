@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "reefmap/datasets/io/image_io.h"
+#include "reefmap/datasets/io/tum_files.h"
 
 namespace reefmap {
 
@@ -130,6 +131,10 @@ SE3d ReadIclRawPose(const std::filesystem::path& file) {
     if (!(ns >> v.x() >> v.y() >> v.z()) || !v.allFinite()) {
       throw InputError(file.string() + ":" + std::to_string(line_number) + ": " + key +
                        " needs three finite numbers");
+    }
+    if (key == "cam_pos" && v.cwiseAbs().maxCoeff() > kMaxPositionM) {
+      throw InputError(file.string() + ":" + std::to_string(line_number) +
+                       ": cam_pos is beyond ±1e7 m of the origin (not a camera position)");
     }
     vectors[key] = v;
   }

@@ -1,13 +1,17 @@
 #include "reefmap/datasets/io/image_io.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "reefmap/core/frame.h"
+#include "reefmap/core/resource_limits.h"
 #include "reefmap/core/status.h"
 
 namespace reefmap {
@@ -29,22 +33,61 @@ cv::Mat ReadRaw(const std::filesystem::path& path, int flags) {
   return image;
 }
 
-// libpng accepts some truncated files and fills the missing rows; the IEND chunk tells.
-void CheckPngComplete(const std::filesystem::path& path) {
+struct PngHeader {
+  std::uint32_t width = 0, height = 0;
+  int bit_depth = 0;
+  int colour_type = 0;  // 0 grey, 2 rgb, 3 palette, 4 grey + alpha, 6 rgba
+};
+
+std::uint32_t BigEndian32(const unsigned char* p) {
+  return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | p[3];
+}
+
+// The IHDR of a PNG file (nullopt when the file is not PNG: imread decides then). Checks, before
+// anything is decoded, that the file is complete (libpng accepts some truncated files and fills
+// the missing rows; the IEND chunk tells) and that its size is within max_image_pixels (a small
+// file can claim a huge image).
+std::optional<PngHeader> InspectPng(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
-  unsigned char head[8] = {};
-  in.read(reinterpret_cast<char*>(head), 8);
-  if (in.gcount() != 8 || !std::equal(head, head + 8, kSignature)) return;  // not PNG: imread decides
+  unsigned char head[33] = {};
+  in.read(reinterpret_cast<char*>(head), sizeof(head));
+  const std::streamsize got = in.gcount();
+  if (got < 8 || !std::equal(head, head + 8, kSignature)) return std::nullopt;
+  in.clear();
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
-  if (size < 20) throw InputError(path.string() + ": truncated PNG (" + std::to_string(size) + " bytes)");
+  if (got < 33 || size < 45) {
+    throw InputError(path.string() + ": truncated PNG (" + std::to_string(size) + " bytes)");
+  }
+  if (std::string(reinterpret_cast<const char*>(head + 12), 4) != "IHDR") {
+    throw InputError(path.string() + ": malformed PNG (the first chunk is not IHDR)");
+  }
   in.seekg(size - 8);
   char tail[4] = {};
   in.read(tail, 4);
   if (std::string(tail, 4) != "IEND") {
     throw InputError(path.string() + ": truncated PNG (no IEND chunk at the end of the file)");
   }
+  PngHeader h;
+  h.width = BigEndian32(head + 16);
+  h.height = BigEndian32(head + 20);
+  h.bit_depth = head[24];
+  h.colour_type = head[25];
+  const Status size_ok = CheckImageSizeLimit(h.width, h.height);
+  if (!size_ok.ok()) throw InputError(path.string() + ": PNG of " + size_ok.message());
+  return h;
+}
+
+const char* PngColourTypeName(int colour_type) {
+  switch (colour_type) {
+    case 0: return "grey";
+    case 2: return "RGB";
+    case 3: return "palette";
+    case 4: return "grey + alpha";
+    case 6: return "RGBA";
+  }
+  return "unknown colour type";
 }
 
 void WriteAtomically(const std::filesystem::path& path, const cv::Mat& image) {
@@ -62,7 +105,14 @@ void WriteAtomically(const std::filesystem::path& path, const cv::Mat& image) {
 }  // namespace
 
 cv::Mat ReadRgbImage(const std::filesystem::path& path) {
-  CheckPngComplete(path);
+  // A colour frame is 8-bit RGB (or RGBA): a grey, palette or 16-bit file is almost always the
+  // wrong file (a depth or label image listed as rgb), and would be converted without a word.
+  if (const auto png = InspectPng(path)) {
+    if ((png->colour_type != 2 && png->colour_type != 6) || png->bit_depth != 8) {
+      throw InputError(path.string() + ": an rgb frame must be an 8-bit RGB PNG, this one is " +
+                       std::to_string(png->bit_depth) + "-bit " + PngColourTypeName(png->colour_type));
+    }
+  }
   cv::Mat image = ReadRaw(path, cv::IMREAD_COLOR);
   if (image.depth() != CV_8U) {
     throw InputError(path.string() + ": expected an 8-bit colour image");
@@ -72,8 +122,17 @@ cv::Mat ReadRgbImage(const std::filesystem::path& path) {
   return rgb;
 }
 
+cv::Mat ReadMaskImage(const std::filesystem::path& path) {
+  InspectPng(path);
+  cv::Mat image = ReadRaw(path, cv::IMREAD_COLOR);
+  if (image.depth() != CV_8U) throw InputError(path.string() + ": expected an 8-bit image");
+  cv::Mat rgb;
+  cv::cvtColor(image, rgb, cv::COLOR_BGR2RGB);
+  return rgb;
+}
+
 cv::Mat ReadDepthPng(const std::filesystem::path& path, double depth_scale) {
-  CheckPngComplete(path);
+  InspectPng(path);
   cv::Mat raw = ReadRaw(path, cv::IMREAD_UNCHANGED);
   if (raw.type() != CV_16UC1) {
     throw InputError(path.string() + ": depth must be a 16-bit single-channel PNG (got " +
@@ -92,7 +151,7 @@ cv::Mat ReadDepthPng(const std::filesystem::path& path, double depth_scale) {
 }
 
 cv::Mat ReadLabelPng(const std::filesystem::path& path) {
-  CheckPngComplete(path);
+  InspectPng(path);
   cv::Mat raw = ReadRaw(path, cv::IMREAD_UNCHANGED);
   if (raw.type() == CV_8UC1) {
     cv::Mat wide;

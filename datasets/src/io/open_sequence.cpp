@@ -9,6 +9,7 @@
 #include "reefmap/datasets/io/image_io.h"
 #include "reefmap/datasets/io/sequence_metadata.h"
 #include "reefmap/datasets/io/tum_files.h"
+#include "reefmap/datasets/mesh_io/ply_mesh.h"
 #include "reefmap/datasets/sequence_reader.h"
 
 namespace reefmap {
@@ -152,7 +153,14 @@ std::unique_ptr<SequenceReader> OpenReefmap(const fs::path& folder, const Sequen
   info.depth_scale = meta.depth_scale;
   info.classes = meta.classes;
   info.provenance = meta.provenance;
-  if (!meta.scene_mesh.empty()) info.scene_mesh = folder / meta.scene_mesh;
+  if (!meta.scene_mesh.empty()) {
+    info.scene_mesh = folder / meta.scene_mesh;
+    if (!fs::is_regular_file(info.scene_mesh)) {
+      throw InputError((folder / "sequence.yaml").string() + ": scene_mesh " +
+                       info.scene_mesh.string() + " not found");
+    }
+    CheckPlyMeshFile(info.scene_mesh);  // the header and the size: a damaged mesh fails now
+  }
 
   auto frames = AssociateRgbDepth(folder, folder / "rgb.txt", folder / "depth.txt",
                                   o.max_association_dt_s, &info);

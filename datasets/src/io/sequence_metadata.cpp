@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "io/yaml_util.h"
+#include "reefmap/core/resource_limits.h"
 #include "reefmap/datasets/config_dir.h"
 
 namespace reefmap {
@@ -25,6 +26,8 @@ PinholeCamera ParseCamera(const YAML::Node& node, const std::filesystem::path& f
   c.height = Get<int>(node, "height", file, "camera.");
   const Status s = c.Validate();
   if (!s.ok()) throw InputError(Where(file, node) + ": camera." + s.message());
+  const Status size = CheckImageSizeLimit(c.width, c.height);
+  if (!size.ok()) throw InputError(Where(file, node) + ": camera: " + size.message());
   return c;
 }
 
@@ -102,6 +105,16 @@ SequenceMetadata ReadSequenceMetadata(const std::filesystem::path& file) {
   m.depth_scale = ParseDepthScale(root, file);
   m.classes = ParseClasses(root["classes"], file);
   m.scene_mesh = GetOr<std::string>(root, "scene_mesh", "", file, "");
+  if (!m.scene_mesh.empty()) {
+    // A file of the sequence: never an absolute path or one leading out of the folder.
+    const std::filesystem::path mesh(m.scene_mesh);
+    bool escapes = mesh.is_absolute() || mesh.has_root_name();
+    for (const auto& part : mesh) escapes = escapes || part == "..";
+    if (escapes) {
+      throw InputError(Where(file, root["scene_mesh"]) + ": scene_mesh '" + m.scene_mesh +
+                       "' must be a file inside the sequence folder (a relative path without '..')");
+    }
+  }
   if (const YAML::Node p = root["provenance"]) {
     if (!p.IsMap()) throw InputError(Where(file, p) + ": provenance must be a mapping");
     for (const auto& kv : p) {

@@ -109,6 +109,14 @@ std::vector<StampedPose> ReadTumTrajectory(const std::filesystem::path& file,
           << ", expected a unit quaternion (tolerance " << options.max_quaternion_norm_error << ")";
       throw InputError(msg.str());
     }
+    for (int c = 1; c <= 3; ++c) {
+      if (std::abs(v[c]) > kMaxPositionM) {
+        std::ostringstream msg;
+        msg << Where(file, lines[i]) << ": " << kNames[c] << " is " << rows[i][c]
+            << " m, beyond ±" << kMaxPositionM << " m of the origin (not a camera position)";
+        throw InputError(msg.str());
+      }
+    }
     if (i > 0) CheckIncreasing(out.back().stamp, v[0], lines[i - 1], lines[i], file);
     out.push_back({v[0], FromTum(v[1], v[2], v[3], v[4], v[5], v[6], v[7])});
   }
@@ -117,14 +125,24 @@ std::vector<StampedPose> ReadTumTrajectory(const std::filesystem::path& file,
 
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& text) {
   const std::filesystem::path tmp = path.string() + ".tmp";
+  std::error_code ec;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path.string() + ": cannot open for writing");
     out << text;
     out.flush();
-    if (!out) throw InputError(path.string() + ": write failed");
+    if (!out) {
+      out.close();
+      std::filesystem::remove(tmp, ec);
+      throw InputError(path.string() + ": write failed (is the disk full?)");
+    }
   }
-  std::filesystem::rename(tmp, path);
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw InputError(path.string() + ": cannot move the written file into place: " + ec.message());
+  }
 }
 
 void WriteTumTrajectory(const std::filesystem::path& file, const std::vector<StampedPose>& poses) {

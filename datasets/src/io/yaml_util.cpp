@@ -1,18 +1,10 @@
 #include "io/yaml_util.h"
 
+#include "reefmap/datasets/io/yaml_load.h"
+
 namespace reefmap::yaml_util {
 
-YAML::Node LoadFile(const std::filesystem::path& file) {
-  if (!std::filesystem::is_regular_file(file)) throw InputError(file.string() + ": file not found");
-  try {
-    return YAML::LoadFile(file.string());
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": malformed YAML (" + e.msg + ")");
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string() + ": cannot read YAML (" + e.what() + ")");
-  }
-}
+YAML::Node LoadFile(const std::filesystem::path& file) { return LoadYamlFileStrict(file); }
 
 std::string Where(const std::filesystem::path& file, const YAML::Node& node) {
   const YAML::Mark mark = node.Mark();

@@ -11,7 +11,8 @@
 
 namespace reefmap::yaml_util {
 
-// Loads a YAML file; parse errors become InputError naming file, line and column.
+// Loads a YAML file strictly (yaml_load.h): parse errors, a second document, duplicate keys and
+// alias bombs become InputError naming file, line and column.
 YAML::Node LoadFile(const std::filesystem::path& file);
 
 // "file:line" of a node (line is 1-based), for error messages.

@@ -1,7 +1,11 @@
 #include "reefmap/datasets/map_io/pcd_io.h"
 
 #include <cstdint>
+#include <algorithm>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -43,31 +47,38 @@ void Pack(const MapElement& e, unsigned char* out) {
 }  // namespace
 
 void WriteCloudPcd(const std::filesystem::path& path, const MapCloud& cloud) {
-  pcl::PCLPointCloud2 pc;
-  std::uint32_t offset = 0;
+  // PCL's own binary writer writes through a memory map: on a full disk that is a SIGBUS, not
+  // an error. The format is simple enough to stream with checked writes.
+  std::ostringstream header;
+  header << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS";
+  for (const FieldSpec& spec : kFields) header << ' ' << spec.name;
+  header << "\nSIZE";
+  for (const FieldSpec& spec : kFields) header << ' ' << spec.size;
+  header << "\nTYPE";
   for (const FieldSpec& spec : kFields) {
-    pcl::PCLPointField field;
-    field.name = spec.name;
-    field.offset = offset;
-    field.datatype = spec.datatype;
-    field.count = 1;
-    pc.fields.push_back(field);
-    offset += spec.size;
+    header << ' ' << (spec.datatype == pcl::PCLPointField::FLOAT32 ? 'F' : 'U');
   }
-  pc.point_step = offset;
-  pc.width = static_cast<std::uint32_t>(cloud.elements.size());
-  pc.height = 1;
-  pc.is_dense = true;
-  pc.row_step = pc.point_step * pc.width;
-  pc.data.resize(static_cast<std::size_t>(pc.row_step));
-  for (std::size_t i = 0; i < cloud.elements.size(); ++i) {
-    Pack(cloud.elements[i], pc.data.data() + i * pc.point_step);
-  }
+  header << "\nCOUNT";
+  for (std::size_t i = 0; i < std::size(kFields); ++i) header << " 1";
+  header << "\nWIDTH " << cloud.elements.size() << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS "
+         << cloud.elements.size() << "\nDATA binary\n";
+  std::size_t point_step = 0;
+  for (const FieldSpec& spec : kFields) point_step += static_cast<std::size_t>(spec.size);
   map_io::WriteAtomically(path, [&](const std::filesystem::path& tmp) {
-    pcl::PCDWriter writer;
-    if (writer.writeBinary(tmp.string(), pc) != 0) {
-      throw InputError(path.string() + ": PCL could not write the PCD file");
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path.string() + ": cannot open for writing");
+    const std::string text = header.str();
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    std::vector<unsigned char> chunk;
+    constexpr std::size_t kPointsPerChunk = 4096;
+    for (std::size_t first = 0; first < cloud.elements.size() && out; first += kPointsPerChunk) {
+      const std::size_t n = std::min(kPointsPerChunk, cloud.elements.size() - first);
+      chunk.resize(n * point_step);
+      for (std::size_t i = 0; i < n; ++i) Pack(cloud.elements[first + i], chunk.data() + i * point_step);
+      out.write(reinterpret_cast<const char*>(chunk.data()), static_cast<std::streamsize>(chunk.size()));
     }
+    out.flush();
+    if (!out) throw InputError(path.string() + ": write failed (is the disk full?)");
   });
 }
 

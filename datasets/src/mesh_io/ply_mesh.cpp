@@ -1,7 +1,11 @@
 #include "reefmap/datasets/mesh_io/ply_mesh.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -20,6 +24,18 @@ struct Element {
   std::size_t count = 0;
   std::vector<Property> properties;
 };
+
+// At most 60 characters of `text`, anything but printable ASCII as '?': header text of a damaged
+// file must not flood a message with binary.
+std::string Printable(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size() && i < 60; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    out.push_back(c >= 0x20 && c < 0x7F ? static_cast<char>(c) : '?');
+  }
+  if (text.size() > 60) out += "…";
+  return out;
+}
 
 int ScalarSize(const std::string& type) {
   if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
@@ -81,18 +97,18 @@ void WritePlyMesh(const Scene& scene, const std::filesystem::path& path) {
   std::ofstream file(path, std::ios::binary | std::ios::trunc);
   file << header.str();
   file.write(body.data(), static_cast<std::streamsize>(body.size()));
-  if (!file) throw InputError("PLY '" + path.string() + "': cannot write");
+  file.flush();
+  if (!file) throw InputError("PLY '" + path.string() + "': cannot write (is the disk full?)");
 }
 
-Scene ReadPlyMesh(const std::filesystem::path& path) {
-  const std::string where = "PLY '" + path.string() + "'";
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(where + ": cannot open");
+namespace {
+
+// Parses the header of `file` (positioned at the start) up to end_header; classes from
+// "comment class" lines go to `classes`.
+std::vector<Element> ReadHeader(std::ifstream& file, const std::string& where, ClassList* classes) {
   std::string line;
   std::getline(file, line);
   if (line != "ply" && line != "ply\r") throw InputError(where + ": not a PLY file");
-
-  Scene scene;
   std::vector<Element> elements;
   int line_number = 1;
   while (std::getline(file, line)) {
@@ -102,19 +118,25 @@ Scene ReadPlyMesh(const std::filesystem::path& path) {
     std::string keyword;
     in >> keyword;
     const std::string at = where + " header line " + std::to_string(line_number);
-    if (keyword == "end_header") break;
+    if (keyword == "end_header") return elements;
     if (keyword == "format") {
       std::string format;
       in >> format;
       if (format != "binary_little_endian") {
-        throw InputError(at + ": format '" + format + "' unsupported (binary_little_endian only)");
+        throw InputError(at + ": format '" + Printable(format) + "' unsupported (binary_little_endian only)");
       }
     } else if (keyword == "comment") {
       std::string tag, name;
-      int id, r, g, b;
+      long id, r, g, b;
       if (in >> tag && tag == "class" && in >> id >> name >> r >> g >> b) {
-        scene.classes.Add({static_cast<std::uint16_t>(id), name, static_cast<std::uint8_t>(r),
-                           static_cast<std::uint8_t>(g), static_cast<std::uint8_t>(b)});
+        if (id < 0 || id >= kUnknownClassId || r < 0 || r > 255 || g < 0 || g > 255 || b < 0 || b > 255) {
+          throw InputError(at + ": class comment needs an id in [0, 65534] and colours in [0, 255]");
+        }
+        if (classes->ContainsId(static_cast<std::uint16_t>(id))) {
+          throw InputError(at + ": class id " + std::to_string(id) + " is listed twice");
+        }
+        classes->Add({static_cast<std::uint16_t>(id), name, static_cast<std::uint8_t>(r),
+                      static_cast<std::uint8_t>(g), static_cast<std::uint8_t>(b)});
       }
     } else if (keyword == "element") {
       Element e;
@@ -129,14 +151,64 @@ Scene ReadPlyMesh(const std::filesystem::path& path) {
       else p.type = type;
       in >> p.name;
       if (ScalarSize(p.type) == 0 || (!p.count_type.empty() && ScalarSize(p.count_type) == 0)) {
-        throw InputError(at + ": unknown property type in '" + line + "'");
+        throw InputError(at + ": unknown property type in '" + Printable(line) + "'");
       }
       elements.back().properties.push_back(p);
     } else if (keyword != "obj_info" && !keyword.empty()) {
-      throw InputError(at + ": unexpected '" + keyword + "'");
+      throw InputError(at + ": unexpected '" + Printable(keyword) + "'");
     }
   }
-  if (!file) throw InputError(where + ": header has no end_header");
+  throw InputError(where + ": header has no end_header");
+}
+
+// `value` as an integer in [lo, hi], or nullopt (NaN, infinite, fractional or out of range).
+std::optional<long long> AsInteger(double value, long long lo, long long hi) {
+  if (!(value >= static_cast<double>(lo) && value <= static_cast<double>(hi))) return std::nullopt;
+  if (std::floor(value) != value) return std::nullopt;
+  return static_cast<long long>(value);
+}
+
+// Opens `path`, reads its header and checks that the element counts fit the file's size (each
+// entry takes at least its fixed-size properties' bytes): a damaged count fails here, not as an
+// allocation of billions of entries. Leaves `file` at the first byte of the body.
+std::vector<Element> OpenChecked(const std::filesystem::path& path, const std::string& where,
+                                 std::ifstream* file, ClassList* classes) {
+  file->open(path, std::ios::binary);
+  if (!*file) throw InputError(where + ": cannot open");
+  std::vector<Element> elements = ReadHeader(*file, where, classes);
+  const std::streamoff body_start = file->tellg();
+  file->seekg(0, std::ios::end);
+  const auto body_bytes = static_cast<std::size_t>(file->tellg() - body_start);
+  file->seekg(body_start);
+  std::size_t needed = 0;
+  for (const Element& e : elements) {
+    std::size_t fixed = 0;
+    for (const Property& p : e.properties) {
+      fixed += static_cast<std::size_t>(p.count_type.empty() ? ScalarSize(p.type) : ScalarSize(p.count_type));
+    }
+    if (fixed > 0 && e.count > (body_bytes - std::min(needed, body_bytes)) / fixed) {
+      throw InputError(where + ": element '" + Printable(e.name) + "' claims " +
+                       std::to_string(e.count) + " entries, more than the file's " +
+                       std::to_string(body_bytes) + " bytes of data hold (truncated or damaged)");
+    }
+    needed += fixed * e.count;
+  }
+  return elements;
+}
+
+}  // namespace
+
+void CheckPlyMeshFile(const std::filesystem::path& path) {
+  std::ifstream file;
+  ClassList classes;
+  OpenChecked(path, "PLY '" + path.string() + "'", &file, &classes);
+}
+
+Scene ReadPlyMesh(const std::filesystem::path& path) {
+  const std::string where = "PLY '" + path.string() + "'";
+  std::ifstream file;
+  Scene scene;
+  const std::vector<Element> elements = OpenChecked(path, where, &file, &scene.classes);
 
   std::vector<char> record;
   for (const Element& e : elements) {
@@ -151,8 +223,13 @@ Scene ReadPlyMesh(const std::filesystem::path& path) {
         if (!p.count_type.empty()) {
           char count_bytes[8];
           if (!file.read(count_bytes, ScalarSize(p.count_type))) break;
-          const auto count = static_cast<std::size_t>(ReadScalar(count_bytes, p.count_type));
-          record.resize(count * size);
+          const auto count_value = AsInteger(ReadScalar(count_bytes, p.count_type), 0, 1 << 20);
+          if (!count_value) {
+            throw InputError(where + ": element '" + Printable(e.name) + "' " + std::to_string(i) +
+                             ": list length out of range");
+          }
+          const auto count = static_cast<std::size_t>(*count_value);
+          record.resize(count * static_cast<std::size_t>(size));
           if (!file.read(record.data(), static_cast<std::streamsize>(record.size()))) break;
           if (is_face && (p.name == "vertex_indices" || p.name == "vertex_index")) {
             if (count != 3) {
@@ -160,7 +237,12 @@ Scene ReadPlyMesh(const std::filesystem::path& path) {
                                std::to_string(count) + " vertices (triangles only)");
             }
             for (int k = 0; k < 3; ++k) {
-              triangle[k] = static_cast<int>(ReadScalar(record.data() + k * size, p.type));
+              const auto index = AsInteger(ReadScalar(record.data() + k * size, p.type), 0,
+                                           std::numeric_limits<int>::max());
+              if (!index) {
+                throw InputError(where + ": face " + std::to_string(i) + " has a vertex index out of range");
+              }
+              triangle[k] = static_cast<int>(*index);
             }
           }
           continue;
@@ -169,15 +251,26 @@ Scene ReadPlyMesh(const std::filesystem::path& path) {
         if (!file.read(bytes, size)) break;
         const double value = ReadScalar(bytes, p.type);
         if (is_vertex) {
+          if (!std::isfinite(value) || std::abs(value) > 1e30) {
+            throw InputError(where + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
+          }
           if (p.name == "x") position.x() = static_cast<float>(value);
           if (p.name == "y") position.y() = static_cast<float>(value);
           if (p.name == "z") position.z() = static_cast<float>(value);
         } else if (is_face) {
-          if (p.name == "class_id") class_id = static_cast<std::uint16_t>(value);
-          if (p.name == "instance_id") instance_id = static_cast<std::uint16_t>(value);
-          if (p.name == "red") color[0] = static_cast<std::uint8_t>(value);
-          if (p.name == "green") color[1] = static_cast<std::uint8_t>(value);
-          if (p.name == "blue") color[2] = static_cast<std::uint8_t>(value);
+          const bool colour = p.name == "red" || p.name == "green" || p.name == "blue";
+          if (colour || p.name == "class_id" || p.name == "instance_id") {
+            const auto v = AsInteger(value, 0, colour ? 255 : 65535);
+            if (!v) {
+              throw InputError(where + ": face " + std::to_string(i) + ": " + p.name + " " +
+                               std::to_string(value) + " is out of range");
+            }
+            if (p.name == "class_id") class_id = static_cast<std::uint16_t>(*v);
+            if (p.name == "instance_id") instance_id = static_cast<std::uint16_t>(*v);
+            if (p.name == "red") color[0] = static_cast<std::uint8_t>(*v);
+            if (p.name == "green") color[1] = static_cast<std::uint8_t>(*v);
+            if (p.name == "blue") color[2] = static_cast<std::uint8_t>(*v);
+          }
         }
       }
       if (!file) {

@@ -10,6 +10,7 @@
 #include "reefmap/datasets/render/renderer.h"
 #include "reefmap/datasets/sequence_writer.h"
 #include "reefmap/experiments/generate/observed_surface.h"
+#include "reefmap/experiments/interrupt.h"
 #include "reefmap/experiments/progress.h"
 
 namespace reefmap {
@@ -37,7 +38,8 @@ std::string FrameName(std::size_t index, double stamp) {
 void WriteText(const fs::path& path, const std::string& text) {
   std::ofstream f(path, std::ios::binary);
   f << text;
-  if (!f) throw InputError(path.string() + ": cannot write");
+  f.flush();
+  if (!f) throw InputError(path.string() + ": cannot write (is the disk full?)");
 }
 
 }  // namespace
@@ -103,6 +105,7 @@ GenerateSummary GenerateSequence(const GeneratorSpec& spec, const fs::path& out,
   const Clock::time_point frames_start = Clock::now();
   double render_ms = 0.0;
   for (std::size_t i = 0; i < ground_truth.size(); ++i) {
+    ThrowIfInterrupted("while rendering frame " + std::to_string(i) + " of " + out.string());
     const StampedPose& pose = ground_truth[i];
     if (spec.diver) renderer.SetDynamicObjectPose(spec.diver->PoseAt(pose.stamp - ground_truth[0].stamp));
     RenderedFrame rendered;

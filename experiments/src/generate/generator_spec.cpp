@@ -6,8 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "reefmap/core/resource_limits.h"
 #include "reefmap/core/status.h"
 #include "reefmap/datasets/io/sequence_metadata.h"
+#include "reefmap/datasets/io/yaml_load.h"
 #include "reefmap/datasets/noise/noise_presets.h"
 #include "reefmap/experiments/experiment_config.h"
 #include "reefmap/experiments/generate/dataset_bindings.h"
@@ -184,6 +186,22 @@ TrajectoryKind ParseTrajectoryKind(const std::string& name) {
 }
 
 Trajectory MakeTrajectory(const TrajectorySpec& spec) {
+  const std::size_t max_frames = CurrentResourceLimits().max_generated_frames;
+  const std::string hint = " (limit max_generated_frames = " + std::to_string(max_frames) +
+                           "; raise it with --limit max_generated_frames=N)";
+  if (spec.frames > 0 && static_cast<std::size_t>(spec.frames) > max_frames) {
+    throw InputError("trajectory.frames is " + std::to_string(spec.frames) + ", above the limit" + hint);
+  }
+  if (spec.kind != TrajectoryKind::kTumFile && spec.frames == 0) {
+    // The path's own sampling: length / speed × rate poses, checked before they are made.
+    const double poses = PathLength(spec) / spec.timing.speed_mps * spec.timing.frame_rate_hz + 1.0;
+    if (!(poses <= static_cast<double>(max_frames))) {
+      throw InputError("trajectory: the " + std::string(TrajectoryKindName(spec.kind)) +
+                       " path at speed_mps " + std::to_string(spec.timing.speed_mps) + " and rate_hz " +
+                       std::to_string(spec.timing.frame_rate_hz) + " has about " +
+                       std::to_string(poses) + " poses, above the limit" + hint);
+    }
+  }
   Trajectory path;
   if (spec.kind == TrajectoryKind::kTumFile) {
     path = ReadTumTrajectory(spec.tum_file);
@@ -204,6 +222,10 @@ Trajectory MakeTrajectory(const TrajectorySpec& spec) {
                        std::to_string(path.size()) + " poses");
     }
     path.resize(static_cast<std::size_t>(spec.frames));
+  }
+  if (path.size() > max_frames) {
+    throw InputError(spec.tum_file.string() + ": " + std::to_string(path.size()) +
+                     " poses, above the limit" + hint);
   }
   return path;
 }
@@ -270,6 +292,8 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
   resolved["camera"] = ReadOptions(root["camera"], file, "camera.", &spec.camera,
                                    [](FieldBinder& b, PinholeCamera& c) { Bind(b, c); });
   ThrowIfInvalid(spec.camera.Validate(), file, root["camera"], "camera.");
+  ThrowIfInvalid(CheckImageSizeLimit(spec.camera.width, spec.camera.height), file, root["camera"],
+                 "camera: ");
 
   resolved["trajectory"] = ReadOptions(root["trajectory"], file, "trajectory.", &spec.trajectory,
                                        BindTrajectory);
@@ -277,6 +301,14 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
     spec.trajectory.tum_file = ResolveRelative(spec.trajectory.tum_file.string(), file);
   }
   ThrowIfInvalid(ValidateTrajectory(spec.trajectory), file, root["trajectory"], "trajectory.");
+  if (spec.trajectory.frames > 0 &&
+      static_cast<std::size_t>(spec.trajectory.frames) > CurrentResourceLimits().max_generated_frames) {
+    const YAML::Node frames = root["trajectory"] ? root["trajectory"]["frames"] : YAML::Node();
+    throw InputError(Where(file, frames ? frames : root["trajectory"]) + ": trajectory.frames is " +
+                     std::to_string(spec.trajectory.frames) + ", above the limit max_generated_frames = " +
+                     std::to_string(CurrentResourceLimits().max_generated_frames) +
+                     " (raise it with --limit max_generated_frames=N)");
+  }
 
   resolved["render"] = ReadOptions(root["render"], file, "render.", &spec.render,
                                    [](FieldBinder& b, RenderOptions& o) { Bind(b, o); });
@@ -364,12 +396,7 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
 GeneratorSpec LoadGeneratorSpec(const fs::path& file, const YAML::Node& overrides,
                                 std::optional<std::uint64_t> seed) {
   if (!fs::is_regular_file(file)) throw InputError(file.string() + ": scene spec not found");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  YAML::Node root = LoadYamlFileStrict(file);
   if (overrides && !overrides.IsNull()) {
     if (!overrides.IsMap()) throw InputError("overrides must be a map of dotted keys to values");
     if (!root.IsMap()) throw InputError(file.string() + ": a scene spec must be a YAML map");

@@ -6,6 +6,8 @@
 
 #include "reefmap/core/status.h"
 #include "reefmap/datasets/scenes/scene_classes.h"
+#include "reefmap/core/resource_limits.h"
+#include "reefmap/datasets/io/yaml_load.h"
 #include "reefmap/experiments/generate/dataset_bindings.h"
 #include "reefmap/experiments/generate/generator_spec.h"
 #include "simulate/navigation_bindings.h"
@@ -120,13 +122,7 @@ const char* ToString(MissionKind kind) {
 
 MissionConfig LoadMissionConfig(const fs::path& file, std::optional<std::uint64_t> seed) {
   if (!fs::is_regular_file(file)) throw InputError(file.string() + ": mission file not found");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) +
-                     ": malformed YAML: " + e.msg);
-  }
+  YAML::Node root = LoadYamlFileStrict(file);
   if (!root.IsMap()) throw InputError(file.string() + ": a mission file must be a YAML map");
 
   MissionConfig c;
@@ -187,6 +183,18 @@ MissionConfig LoadMissionConfig(const fs::path& file, std::optional<std::uint64_
     ThrowIfInvalid(o.Validate(), c.file, root["options"], "options.");
   }
 
+  {
+    // Every control step is simulated, sampled and (with a sequence) may be rendered.
+    const double duration_s = diver ? c.diver_mission.duration_s : c.terrain_mission.duration_s;
+    const double steps = duration_s * ControlRateHz(c);
+    const std::size_t limit = CurrentResourceLimits().max_generated_frames;
+    if (!(steps <= static_cast<double>(limit))) {
+      throw InputError(Where(c.file, root["options"]) + ": options.duration_s " +
+                       std::to_string(duration_s) + " is " + std::to_string(steps) +
+                       " control steps, above the limit max_generated_frames = " +
+                       std::to_string(limit) + " (raise it with --limit max_generated_frames=N)");
+    }
+  }
   if (root["sequence"]) {
     c.sequence = ReadSequence(root["sequence"], c);
     // Frames are every k-th control step: the rate must divide the control rate.

@@ -12,6 +12,7 @@
 //       overrides: {trajectory.frames: 40} # optional, dotted keys into the generator spec
 //       sweep: {depth_noise.preset: [none, kinect_v1]}   # optional matrix axes
 //       max_frames: 0                      # optional cap (0 = all)
+//       allow_bad_frames: true             # optional: map around unreadable frames (default: fail)
 //   methods:
 //     - name: octomap
 //       mapper: octomap                    # registry name
@@ -19,6 +20,7 @@
 //       sweep: {options.resolution_m: [0.02, 0.05]}
 //       segmentation: {source: colour_threshold, object_class: blue_object, background_class: floor}
 //   seeds: [1, 2, 3]                       # or repeats: 3 (seeds 1..3)
+//   limits: {max_runs: 20000}              # optional: raise a resource limit (limits.h)
 //   metrics: [geometry, semantics, runtime]
 //   table:                             # optional; default: every standard column, per dataset
 //     rows: dataset/method             # or `method`: one row per method over every dataset
@@ -28,7 +30,8 @@
 //
 // YAML anchors, aliases and merge keys (<<: *block) share blocks. Every unknown key is an
 // error naming the key, the file and the line. Expansion produces one RunSpec per
-// (dataset variant, method variant, seed).
+// (dataset variant, method variant, seed); the matrix is bounded by max_runs before it is
+// built. Names are folder names: ".", ".." and hidden names are errors.
 
 #include <cstdint>
 #include <filesystem>
@@ -37,6 +40,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "reefmap/core/resource_limits.h"
 #include "reefmap/eval/table/metric_columns.h"
 
 namespace reefmap {
@@ -49,6 +53,8 @@ struct DatasetSpec {
   std::string camera;                // for `sequence`: camera preset name or file; empty = format's
   YAML::Node overrides;              // map of dotted keys → values applied to the generator spec
   std::size_t max_frames = 0;        // 0 = all frames
+  bool allow_bad_frames = false;     // map the readable frames when some are bad (map_sequence.h)
+  std::string source_where;          // "file:line" of the entry in the config, for messages
 };
 
 struct MethodSpec {
@@ -57,6 +63,7 @@ struct MethodSpec {
   YAML::Node options;     // the mapper's options block (may be null)
   YAML::Node semantics;   // the semantic fusion block (may be null)
   YAML::Node segmentation;  // where the labels come from (segmentation_source.h; may be null)
+  std::string source_where;  // "file:line" of the entry in the config, for messages
 };
 
 struct RunSpec {
@@ -94,6 +101,7 @@ struct ExperimentConfig {
   std::vector<std::string> metrics;
   YAML::Node evaluation;  // how maps are scored (evaluation_options.h); null = defaults
   TableSpec table;
+  ResourceLimits limits;  // the process-wide limits with the config's limits: block applied
 
   // The full matrix, in a stable order (dataset, method, seed).
   std::vector<RunSpec> Runs() const;

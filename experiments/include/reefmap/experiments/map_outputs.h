@@ -35,7 +35,12 @@ struct MapOutputOptions {
 // (0..ln K nats).
 void ColourCloud(const ClassList& classes, ColourBy colour_by, MapCloud* cloud);
 
-// Writes every output of `mapper` into `folder` (which must exist).
+// Throws InputError when `cloud` has no element, or an element with a non-finite position or
+// normal: a map of nothing (or of garbage) is never written as a result.
+void CheckMapNotEmpty(const MapCloud& cloud);
+
+// Writes every output of `mapper` into `folder` (which must exist); an empty map is an error
+// (CheckMapNotEmpty).
 void WriteMapOutputs(const Mapper& mapper, const ClassList& classes,
                      const std::filesystem::path& folder, const MapOutputOptions& options);
 

@@ -55,4 +55,11 @@ CreatedMapper CreateMapper(const std::string& name, const YAML::Node& options,
                            const YAML::Node& semantics, const OptionsSource& source,
                            const MapperContext& context);
 
+// The options block of mapper `name` with every field (defaults filled in) and validated, without
+// building the mapper (no camera or classes needed): unknown keys, wrong types and invalid values
+// throw InputError naming the file, key and line (`fallback_where`, "file:line", when the
+// offending value has no line of its own).
+YAML::Node ResolveMapperOptions(const std::string& name, const YAML::Node& options,
+                                const OptionsSource& source, const std::string& fallback_where);
+
 }  // namespace reefmap

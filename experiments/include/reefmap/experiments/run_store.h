@@ -6,9 +6,11 @@
 // different configs.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "reefmap/datasets/io/file_lock.h"
 #include "reefmap/datasets/io/staged_folder.h"
 #include "reefmap/experiments/experiment_config.h"
 
@@ -20,7 +22,7 @@ enum class RunState {
   kDifferentConfig,  // complete, but from a different resolved config
 };
 
-// State of `run` under `root` (e.g. "runs").
+// State of `run` under `root` (e.g. "runs"). A run folder is complete when it holds run.json.
 RunState InspectRun(const std::filesystem::path& root, const RunSpec& run,
                     std::string* hash_on_disk = nullptr);
 
@@ -46,6 +48,12 @@ class RunStaging {
   StagedFolder staging_;
   std::string hash_;
 };
+
+// The lock a process holds while it computes `run` (runs/<exp>/<dataset>/<method>/.<seed>.lock,
+// never deleted): two processes on one runs folder never compute one run at the same time, and
+// a killed process's lock is gone with it. TryLockRun returns nullopt when another holds it.
+std::optional<FileLock> TryLockRun(const std::filesystem::path& root, const RunSpec& run);
+FileLock LockRun(const std::filesystem::path& root, const RunSpec& run);
 
 // "i/N" with 1 ≤ i ≤ N; throws InputError otherwise.
 struct Shard {

@@ -28,21 +28,35 @@ struct RunnerSummary {
   std::size_t total = 0;      // runs in this shard
   std::size_t skipped = 0;    // complete with the same config
   std::size_t completed = 0;  // run now
+  std::size_t done_elsewhere = 0;  // completed by another process while this one ran
   std::vector<std::string> failures;  // "<run folder>: <reason>"
   // "dataset <name>: <note>" for what runs of that dataset could not score (e.g. a label-free
   // recording: no semantic metrics), each line once however many runs gave it.
   std::set<std::string> notes;
+  std::size_t datasets_generated = 0;  // rendered into runs/.cache/ by this process
+  std::size_t datasets_reused = 0;     // found there (or an existing sequence)
+  std::size_t stale_removed = 0;       // staging folders of dead processes deleted
+  bool interrupted = false;            // a stop was requested (interrupt.h)
+  std::vector<std::string> interrupted_work;  // what was in progress and removed
   double seconds = 0.0;
 };
 
-// Throws InputError before running anything when a complete run of a different config sits in
-// a run folder and replace_changed is off.
+// Runs the runs of options.shard that are not complete yet. Before anything runs it checks the
+// whole matrix (preflight.h) and throws InputError naming the config's file and line, and it
+// throws when a complete run of a different config sits in a run folder and replace_changed is
+// off. Two processes on one runs folder (two shards, or the same command twice) cooperate: a
+// dataset is rendered once, a run is computed by whichever process locks it first (the other
+// waits for it at the end and counts it done_elsewhere), and staging folders of dead processes
+// are deleted. A stop request (interrupt.h) ends the sweep after removing the run in progress;
+// complete runs stay and the next call resumes.
 RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions& options);
 
 // The sequence folder a run maps: the existing sequence, or the cached generated one (rendered
-// now if missing).
+// now if missing, under the cache entry's lock: a second process waits and reuses it).
+// `generated` (optional) tells whether this call rendered it.
 std::filesystem::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t seed,
-                                     const std::filesystem::path& runs_root, bool show_progress);
+                                     const std::filesystem::path& runs_root, bool show_progress,
+                                     bool* generated = nullptr);
 
 // Executes one run into its folder (staged and renamed). Its notes (metrics it could not score
 // on this sequence and why) go to log.txt and are appended to `notes` when given; its run.json

@@ -44,6 +44,10 @@ class OctoMapMapper final : public Mapper {
   const VoxelSemanticFusion& semantics() const { return semantics_; }
 
  private:
+  // Rejects a frame whose ray update would exceed the map memory limit (resource_limits.h) or
+  // leave the octree's key range (±32768 cells about the origin), naming the frame.
+  Status CheckRays(const Frame& frame, const octomap::Pointcloud& cloud) const;
+
   PinholeCamera camera_;
   OctoMapMapperOptions options_;
   VoxelSemanticFusion semantics_;

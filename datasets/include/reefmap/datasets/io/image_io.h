@@ -8,8 +8,11 @@
 
 namespace reefmap {
 
-// 8-bit colour PNG → CV_8UC3 in RGB order (grey images are expanded to three channels).
+// 8-bit colour PNG → CV_8UC3 in RGB order. A grey, palette or 16-bit PNG is an error naming
+// its type (it is almost always a depth or label image listed as a colour frame).
 cv::Mat ReadRgbImage(const std::filesystem::path& path);
+// Any 8-bit image (grey, palette, colour) → CV_8UC3 in RGB order, for masks.
+cv::Mat ReadMaskImage(const std::filesystem::path& path);
 // 16-bit single-channel PNG of depth · scale → CV_32FC1 metres, float(raw / scale); 0 stays 0.
 cv::Mat ReadDepthPng(const std::filesystem::path& path, double depth_scale);
 // 16-bit single-channel PNG of class ids → CV_16UC1.

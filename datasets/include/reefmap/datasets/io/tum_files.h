@@ -41,6 +41,10 @@ struct TrajectoryReadOptions {
   double max_quaternion_norm_error = 1e-2;
 };
 
+// Positions farther than this from the origin (in any coordinate) are rejected: nothing a camera
+// records is 10,000 km away, and such values overflow lengths and float32 map coordinates.
+inline constexpr double kMaxPositionM = 1e7;
+
 // TUM trajectory with strictly increasing stamps, finite values and unit quaternions.
 std::vector<StampedPose> ReadTumTrajectory(const std::filesystem::path& file,
                                            const TrajectoryReadOptions& options = {});

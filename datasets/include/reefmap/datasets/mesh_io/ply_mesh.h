@@ -21,4 +21,8 @@ void WritePlyMesh(const Scene& scene, const std::filesystem::path& path);
 // kNoInstanceId / grey. Throws InputError naming the file and the problem.
 Scene ReadPlyMesh(const std::filesystem::path& path);
 
+// Reads only the header of a PLY mesh and checks that its element counts fit the file's size:
+// a cheap test that a file is a complete PLY mesh. Throws InputError naming the file.
+void CheckPlyMeshFile(const std::filesystem::path& path);
+
 }  // namespace reefmap

@@ -1,0 +1,3 @@
+0: sand
+7: sand
+9: rock

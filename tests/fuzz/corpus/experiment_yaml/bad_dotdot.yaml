@@ -1,0 +1,3 @@
+experiment: ..
+datasets: [{name: a, generate: scene.yaml}]
+methods: [{mapper: voxel}]

@@ -1,0 +1,1 @@
+mission: swim_with_dolphins

@@ -1,0 +1,3 @@
+format: reefmap_sequence
+format: reefmap_sequence
+version: 1

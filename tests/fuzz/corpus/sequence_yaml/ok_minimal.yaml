@@ -1,0 +1,3 @@
+format: reefmap_sequence
+version: 1
+camera: {fx: 1, fy: -1, cx: 0, cy: 0, width: 2, height: 2}
