@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "reefmap/datasets/io/image_io.h"
 #include "reefmap/datasets/sequence_writer.h"
 #include "support/expect_error.h"
@@ -30,13 +32,20 @@ using testing::RunCliWith;
 using testing::TempDir;
 using testing::WriteTextFile;
 
-// A reefmap sequence of `frames` 32x24 frames, written by reefmap (so it carries the marker).
-fs::path WriteSequence(const fs::path& folder, int frames = 5) {
+// A reefmap sequence of `frames` frames (32x24 unless `width` says otherwise), written by reefmap
+// (so it carries the marker).
+// Poses are moved by `offset_y_m` along y.
+fs::path WriteSequence(const fs::path& folder, int frames = 5, int width = 32, double offset_y_m = 0.0) {
   SequenceMetadata meta;
-  meta.camera = PinholeCamera{40.0, 40.0, 15.5, 11.5, 32, 24};
+  const int height = width * 3 / 4;
+  meta.camera = PinholeCamera{1.25 * width, 1.25 * width, 0.5 * width - 0.5, 0.5 * height - 0.5, width, height};
   meta.classes = testing::TwoClasses();
   SequenceWriter w(folder, meta);
-  for (int i = 0; i < frames; ++i) w.Write(testing::MakeSyntheticFrame(meta.camera, i, 2.0 + 0.5 * i, {0, 1}));
+  for (int i = 0; i < frames; ++i) {
+    Frame f = testing::MakeSyntheticFrame(meta.camera, i, 2.0 + 0.5 * i, {0, 1});
+    f.T_W_C.translation().y() += offset_y_m;
+    w.Write(f);
+  }
   w.Commit();
   return folder;
 }
@@ -152,10 +161,11 @@ TEST(CliBadFrames, AMapOfNothingIsAnError) {
   TempDir dir;
   SequenceMetadata meta;
   meta.camera = PinholeCamera{40.0, 40.0, 15.5, 11.5, 32, 24};
+  meta.classes = testing::TwoClasses();
   {
     SequenceWriter w(dir / "seq", meta);
     for (int i = 0; i < 3; ++i) {
-      Frame f = testing::MakeSyntheticFrame(meta.camera, i, 1.0 + i);
+      Frame f = testing::MakeSyntheticFrame(meta.camera, i, 1.0 + i, {0, 1});
       f.depth_m.setTo(0.0f);  // no depth anywhere: readable frames, nothing to map
       w.Write(f);
     }
@@ -171,9 +181,9 @@ TEST(CliBadFrames, AMapOfNothingIsAnError) {
 
 TEST(CliResources, AnAbsurdResolutionFailsUpFrontWithoutASignal) {
   TempDir dir;
-  const fs::path seq = WriteSequence(dir / "seq");
+  const fs::path seq = WriteSequence(dir / "seq", 8, 320);
   std::string out;
-  for (const std::string& set : {"--method octomap --set options.resolution_m=0.0001",
+  for (const char* set : {"--method octomap --set options.resolution_m=0.0001",
                                  "--method voxel --set options.voxel_size_m=0.0001",
                                  "--method voxel --set options.truncation_distance_m=1000 --set options.max_depth_m=1000"}) {
     SCOPED_TRACE(set);
@@ -218,7 +228,7 @@ fs::path TumWithOffset(const fs::path& folder, double offset_m) {
 
 TEST(CliPoses, NonFiniteAndFarPosesAreNamed) {
   TempDir dir;
-  const fs::path far = TumWithOffset(dir / "far", 1e6);
+  const fs::path far = WriteSequence(dir / "far", 5, 32, 1e6);
   std::string out;
   // 1e6 m: float32 coordinates there are 6.25 cm apart; the map is made, with a warning.
   ASSERT_EQ(RunCli("map " + far.string() + " --method voxel --quiet --out " + (dir / "m").string(), &out), 0) << out;

@@ -224,6 +224,25 @@ TEST(RunStore, TwoProcessesOnOneRunsFolderComputeEachRunAndDatasetOnce) {
   }
 }
 
+TEST(RunStore, TwoGeneratesIntoOneFolderLeaveOneCompleteSequence) {
+  TempDir dir;
+  WriteSweep(dir.path());
+  const std::vector<std::string> generate = {"generate", (dir / "room.yaml").string(), "--quiet",
+                                             "--overwrite", "--out", (dir / "seq").string()};
+  std::string out;
+  ASSERT_EQ(RunCliWith(generate, {}, &out), 0) << out;
+  for (int round = 0; round < 3; ++round) {
+    CliProcess a(generate, dir / "a.txt");
+    CliProcess b(generate, dir / "b.txt");
+    // Both replace the folder in one exchange each: whichever commits last wins, neither fails.
+    EXPECT_EQ(a.Wait(), 0) << ReadTextFile(dir / "a.txt");
+    EXPECT_EQ(b.Wait(), 0) << ReadTextFile(dir / "b.txt");
+    EXPECT_TRUE(StagingFolders(dir.path()).empty());
+    ASSERT_EQ(RunCli("info " + (dir / "seq").string(), &out), 0) << out;
+    ExpectContains(out, "24 associated (24 good, 0 bad)");
+  }
+}
+
 // A small file system to fill: tmpfs where this process may mount one (root), else skipped.
 class SmallDisk {
  public:

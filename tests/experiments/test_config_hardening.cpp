@@ -168,12 +168,17 @@ methods: [{mapper: voxel}]
 
 TEST(ConfigHardening, PreflightRefusesMapsThatCannotFitInMemory) {
   TempDir dir;
+  // The quickstart's room: 40 frames at 320x240.
+  WriteTextFile(dir / "big.yaml", R"(scene: indoor_room
+camera: {fx: 262.5, fy: 262.5, cx: 159.5, cy: 119.5, width: 320, height: 240}
+trajectory: {type: orbit, frames: 40, rate_hz: 10, centre_m: [0, 0, 0.3], radius_m: 1.5, height_above_m: 1.0, revolutions: 0.5}
+)");
   for (const std::string& method :
        {std::string("{name: fine, mapper: voxel, options: {voxel_size_m: 0.0001}}"),
         std::string("{name: band, mapper: voxel, options: {truncation_distance_m: 1000, max_depth_m: 1000}}"),
         std::string("{name: octo, mapper: octomap, options: {resolution_m: 0.0001}}")}) {
     SCOPED_TRACE(method);
-    const fs::path file = WriteConfig(dir, "experiment: e\ndatasets: [{name: r, generate: room.yaml}]\n"
+    const fs::path file = WriteConfig(dir, "experiment: e\ndatasets: [{name: r, generate: big.yaml}]\n"
                                            "methods:\n  - " + method + "\n");
     ExpectInputError([&] { PreflightExperiment(Load(file)); },
                      {"exp.yaml:4", "GB", "max_map_memory_gb", "--limit max_map_memory_gb"});
@@ -214,7 +219,7 @@ TEST(ConfigHardening, EveryShippedExperimentPassesPreflight) {
 namespace reefmap {
 namespace {
 
-// The estimate is an upper bound of what a real map takes, and grows as a finer grid does.
+// The estimate is an upper bound of what a real map takes, and does not shrink with the grid.
 TEST(MapMemoryEstimate, BoundsTheMapsOfRealRunsAndScalesWithTheGrid) {
   TempDir dir;
   WriteTextFile(dir / "room.yaml", kRoom);
@@ -239,6 +244,7 @@ TEST(MapMemoryEstimate, BoundsTheMapsOfRealRunsAndScalesWithTheGrid) {
       SCOPED_TRACE(mapper + " " + std::to_string(cell));
       YAML::Node options;
       options[key] = cell;
+      if (mapper == "voxel") options["truncation_distance_m"] = 2.0 * cell;
       CreatedMapper created = CreateMapper(mapper, options, YAML::Node(), {dir / "exp.yaml", ""},
                                            MapperContext{reader->info().camera, reader->info().classes, 1});
       MapSequenceOptions map_options;
@@ -248,10 +254,9 @@ TEST(MapMemoryEstimate, BoundsTheMapsOfRealRunsAndScalesWithTheGrid) {
       const double estimate = EstimateMapMemory(mapper, created.resolved["options"], region).bytes;
       EXPECT_GT(actual, 0.0);
       EXPECT_GE(estimate, actual);
-      if (previous > 0.0) {
-        EXPECT_GT(estimate, 2.0 * previous) << "halving the cell multiplies the cells";
-        EXPECT_LT(estimate, 16.0 * previous);
-      }
+      // A finer grid never needs less (the estimate is the smaller of two bounds: the region's
+      // surface band and what the frames can touch, so it grows until the frames bound it).
+      if (previous > 0.0) EXPECT_GE(estimate, previous);
       previous = estimate;
     }
   }

@@ -29,8 +29,9 @@ struct ScopedLimits {
 std::unique_ptr<SequenceReader> SmallSequence(const TempDir& dir) {
   SequenceMetadata meta;
   meta.camera = PinholeCamera{40.0, 40.0, 15.5, 11.5, 32, 24};
+  meta.classes = testing::TwoClasses();
   SequenceWriter w(dir / "seq", meta);
-  for (int i = 0; i < 3; ++i) w.Write(testing::MakeSyntheticFrame(meta.camera, i, 1.0 + i));
+  for (int i = 0; i < 3; ++i) w.Write(testing::MakeSyntheticFrame(meta.camera, i, 1.0 + i, {0, 1}));
   w.Commit();
   return OpenSequence(dir / "seq");
 }

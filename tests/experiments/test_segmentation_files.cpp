@@ -293,7 +293,9 @@ TEST(SegmentationFiles, BadClassMapsNameTheFileAndLine) {
   ExpectInputError(with_map("0: floor\n1: [sand\n"), {map + ":", "malformed YAML"});
   ExpectInputError(with_map("0: floor\nrock: sand\n"), {map + ":2", "id 'rock'", "0..65535"});
   ExpectInputError(with_map("0: floor\n70000: sand\n"), {map + ":2", "'70000'"});
-  ExpectInputError(with_map("0: floor\n0: sand\n"), {map + ":2", "id 0 is mapped twice"});
+  // The same key twice is a YAML error; the same id written twice differently is the map's.
+  ExpectInputError(with_map("0: floor\n0: sand\n"), {map + ":2", "duplicate key '0'"});
+  ExpectInputError(with_map("0: floor\n00: sand\n"), {map + ":2", "id 00 is mapped twice"});
   ExpectInputError(with_map("0: {name: floor}\n"), {map + ":1", "class name or ignore"});
   ExpectInputError(with_map("[floor, sand]\n"), {map, "non-empty mapping"});
   fs::remove(fx.dir / "map.yaml");

@@ -175,7 +175,7 @@ bool ClassMap(const std::uint8_t* data, std::size_t size) {
 void ConfigureForFuzzing() {
   ResourceLimits limits;
   limits.max_image_pixels = 1 << 20;  // inflating a 4096² image per input is too slow to fuzz
-  limits.max_generated_frames = 2000;
+  limits.max_generated_frames = 5000;
   limits.max_runs = 200;
   limits.max_yaml_nodes = 100000;
   SetResourceLimits(limits);

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct FuzzTarget {
   // True when the parser accepted the input, false when it threw InputError.
   bool (*run)(const std::uint8_t* data, std::size_t size);
 };
+
+// For test names and messages.
+inline void PrintTo(const FuzzTarget& target, std::ostream* os) { *os << target.name; }
 
 // Every target, in a fixed order.
 const std::vector<FuzzTarget>& FuzzTargets();
