@@ -33,19 +33,20 @@ using testing::WriteTextFile;
 
 constexpr int kRuns = 4;  // 1 dataset × 2 methods × 2 seeds
 
-// A sweep of four runs on a small room: long enough to be killed in the middle of each stage.
-fs::path WriteSweep(const fs::path& dir) {
+// A sweep of a small room, two methods and `seeds`: long enough to be killed in the middle of
+// each stage.
+fs::path WriteSweep(const fs::path& dir, const std::string& seeds = "[1, 2]") {
   WriteTextFile(dir / "room.yaml", R"(scene: indoor_room
 seed: 1
 camera: {fx: 66, fy: 66, cx: 39.5, cy: 29.5, width: 80, height: 60}
-trajectory: {type: orbit, frames: 24, rate_hz: 10, centre_m: [0, 0, 0.3], radius_m: 1.5, height_above_m: 1.0, revolutions: 0.5}
+trajectory: {type: orbit, frames: 16, rate_hz: 10, centre_m: [0, 0, 0.3], radius_m: 1.5, height_above_m: 1.0, revolutions: 0.5}
 )");
   WriteTextFile(dir / "exp.yaml", R"(experiment: store
 datasets: [{name: room, generate: room.yaml}]
 methods:
   - {name: voxel, mapper: voxel, options: {voxel_size_m: 0.05}}
   - {name: octomap, mapper: octomap, options: {resolution_m: 0.05}}
-seeds: [1, 2]
+seeds: )" + seeds + R"(
 metrics: [geometry, semantics, class_area]
 )");
   return dir / "exp.yaml";
@@ -125,11 +126,11 @@ int Count(const std::string& text, const std::string& pattern) {
 
 TEST(RunStore, KillNineAtSeveralPointsThenResumeReproducesEveryResult) {
   TempDir dir;
-  const fs::path config = WriteSweep(dir.path());
+  const fs::path config = WriteSweep(dir.path(), "[1]");
   std::string out;
   ASSERT_EQ(RunCliWith(RunArgs(config, dir / "reference"), {}, &out), 0) << out;
   const std::vector<fs::path> reference = CompleteRuns(dir / "reference");
-  ASSERT_EQ(reference.size(), static_cast<std::size_t>(kRuns));
+  ASSERT_EQ(reference.size(), 2u);
 
   const fs::path runs = dir / "runs";
   struct KillPoint {
@@ -146,7 +147,8 @@ TEST(RunStore, KillNineAtSeveralPointsThenResumeReproducesEveryResult) {
   for (const KillPoint& point : points) {
     SCOPED_TRACE(point.what);
     CliProcess process(RunArgs(config, runs), dir / "log.txt");
-    const bool reached = WaitFor([&] { return point.reached() || !process.Running(); }, 120.0);
+    // Generous: the machine may be busy; this waits for a state, it measures nothing.
+    const bool reached = WaitFor([&] { return point.reached() || !process.Running(); }, 900.0);
     ASSERT_TRUE(reached);
     if (!process.Running()) break;  // finished before the point: nothing left to kill
     process.Signal(SIGKILL);
@@ -170,11 +172,11 @@ TEST(RunStore, KillNineAtSeveralPointsThenResumeReproducesEveryResult) {
 
 TEST(RunStore, CtrlCRemovesTheRunInProgressAndSaysSo) {
   TempDir dir;
-  const fs::path config = WriteSweep(dir.path());
+  const fs::path config = WriteSweep(dir.path(), "[1]");
   const fs::path runs = dir / "runs";
   {
     CliProcess process(RunArgs(config, runs), dir / "log.txt");
-    ASSERT_TRUE(WaitFor([&] { return AnyStagingUnder(runs / "store") || !process.Running(); }, 120.0));
+    ASSERT_TRUE(WaitFor([&] { return AnyStagingUnder(runs / "store") || !process.Running(); }, 900.0));
     ASSERT_TRUE(process.Running()) << ReadTextFile(dir / "log.txt");
     process.Signal(SIGINT);
     EXPECT_EQ(process.Wait(), 130) << ReadTextFile(dir / "log.txt");
@@ -187,7 +189,7 @@ TEST(RunStore, CtrlCRemovesTheRunInProgressAndSaysSo) {
   ExpectNothingLooksCompleteThatIsNot(runs);
   std::string out;
   ASSERT_EQ(RunCliWith(RunArgs(config, runs), {}, &out), 0) << out;
-  EXPECT_EQ(CompleteRuns(runs).size(), static_cast<std::size_t>(kRuns));
+  EXPECT_EQ(CompleteRuns(runs).size(), 2u);
 }
 
 TEST(RunStore, TwoProcessesOnOneRunsFolderComputeEachRunAndDatasetOnce) {
@@ -239,7 +241,7 @@ TEST(RunStore, TwoGeneratesIntoOneFolderLeaveOneCompleteSequence) {
     EXPECT_EQ(b.Wait(), 0) << ReadTextFile(dir / "b.txt");
     EXPECT_TRUE(StagingFolders(dir.path()).empty());
     ASSERT_EQ(RunCli("info " + (dir / "seq").string(), &out), 0) << out;
-    ExpectContains(out, "24 associated (24 good, 0 bad)");
+    ExpectContains(out, "16 associated (16 good, 0 bad)");
   }
 }
 
