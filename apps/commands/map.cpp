@@ -148,8 +148,7 @@ int RunMap(const MapArgs& a) {
   {
     const std::filesystem::path file = out.path() / "log.txt";
     std::ofstream log(file);
-    if (!geometry_only.empty()) log << "note: " << geometry_only << "
-";
+    if (!geometry_only.empty()) log << "note: " << geometry_only << "\n";
     for (const std::string& p : result.problems) log << p << "\n";
     for (const std::string& w : result.warnings) log << w << "\n";
     log.flush();

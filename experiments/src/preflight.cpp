@@ -97,9 +97,7 @@ ObservedRegion RegionOfSpec(const GeneratorSpec& spec) {
 }
 
 ObservedRegion RegionOfSequence(const DatasetSpec& d) {
-  SequenceReadOptions options;
-  options.format = ParseSequenceFormat(d.format);
-  const auto reader = OpenSequence(d.sequence, options);
+  const auto reader = OpenSequence(d.sequence, DatasetReadOptions(d));
   ObservedRegion region;
   region.camera = reader->info().camera;
   region.frames = reader->info().num_frames;
@@ -208,6 +206,13 @@ void PreflightExperiment(const ExperimentConfig& config) {
   }
 }
 
+SequenceReadOptions DatasetReadOptions(const DatasetSpec& dataset) {
+  SequenceReadOptions options;
+  options.format = ParseSequenceFormat(dataset.format);
+  options.camera_preset = dataset.camera;
+  return options;
+}
+
 void PreflightMappers(const ExperimentConfig& config, const std::vector<RunSpec>& runs,
                       const std::map<std::string, fs::path>& sequences) {
   std::set<std::pair<std::string, std::string>> done;  // a dataset's seeds share camera and classes
@@ -216,9 +221,7 @@ void PreflightMappers(const ExperimentConfig& config, const std::vector<RunSpec>
     if (!done.insert({run.dataset.name, run.method.name}).second) continue;
     const auto found = sequences.find(key);
     if (found == sequences.end()) continue;
-    SequenceReadOptions read_options;
-    read_options.format = ParseSequenceFormat(run.dataset.format);
-    const auto reader = OpenSequence(found->second, read_options);
+    const auto reader = OpenSequence(found->second, DatasetReadOptions(run.dataset));
     const SequenceInfo& info = reader->info();
     const MethodSpec& m = MethodNamed(config, run.method.name);
     const OptionsSource source{config.file, "methods[" + m.name + "]."};

@@ -155,10 +155,7 @@ fs::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t seed, const fs
 void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& runs_root,
                 bool replace_existing, std::vector<std::string>* notes_out, int threads) {
   const auto start = std::chrono::steady_clock::now();
-  SequenceReadOptions read_options;
-  read_options.format = ParseSequenceFormat(run.dataset.format);
-  read_options.camera_preset = run.dataset.camera;
-  auto reader = OpenSequence(sequence, read_options);
+  auto reader = OpenSequence(sequence, DatasetReadOptions(run.dataset));
   const SequenceInfo& info = reader->info();
   const OptionsSource source{run.dataset.generate.empty() ? sequence : run.dataset.generate,
                              "methods[" + run.method.name + "]."};

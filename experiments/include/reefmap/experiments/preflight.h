@@ -24,6 +24,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "reefmap/core/geometry/pinhole_camera.h"
+#include "reefmap/datasets/sequence_reader.h"
 #include "reefmap/experiments/experiment_config.h"
 
 namespace reefmap {
@@ -35,6 +36,9 @@ void PreflightExperiment(const ExperimentConfig& config);
 // "<dataset name>#<seed>" to the prepared sequence folder of each run's dataset.
 void PreflightMappers(const ExperimentConfig& config, const std::vector<RunSpec>& runs,
                       const std::map<std::string, std::filesystem::path>& sequences);
+
+// How a run opens its dataset's sequence: the dataset's format and camera preset.
+SequenceReadOptions DatasetReadOptions(const DatasetSpec& dataset);
 
 // Where a dataset's cameras look from, for the memory estimate.
 struct ObservedRegion {
