@@ -14,7 +14,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(REEFMAP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(REEFMAP_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(REEFMAP_WITH_OPEN3D "Build the Open3D TSDF peer when libopen3d-dev is present" ON)
-# Hardening builds (scripts/sanitize_and_fuzz.sh): AddressSanitizer + UndefinedBehaviorSanitizer
+# Hardening builds (scripts/build_hardening.sh): AddressSanitizer + UndefinedBehaviorSanitizer
 # for the whole tree, and the libFuzzer harnesses of tests/fuzz/ (clang only).
 option(REEFMAP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(REEFMAP_FUZZ "Build the libFuzzer harnesses of tests/fuzz/ (needs clang)" OFF)

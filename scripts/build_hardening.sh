@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Configures and builds the hardening tree: clang, AddressSanitizer + UndefinedBehaviorSanitizer
-# for every library, test and the CLI, and the libFuzzer harnesses of tests/fuzz/.
+# Configures the hardening tree (clang, AddressSanitizer + UndefinedBehaviorSanitizer for every
+# library, test and the CLI) and builds the libFuzzer harnesses of tests/fuzz/ with the
+# libraries they parse with; scripts/sanitizer_tests.sh builds the tests it runs. A folder of its
+# own (ccache keeps both this tree's and the main build's objects).
 #   bash scripts/build_hardening.sh [build folder, default build-asan]
 # Needs scripts/install_hardening_deps.sh. Open3D (not instrumented) and the benchmarks are off.
 set -euo pipefail
@@ -14,4 +16,4 @@ CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebI
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" \
   -DREEFMAP_SANITIZE=ON -DREEFMAP_FUZZ=ON -DREEFMAP_BUILD_BENCH=OFF -DREEFMAP_WITH_OPEN3D=OFF \
   "${linker[@]}"
-cmake --build "$build" -j"$(nproc)"
+cmake --build "$build" -j"$(nproc)" --target fuzz_all
