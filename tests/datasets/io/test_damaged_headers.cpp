@@ -33,10 +33,9 @@ TEST(DamagedHeaders, ANpyHeaderOfBinaryGivesAShortPrintableMessage) {
     const std::string message = e.what();
     EXPECT_NE(message.find("p.npy: malformed .npy header"), std::string::npos) << message;
     EXPECT_LT(message.size(), 400u) << "the header near the fault, not 64 KiB of it";
-    for (const char c : message) {
-      const auto u = static_cast<unsigned char>(c);
-      EXPECT_GE(u, 0x20u) << "control byte " << int(u) << " in the message";
-    }
+    std::size_t control_bytes = 0;
+    for (const char c : message) control_bytes += static_cast<unsigned char>(c) < 0x20u ? 1 : 0;
+    EXPECT_EQ(control_bytes, 0u) << "the header's bytes are quoted as \\xNN: " << message.substr(0, 200);
   }
 }
 
