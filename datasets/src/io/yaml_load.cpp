@@ -106,7 +106,13 @@ class StrictHandler final : public YAML::EventHandler {
   void Complete(const YAML::Mark& mark, const std::string* key_text) {
     if (stack_.empty() || !stack_.back().is_map) return;
     Open_& parent = stack_.back();
-    if (parent.expecting_key && key_text != nullptr) {
+    if (parent.expecting_key && key_text == nullptr) {
+      // A list or mapping as a key (`? [a, b]: …`, or an alias of one): reefmap's files key
+      // every mapping by name, and such a key would reach the readers as a conversion error.
+      throw InputError(name_ + ":" + Line(mark) +
+                       ": a key must be a single value, not a list or a mapping");
+    }
+    if (parent.expecting_key) {
       const auto [it, inserted] = parent.key_lines.emplace(*key_text, mark.line + 1);
       if (!inserted) {
         throw InputError(name_ + ":" + Line(mark) + ": duplicate key '" + *key_text +

@@ -87,5 +87,23 @@ TEST(YamlLoad, DuplicateKeysAndSecondDocumentsAreErrors) {
   ExpectInputError([&] { LoadYamlFileStrict(dir / "missing.yaml"); }, {"missing.yaml", "not found"});
 }
 
+// Found by the experiment_yaml fuzzer: a list as a mapping key reached the config reader as an
+// uncaught yaml-cpp conversion error instead of a message naming the line.
+TEST(YamlLoad, AListOrMappingAsAKeyIsAnErrorNamingItsLine) {
+  TempDir dir;
+  WriteTextFile(dir / "list_key.yaml", "experiment: e\nmethods:\n ? - {name: v, mapper: voxel}\n");
+  ExpectInputError([&] { LoadYamlFileStrict(dir / "list_key.yaml"); },
+                   {"list_key.yaml:3", "a key must be a single value"});
+  WriteTextFile(dir / "map_key.yaml", "a: 1\n{b: 2}: 3\n");
+  ExpectInputError([&] { LoadYamlFileStrict(dir / "map_key.yaml"); },
+                   {"map_key.yaml:2", "a key must be a single value"});
+  WriteTextFile(dir / "alias_key.yaml", "a: &m {b: 2}\n*m : 3\n");
+  ExpectInputError([&] { LoadYamlFileStrict(dir / "alias_key.yaml"); },
+                   {"alias_key.yaml:2", "a key must be a single value"});
+  // An alias of a scalar is still a fine key.
+  WriteTextFile(dir / "scalar_alias.yaml", "a: &k name\n*k : 3\n");
+  EXPECT_EQ(LoadYamlFileStrict(dir / "scalar_alias.yaml")["name"].as<int>(), 3);
+}
+
 }  // namespace
 }  // namespace reefmap
