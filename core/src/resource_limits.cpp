@@ -1,6 +1,7 @@
 #include "reefmap/core/resource_limits.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace reefmap {
@@ -27,8 +28,11 @@ Status ResourceLimits::Validate() const {
 Status CheckImageSizeLimit(long long width, long long height) {
   const long long limit = static_cast<long long>(Limits().max_image_pixels);
   if (width > 0 && height > 0 && width > limit / height) {
+    // The product in floating point: two 32-bit PNG dimensions overflow any integer product.
+    char pixels[32];
+    std::snprintf(pixels, sizeof(pixels), "%.0f", static_cast<double>(width) * static_cast<double>(height));
     return Status::Error(std::to_string(width) + "x" + std::to_string(height) + " = " +
-                         std::to_string(width * height) + " pixels is above the limit " +
+                         pixels + " pixels is above the limit " +
                          "max_image_pixels = " + std::to_string(limit) +
                          " (raise it with --limit max_image_pixels=N)");
   }
