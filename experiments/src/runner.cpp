@@ -156,6 +156,7 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   if (Wants(run, "runtime") || Wants(run, "memory")) {
     report.runtime = SummariseRuntime(timings, created.mapper->Stats(), ReadPeakRssBytes());
   }
+  const auto evaluation_start = std::chrono::steady_clock::now();
   const MapCloud cloud = created.mapper->ExportCloud();
   const bool has_mesh = !info.scene_mesh.empty();
   if (has_mesh && (Wants(run, "geometry") || Wants(run, "semantics") || Wants(run, "class_area"))) {
@@ -178,6 +179,8 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   }
   if (evaluate_segmentation) report.frame_segmentation = segmentation.Result();
   if (Wants(run, "trajectory")) AddTrajectoryMetrics(*created.mapper, &report);
+  const double evaluation_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - evaluation_start).count();
 
   WriteMetricsJson(staging.folder() / "metrics.json", report);
   WriteTimingsCsv(staging.folder() / "timings.csv", timings);
@@ -188,7 +191,7 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   std::ostringstream log;
   log << "sequence " << sequence.string() << "\nframes integrated " << result.frames.size()
       << ", bad " << result.bad_frames << ", rejected " << result.rejected_frames << "\nwall time "
-      << result.wall_time_s << " s\n";
+      << result.wall_time_s << " s\nevaluation time " << evaluation_s << " s\n";
   const std::vector<std::string> notes = RunNotes(run, info);
   for (const std::string& n : notes) log << "note: " << n << "\n";
   for (const std::string& p : result.problems) log << p << "\n";
