@@ -1,7 +1,9 @@
 // Cost of the map evaluation on a reef-sized case: a 4 m × 4 m wavy terrain of 80,000
 // triangles (2 cm grid) and a map of N surfels 1 cm above it with 5 mm of jitter.
 //   BM_ClosestPoint        one exact Embree point query (accuracy, semantic matching)
-//   BM_EvaluateGeometry/N  accuracy + completeness (0.8 M samples at the default density)
+//   BM_EvaluateGeometry/N  accuracy + completeness (0.8 M samples at the default density), points
+//   BM_EvaluateGeometryExtent/N  the same map as 2 cm surfels: accuracy and precision on 32
+//                          disc samples each
 //   BM_MapSemantics/N      nearest-triangle class per element, both confusion matrices
 // Run with --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; read the medians.
 
@@ -80,6 +82,21 @@ void BM_EvaluateGeometry(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_EvaluateGeometry)->Arg(100000)->Arg(400000)->Unit(benchmark::kMillisecond);
+
+void BM_EvaluateGeometryExtent(benchmark::State& state) {
+  const GroundTruthSurface& gt = Terrain();
+  MapCloud map = NoisyMap(static_cast<std::size_t>(state.range(0)));
+  for (MapElement& e : map.elements) {
+    e.n_W = Eigen::Vector3f::UnitZ();
+    e.radius_m = 0.02f;
+  }
+  for (auto _ : state) {
+    std::mt19937_64 rng(1);
+    benchmark::DoNotOptimize(EvaluateGeometry(map, gt, GeometryOptions{}, rng));
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_EvaluateGeometryExtent)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 void BM_MapSemantics(benchmark::State& state) {
   const GroundTruthSurface& gt = Terrain();

@@ -48,8 +48,10 @@ int RunGenerate(const GenerateArgs& a) {
   options.show_progress = !a.quiet;
   const GenerateSummary s = GenerateSequence(spec, a.out, options);
   std::printf("sequence     %s\n", s.folder.string().c_str());
-  std::printf("scene        %s, seed %llu: %zu triangles, %zu observed\n", s.scene.c_str(),
-              static_cast<unsigned long long>(spec.seed), s.triangles, s.observed_triangles);
+  std::printf("scene        %s, seed %llu: %zu triangles, %zu seen (%.1f m² of surface within "
+              "the depth range)\n",
+              s.scene.c_str(), static_cast<unsigned long long>(spec.seed), s.triangles,
+              s.observed_triangles, s.visible_area_m2);
   std::printf("frames       %zu at %dx%d: %.2f ms per frame (render %.2f ms), %.2f s in total\n",
               s.frames, spec.camera.width, spec.camera.height, s.ms_per_frame,
               s.render_ms_per_frame, s.total_s);

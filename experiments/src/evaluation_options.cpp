@@ -7,13 +7,16 @@
 namespace reefmap {
 namespace {
 
-const char* ToString(CompletenessElements e) {
-  return e == CompletenessElements::kCentres ? "centres" : "extent";
-}
-CompletenessElements ParseCompletenessElements(const std::string& name) {
-  if (name == "centres") return CompletenessElements::kCentres;
-  if (name == "extent") return CompletenessElements::kDiscs;
-  throw InputError("unknown completeness_elements '" + name + "' (extent, centres)");
+// The completeness and precision element choices share their names: extent | centres.
+template <typename E>
+void BindExtentOrCentres(FieldBinder& b, const char* name, E& value, E extent, E centres) {
+  b.Enum(
+      name, value, [=](E e) { return std::string(e == centres ? "centres" : "extent"); },
+      [=](const std::string& text) {
+        if (text == "centres") return centres;
+        if (text == "extent") return extent;
+        throw InputError("unknown " + std::string(name) + " '" + text + "' (extent, centres)");
+      });
 }
 const char* ToString(ClassAreaMethod m) {
   return m == ClassAreaMethod::kCoverage ? "coverage" : "element_sum";
@@ -32,9 +35,12 @@ void Bind(FieldBinder& b, SurfaceSamplingOptions& o) {
 void Bind(FieldBinder& b, EvaluationOptions& o) {
   b.Nested("geometry", [&](FieldBinder& g) {
     g.Field("thresholds_m", o.geometry.thresholds_m);
-    g.Enum("completeness_elements", o.geometry.completeness_elements,
-           [](CompletenessElements e) { return std::string(ToString(e)); }, ParseCompletenessElements);
+    BindExtentOrCentres(g, "completeness_elements", o.geometry.completeness_elements,
+                        CompletenessElements::kDiscs, CompletenessElements::kCentres);
     g.Field("max_disc_radius_m", o.geometry.max_disc_radius_m);
+    BindExtentOrCentres(g, "precision_elements", o.geometry.precision_elements,
+                        PrecisionElements::kExtent, PrecisionElements::kCentres);
+    g.Field("extent_samples", o.geometry.extent_samples);
     g.Nested("sampling", [&](FieldBinder& s) { Bind(s, o.geometry.sampling); });
   });
   b.Nested("semantics", [&](FieldBinder& s) {

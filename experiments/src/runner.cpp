@@ -99,9 +99,12 @@ fs::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t seed, const fs
                         bool show_progress) {
   if (!dataset.sequence.empty()) return dataset.sequence;
   const GeneratorSpec spec = LoadGeneratorSpec(dataset.generate, dataset.overrides, seed);
+  // The layout version keys the cache too: folders of an older layout are generated anew.
+  YAML::Node key;
+  key["spec"] = YAML::Clone(spec.resolved);
+  key["layout"] = kGeneratedSequenceLayout;
   const fs::path folder = runs_root / ".cache" /
-                          (dataset.name + "-seed" + std::to_string(seed) + "-" +
-                           StableHash(spec.resolved));
+                          (dataset.name + "-seed" + std::to_string(seed) + "-" + StableHash(key));
   if (fs::exists(folder / "sequence.yaml")) return folder;  // committed folders are complete
   GenerateOptions options;
   options.overwrite = true;
@@ -160,9 +163,8 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   const MapCloud cloud = created.mapper->ExportCloud();
   const bool has_mesh = !info.scene_mesh.empty();
   if (has_mesh && (Wants(run, "geometry") || Wants(run, "semantics") || Wants(run, "class_area"))) {
-    // The observed part of the scene: accuracy against it, completeness of it.
-    const Scene observed = LoadObservedSurface(sequence);
-    const GroundTruthSurface truth(observed.mesh, {});
+    // Accuracy against the whole scene, completeness and class area of the part the cameras saw.
+    const GroundTruthSurface truth = LoadGroundTruthSurface(sequence, info.scene_mesh);
     const EvaluationOptions scoring = ReadEvaluationOptions(run.evaluation, "evaluation");
     // One generator per metric: class areas must not change when geometry is (not) evaluated.
     if (Wants(run, "geometry")) {

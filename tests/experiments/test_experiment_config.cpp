@@ -134,6 +134,25 @@ TEST(ExperimentConfig, EvaluationBlockScoresRunsAndEntersTheirHash) {
   // The defaults are spelled out in every run: a change of eval's defaults re-runs.
   EXPECT_EQ(plain.Runs()[0].Resolved()["evaluation"]["geometry"]["completeness_elements"].as<std::string>(),
             "extent");
+  EXPECT_EQ(plain.Runs()[0].Resolved()["evaluation"]["geometry"]["precision_elements"].as<std::string>(),
+            "extent");
+  EXPECT_EQ(plain.Runs()[0].Resolved()["evaluation"]["geometry"]["extent_samples"].as<int>(), 32);
+  const ExperimentConfig centres = LoadExperimentConfig(
+      WriteConfig(dir, base + "evaluation: {geometry: {precision_elements: centres}}\n"), kMappers);
+  EXPECT_NE(centres.Runs()[0].Hash(), plain.Runs()[0].Hash());
+  EXPECT_EQ(ReadEvaluationOptions(centres.Runs()[0].evaluation, "x").geometry.precision_elements,
+            PrecisionElements::kCentres);
+  ExpectInputError(
+      [&] {
+        LoadExperimentConfig(WriteConfig(dir, base + "evaluation: {geometry: {precision_elements: discs}}\n"),
+                             kMappers);
+      },
+      {"exp.yaml:6", "precision_elements", "'discs'", "extent, centres"});
+  ExpectInputError(
+      [&] {
+        LoadExperimentConfig(WriteConfig(dir, base + "evaluation: {geometry: {extent_samples: 0}}\n"), kMappers);
+      },
+      {"exp.yaml:6", "evaluation.geometry.extent_samples"});
   const ExperimentConfig custom = LoadExperimentConfig(
       WriteConfig(dir, base + "evaluation:\n  geometry: {thresholds_m: [0.03, 0.1], completeness_elements: centres}\n"
                               "  class_area: {method: element_sum}\n"),

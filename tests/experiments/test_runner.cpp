@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "reefmap/experiments/generate/generator_spec.h"
 #include "reefmap/experiments/mapper_registry.h"
 #include "reefmap/experiments/runner.h"
 #include "support/expect_error.h"
@@ -205,6 +206,36 @@ TEST(Runner, RefusesARunFolderFromADifferentConfig) {
   const RunnerSummary s = RunExperiment(changed, replace);
   EXPECT_EQ(s.completed, 2u) << "only the changed voxel runs are redone";
   EXPECT_EQ(s.skipped, 2u);
+}
+
+// A cached generated folder of the layout before scene_visible.bin sits where the cache key
+// used to point: it is not reused, and a sequence folder without the file fails its runs with
+// the folder named.
+TEST(Runner, OlderLayoutsAreRegeneratedOrNamed) {
+  TempDir dir;
+  const ExperimentConfig config = LoadExperimentConfig(WriteTinyExperiment(dir), MapperNames());
+  const DatasetSpec& dataset = config.datasets.front();
+  const GeneratorSpec spec = LoadGeneratorSpec(dataset.generate, dataset.overrides, 1);
+  const fs::path old_key = dir / "runs" / ".cache" / ("room-seed1-" + StableHash(spec.resolved));
+  WriteTextFile(old_key / "sequence.yaml", "format: reefmap_sequence\n");
+  WriteTextFile(old_key / "scene_observed.ply", "ply\n");
+  const fs::path folder = PrepareDataset(dataset, 1, dir / "runs", false);
+  EXPECT_NE(folder, old_key);
+  EXPECT_TRUE(fs::is_regular_file(folder / "scene_visible.bin"));
+  EXPECT_EQ(PrepareDataset(dataset, 1, dir / "runs", false), folder);  // cached from now on
+
+  fs::copy(folder, dir / "user_sequence", fs::copy_options::recursive);
+  fs::remove(dir / "user_sequence" / "scene_visible.bin");
+  WriteTextFile(dir / "user.yaml", "experiment: user\n"
+                                   "datasets: [{name: mine, sequence: user_sequence}]\n"
+                                   "methods: [{name: voxel, mapper: voxel, options: {voxel_size_m: 0.1}}]\n"
+                                   "seeds: [1]\nmetrics: [geometry]\n");
+  const RunnerSummary s =
+      RunExperiment(LoadExperimentConfig(dir / "user.yaml", MapperNames()), Quiet(dir / "runs"));
+  ASSERT_EQ(s.failures.size(), 1u);
+  for (const char* part : {"user_sequence", "scene_visible.bin", "regenerate"}) {
+    EXPECT_NE(s.failures[0].find(part), std::string::npos) << s.failures[0];
+  }
 }
 
 }  // namespace

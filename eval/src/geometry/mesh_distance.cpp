@@ -57,6 +57,28 @@ bool ClosestPointCallback(RTCPointQueryFunctionArguments* args) {
   return true;
 }
 
+// Collects every triangle whose bounds intersect the (fixed) query sphere.
+bool CollectCallback(RTCPointQueryFunctionArguments* args) {
+  static_cast<std::vector<std::uint32_t>*>(args->userPtr)->push_back(args->primID);
+  return false;
+}
+
+// Embree culls in float: widen the sphere by a hair so a triangle exactly at the limit is kept.
+float QueryRadius(double radius_m) {
+  return std::isfinite(radius_m) ? static_cast<float>(radius_m) * (1.0f + 1e-6f) + 1e-7f
+                                 : std::numeric_limits<float>::infinity();
+}
+
+RTCPointQuery PointQuery(const Eigen::Vector3d& p, double radius_m) {
+  RTCPointQuery query;
+  query.x = static_cast<float>(p.x());
+  query.y = static_cast<float>(p.y());
+  query.z = static_cast<float>(p.z());
+  query.time = 0.0f;
+  query.radius = QueryRadius(radius_m);
+  return query;
+}
+
 }  // namespace
 
 MeshDistanceQuery::MeshDistanceQuery(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
@@ -96,20 +118,28 @@ ClosestSurfacePoint MeshDistanceQuery::Closest(const Eigen::Vector3d& p,
   ClosestSurfacePoint best;
   best.distance_m = max_distance_m;
   QueryState state{&impl_->mesh, p, &best};
-  RTCPointQuery query;
-  query.x = static_cast<float>(p.x());
-  query.y = static_cast<float>(p.y());
-  query.z = static_cast<float>(p.z());
-  query.time = 0.0f;
-  // Embree culls in float: widen the sphere by a hair so a triangle exactly at the limit is kept.
-  query.radius = std::isfinite(max_distance_m)
-                     ? static_cast<float>(max_distance_m) * (1.0f + 1e-6f) + 1e-7f
-                     : std::numeric_limits<float>::infinity();
+  RTCPointQuery query = PointQuery(p, max_distance_m);
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
   rtcPointQuery(impl_->scene, &query, &context, ClosestPointCallback, &state);
   if (!best.found) best.distance_m = std::numeric_limits<double>::infinity();
   return best;
+}
+
+void MeshDistanceQuery::TrianglesNear(const Eigen::Vector3d& p, double radius_m,
+                                      std::vector<std::uint32_t>* triangles) const {
+  triangles->clear();
+  RTCPointQuery query = PointQuery(p, radius_m);
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(impl_->scene, &query, &context, CollectCallback, triangles);
+}
+
+double MeshDistanceQuery::DistanceToTriangle(std::uint32_t triangle, const Eigen::Vector3d& p) const {
+  const Eigen::Vector3i& tri = impl_->mesh.triangles[triangle];
+  const auto& v = impl_->mesh.vertices;
+  return PointTriangleDistance(p, v[tri[0]].cast<double>(), v[tri[1]].cast<double>(),
+                               v[tri[2]].cast<double>());
 }
 
 }  // namespace reefmap

@@ -25,14 +25,14 @@ SurfaceSamples SampleObservedSurface(const GroundTruthSurface& ground_truth,
                                      std::mt19937_64& rng) {
   options.Validate().WithContext("surface sampling: ").ThrowIfError();
   const TriangleMesh& mesh = ground_truth.mesh();
-  const std::vector<float>& areas = ground_truth.triangle_areas_m2();
 
   std::vector<std::uint32_t> candidates;
-  std::vector<double> cumulative;  // inclusive prefix sums of the candidates' areas
+  std::vector<double> cumulative;  // inclusive prefix sums of the candidates' observed areas
   double total = 0.0;
   for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
-    if (!ground_truth.IsObserved(t) || !(areas[t] > 0.0f)) continue;
-    total += areas[t];
+    const double area = ground_truth.ObservedArea(t);
+    if (!(area > 0.0)) continue;
+    total += area;
     candidates.push_back(static_cast<std::uint32_t>(t));
     cumulative.push_back(total);
   }
@@ -46,6 +46,7 @@ SurfaceSamples SampleObservedSurface(const GroundTruthSurface& ground_truth,
   samples.density_per_m2 = static_cast<double>(n) / total;
   samples.points.reserve(n);
   samples.triangles.reserve(n);
+  const SurfaceVisibility& visibility = ground_truth.visibility();
   for (std::size_t i = 0; i < n; ++i) {
     const double pick = Uniform01(rng) * total;
     const std::size_t k = std::min<std::size_t>(
@@ -53,13 +54,21 @@ SurfaceSamples SampleObservedSurface(const GroundTruthSurface& ground_truth,
         candidates.size() - 1);
     const std::uint32_t t = candidates[k];
     const Eigen::Vector3i& tri = mesh.triangles[t];
-    // Uniform in the triangle: the square-root warp of two uniforms (Osada et al. 2002).
-    const double r1 = std::sqrt(Uniform01(rng));
-    const double r2 = Uniform01(rng);
     const Eigen::Vector3d a = mesh.vertices[tri[0]].cast<double>();
     const Eigen::Vector3d b = mesh.vertices[tri[1]].cast<double>();
     const Eigen::Vector3d c = mesh.vertices[tri[2]].cast<double>();
-    samples.points.push_back((1.0 - r1) * a + r1 * (1.0 - r2) * b + r1 * r2 * c);
+    // Uniform in the triangle: the square-root warp of two uniforms (Osada et al. 2002), drawn
+    // again until it falls on an observed sub-triangle (uniform on the observed part; the
+    // triangle was picked by its observed area).
+    const bool whole = visibility.AllVisible(t);
+    double s = 0.0, u = 0.0;
+    do {
+      const double r1 = std::sqrt(Uniform01(rng));
+      const double r2 = Uniform01(rng);
+      s = r1 * (1.0 - r2);
+      u = r1 * r2;
+    } while (!whole && !visibility.IsVisible(t, SubTriangleIndex(s, u, visibility.level(t))));
+    samples.points.push_back((1.0 - s - u) * a + s * b + u * c);
     samples.triangles.push_back(t);
   }
   return samples;

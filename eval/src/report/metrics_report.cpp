@@ -31,11 +31,21 @@ json ToJson(const GeometryResult& r) {
   json thresholds = json::object();
   for (const ThresholdScores& t : r.thresholds) {
     thresholds[ThresholdKey(t.threshold_m)] = {
-        {"precision", t.precision}, {"completeness", t.completeness}, {"fscore", t.fscore}};
+        {"precision", t.precision},
+        {"completeness", t.completeness},
+        {"fscore", t.fscore},
+        {"precision_centres", t.precision_centres},
+        {"precision_extent", t.precision_extent},
+        {"fscore_centres", t.fscore_centres},
+        {"fscore_extent", t.fscore_extent}};
   }
   return {{"num_elements", r.num_elements},
           {"num_invalid_elements", r.num_invalid_elements},
+          {"precision_elements",
+           r.precision_elements == PrecisionElements::kExtent ? "extent" : "centres"},
           {"accuracy_m", ToJson(r.accuracy_m)},
+          {"accuracy_centres_m", ToJson(r.accuracy_centres_m)},
+          {"accuracy_extent_m", ToJson(r.accuracy_extent_m)},
           {"num_samples", r.num_samples},
           {"observed_area_m2", r.observed_area_m2},
           {"sample_density_per_m2", r.sample_density_per_m2},

@@ -97,8 +97,8 @@ ClassAreaResult EvaluateClassArea(const MapCloud& map, const GroundTruthSurface&
     if (!ground_truth.IsObserved(t)) continue;
     const int c = LookupClassIndex(index_of, mesh.class_ids[t]);
     if (c < 0) continue;
-    result.classes[c].gt_area_m2 += ground_truth.triangle_areas_m2()[t];
-    result.gt_observed_area_m2 += ground_truth.triangle_areas_m2()[t];
+    result.classes[c].gt_area_m2 += ground_truth.ObservedArea(t);
+    result.gt_observed_area_m2 += ground_truth.ObservedArea(t);
   }
 
   double relative_sum = 0.0;

@@ -28,7 +28,6 @@ MapSemanticsResult EvaluateMapSemantics(const MapCloud& map, const GroundTruthSu
 
   // Nearest triangle per element (parallel), then the sequential, deterministic tally.
   std::vector<ClosestSurfacePoint> matches(n);
-  const MeshDistanceQuery& query = ground_truth.query();
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
     const MapElement& e = map.elements[i];
@@ -37,7 +36,7 @@ MapSemanticsResult EvaluateMapSemantics(const MapCloud& map, const GroundTruthSu
     const double extent = options.add_element_radius && unoriented && std::isfinite(e.radius_m)
                               ? std::clamp(static_cast<double>(e.radius_m), 0.0, options.max_radius_m)
                               : 0.0;
-    matches[i] = query.Closest(e.p_W.cast<double>(), options.match_distance_m + extent);
+    matches[i] = ground_truth.ClosestObserved(e.p_W.cast<double>(), options.match_distance_m + extent);
   }
 
   MapSemanticsResult result;

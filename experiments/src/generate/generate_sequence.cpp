@@ -7,6 +7,7 @@
 #include "reefmap/core/status.h"
 #include "reefmap/core/version.h"
 #include "reefmap/datasets/mesh_io/ply_mesh.h"
+#include "reefmap/datasets/mesh_io/surface_visibility_io.h"
 #include "reefmap/datasets/render/renderer.h"
 #include "reefmap/datasets/sequence_writer.h"
 #include "reefmap/experiments/generate/observed_surface.h"
@@ -56,8 +57,8 @@ GenerateSummary GenerateSequence(const GeneratorSpec& spec, const fs::path& out,
   render.render_rgb = true;
   render.render_normals = true;  // incidence angles for the depth noise
   render.render_instances = false;
-  render.record_seen = true;
   Renderer renderer(scene.mesh, render);
+  SurfaceVisibilityRecorder visibility(scene.mesh, VisibilityOptionsFor(spec.depth_noise));
 
   ClassList classes = scene.classes;
   if (spec.diver) {
@@ -92,7 +93,7 @@ GenerateSummary GenerateSequence(const GeneratorSpec& spec, const fs::path& out,
                      {"spec", spec.file.string()},
                      {"seed", std::to_string(spec.seed)},
                      {"scene", summary.scene},
-                     {"observed_mesh", kObservedMeshFile},
+                     {"visible_surface", kVisibleSurfaceFile},
                      {"resolved_spec", kResolvedSpecFile}};
   SequenceWriterOptions writer_options;
   writer_options.overwrite = options.overwrite;
@@ -109,6 +110,7 @@ GenerateSummary GenerateSequence(const GeneratorSpec& spec, const fs::path& out,
     Frame frame;
     try {
       rendered = renderer.Render(spec.camera, pose.T);
+      visibility.AddFrame(spec.camera, pose.T, rendered.depth_m);
       frame.depth_m = ApplyDepthNoise(rendered.depth_m, rendered.normals_C, spec.camera,
                                       spec.depth_noise, depth_rng);
       frame.labels = ApplySegmentationNoise(rendered.labels, classes, spec.segmentation_noise,
@@ -133,14 +135,19 @@ GenerateSummary GenerateSequence(const GeneratorSpec& spec, const fs::path& out,
   }
   const double frames_s = Seconds(frames_start);
 
-  const std::vector<std::uint8_t> seen = renderer.SeenTriangles();
-  const Scene observed = ObservedSubset(scene, seen);
-  if (observed.mesh.empty()) {
-    throw InputError(spec.file.string() + ": the camera saw no part of the scene in any frame "
-                     "(check the trajectory)");
+  const SurfaceVisibility visible = visibility.Result();
+  for (std::size_t t = 0; t < visible.num_triangles(); ++t) {
+    if (!visible.AnyVisible(t)) continue;
+    ++summary.observed_triangles;
+    summary.visible_area_m2 += scene.mesh.TriangleArea(t) * visible.VisibleFraction(t);
   }
-  summary.observed_triangles = observed.mesh.num_triangles();
-  WritePlyMesh(observed, writer.staging_folder() / kObservedMeshFile);
+  if (summary.observed_triangles == 0) {
+    throw InputError(spec.file.string() + ": the camera saw no part of the scene within the depth "
+                     "range [" + std::to_string(spec.depth_noise.min_depth_m) + ", " +
+                     std::to_string(spec.depth_noise.max_depth_m) + "] m in any frame (check the "
+                     "trajectory and depth_noise)");
+  }
+  WriteSurfaceVisibility(visible, scene.mesh, writer.staging_folder() / kVisibleSurfaceFile);
   YAML::Emitter emitter;
   emitter.SetSeqFormat(YAML::Flow);
   emitter.SetDoublePrecision(15);  // round-trips every value a user can type, and stays readable

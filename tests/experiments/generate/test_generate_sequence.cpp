@@ -1,7 +1,8 @@
 // GenerateSequence: read-back through the Foundation reader, exact depth, determinism, the
-// observed surface, the diver, and no output folder after a failure.
+// observed surface (scene_visible.bin), the diver, and no output folder after a failure.
 
 #include <cmath>
+#include <random>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -109,51 +110,30 @@ TEST(GenerateSequence, ReadsBackWithTheRenderersDepthAndLabels) {
 TEST(GenerateSequence, ObservedSurfaceIsWhatTheCameraSaw) {
   TempDir dir;
   const GeneratorSpec spec = SpecFrom(dir, kSeabedSpec);
-  GenerateSequence(spec, dir / "seq");
-  const Scene full = ReadPlyMesh(dir / "seq" / "scene.ply");
-  const Scene observed = LoadObservedSurface(dir / "seq");
-  ASSERT_FALSE(observed.mesh.empty());
-  EXPECT_LT(observed.mesh.num_triangles(), full.mesh.num_triangles());
+  const GenerateSummary summary = GenerateSequence(spec, dir / "seq");
+  const GroundTruthSurface truth = LoadGroundTruthSurface(dir / "seq", dir / "seq" / kSceneMeshFile);
+  EXPECT_EQ(truth.mesh().num_triangles(), summary.triangles);  // the whole scene, for accuracy
+  EXPECT_LT(summary.observed_triangles, summary.triangles);
+  EXPECT_NEAR(truth.observed_area_m2(), summary.visible_area_m2, 1e-6 * summary.visible_area_m2);
 
-  // Reference: on an unoccluded plane a triangle is seen iff it projects into some image. Those
-  // whose centroid projects 1 px inside an image must be there; those with no vertex within
-  // 2 px of any image must not.
+  // Reference: on an unoccluded plane without range limits a point is seen iff it projects
+  // into some image; the seen area by Monte Carlo over the 10 m × 10 m seabed.
   const Trajectory path = MakeTrajectory(spec.trajectory);
-  auto projects = [&](const Eigen::Vector3f& p_W, double margin_px) {
+  auto projects = [&](const Eigen::Vector3d& p_W) {
     for (const StampedPose& pose : path) {
       Eigen::Vector2d uv;
-      if (!spec.camera.Project(pose.T.inverse() * p_W.cast<double>(), &uv)) continue;
-      if (uv.x() > -0.5 + margin_px && uv.y() > -0.5 + margin_px &&
-          uv.x() < spec.camera.width - 0.5 - margin_px && uv.y() < spec.camera.height - 0.5 - margin_px) {
-        return true;
-      }
+      if (spec.camera.Project(pose.T.inverse() * p_W, &uv) && spec.camera.InImage(uv)) return true;
     }
     return false;
   };
-  auto key = [](const Eigen::Vector3f& c) {
-    return std::make_tuple(std::lround(c.x() * 1000), std::lround(c.y() * 1000));
-  };
-  std::set<std::tuple<long, long>> observed_centroids;
-  for (std::size_t t = 0; t < observed.mesh.num_triangles(); ++t) {
-    const auto& tri = observed.mesh.triangles[t];
-    observed_centroids.insert(key((observed.mesh.vertices[tri[0]] + observed.mesh.vertices[tri[1]] +
-                                   observed.mesh.vertices[tri[2]]) / 3.0f));
-  }
-  std::size_t must_see = 0;
-  for (std::size_t t = 0; t < full.mesh.num_triangles(); ++t) {
-    const auto& tri = full.mesh.triangles[t];
-    const Eigen::Vector3f a = full.mesh.vertices[tri[0]], b = full.mesh.vertices[tri[1]],
-                          c = full.mesh.vertices[tri[2]];
-    const bool seen = observed_centroids.count(key((a + b + c) / 3.0f)) > 0;
-    if (projects((a + b + c) / 3.0f, 1.0)) {
-      ++must_see;
-      EXPECT_TRUE(seen) << "triangle " << t;
-    }
-    if (!projects(a, -2.0) && !projects(b, -2.0) && !projects(c, -2.0)) {
-      EXPECT_FALSE(seen) << "triangle " << t;
-    }
-  }
-  EXPECT_GT(must_see, 10u);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> uniform(-5.0, 5.0);
+  const int n = 200000;
+  int seen = 0;
+  for (int k = 0; k < n; ++k) seen += projects({uniform(rng), uniform(rng), 0.0});
+  const double reference_m2 = 100.0 * seen / n;
+  EXPECT_NEAR(truth.observed_area_m2(), reference_m2, 0.015 * reference_m2);
+  EXPECT_LT(reference_m2, 50.0);  // well below the whole seabed
 }
 
 TEST(GenerateSequence, SameSeedGivesByteIdenticalFiles) {

@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "reefmap/datasets/io/tum_files.h"
+#include "reefmap/experiments/generate/observed_surface.h"
 #include "reefmap/experiments/simulate/simulate.h"
 #include "support/expect_error.h"
 #include "support/temp_dir.h"
@@ -206,6 +207,11 @@ TEST(Simulate, ForwardSequenceShowsTheDiverWhereTheMissionSawIt) {
   // The sequence's spec names the diver path in the output folder, not the staging one.
   ExpectContains(testing::ReadTextFile(out / "sequence" / "spec.resolved.yaml"),
                  "path_file: " + (out / "diver.tum").string());
+  // It carries the observed surface the scorer needs, as `reefmap generate`'s folders do.
+  const GroundTruthSurface truth =
+      LoadGroundTruthSurface(out / "sequence", out / "sequence" / kSceneMeshFile);
+  EXPECT_GT(truth.observed_area_m2(), 1.0);
+  EXPECT_LT(truth.num_observed_triangles(), truth.mesh().num_triangles());
 
   ExpectInputError(
       [&] {

@@ -4,6 +4,7 @@
 //
 //   evaluation:
 //     geometry: {thresholds_m: [0.01, 0.02, 0.05], completeness_elements: extent,   # or centres
+//                precision_elements: extent, extent_samples: 32,                  # or centres
 //                max_disc_radius_m: 0.25, sampling: {density_per_m2: 5e4, max_samples: 4000000}}
 //     semantics: {match_distance_m: 0.05, add_element_radius: true, max_radius_m: 0.25}
 //     class_area: {method: coverage, coverage_threshold_m: 0.05, max_disc_radius_m: 0.25}  # or element_sum

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -37,6 +38,13 @@ class MeshDistanceQuery {
   // visits). Thread-safe: queries may run concurrently.
   ClosestSurfacePoint Closest(const Eigen::Vector3d& p,
                               double max_distance_m = std::numeric_limits<double>::infinity()) const;
+
+  // Replaces *triangles with every triangle within radius_m of p, and possibly a few farther
+  // ones (those whose bounding boxes reach the sphere). Thread-safe.
+  void TrianglesNear(const Eigen::Vector3d& p, double radius_m,
+                     std::vector<std::uint32_t>* triangles) const;
+  // Exact distance from p to one triangle.
+  double DistanceToTriangle(std::uint32_t triangle, const Eigen::Vector3d& p) const;
 
  private:
   struct Impl;

@@ -1,5 +1,6 @@
 #pragma once
-// Uniform random samples of the observed ground-truth surface, for area-weighted completeness.
+// Uniform random samples of the observed ground-truth surface, for area-weighted completeness
+// and class area.
 
 #include <cstddef>
 #include <cstdint>
@@ -31,8 +32,11 @@ struct SurfaceSamples {
   double density_per_m2 = 0.0;             // effective density (after max_samples)
 };
 
-// Draws round(area × density) points, each on an observed triangle picked with probability
-// proportional to its area and uniformly within it, so every sample stands for the same area.
+// Draws round(area × density) points, each on a triangle picked with probability proportional
+// to its observed area and uniformly within the observed part of it (GroundTruthSurface::
+// visibility()), so every sample stands for the same area. Any density works: the observed part
+// is a set of sub-triangles, sampled continuously, so a higher density resolves coverage
+// finer while the observed region's outline stays at the resolution it was recorded with.
 // Deterministic for a given generator state (the conversion to [0, 1) is done here, not by a
 // library distribution).
 SurfaceSamples SampleObservedSurface(const GroundTruthSurface& ground_truth,

@@ -38,7 +38,7 @@ struct ClassAreaEntry {
   std::uint16_t id = 0;
   std::string name;
   double map_area_m2 = 0.0;     // map area labelled with the class (see ClassAreaMethod)
-  double gt_area_m2 = 0.0;      // sum of the observed ground-truth triangle areas of the class
+  double gt_area_m2 = 0.0;      // observed ground-truth area of the class
   double error_m2 = 0.0;        // map − ground truth (signed)
   double abs_error_m2 = 0.0;    // |map − ground truth|
   double relative_error = 0.0;  // |map − ground truth| / ground truth (NaN when it is 0)

@@ -1,6 +1,12 @@
 #pragma once
 // Semantic quality of a map: each map element is compared with the class of its nearest
 // ground-truth triangle, per element and weighted by the area the element stands for.
+//
+// The nearest point is searched on the observed surface (GroundTruthSurface::ClosestObserved),
+// the surface completeness and class area are measured on: an element at the edge of a box top
+// whose nearest mesh point is on the unseen side of the box is judged by the top or the floor
+// beside it, whichever is nearer, not left out (which would drop exactly the hard cases at
+// class boundaries).
 
 #include <cstddef>
 
@@ -31,7 +37,7 @@ struct MapSemanticsResult {
   std::size_t num_elements = 0;          // elements with a finite position
   std::size_t num_invalid_elements = 0;  // non-finite position, left out
   std::size_t num_matched = 0;           // scored elements
-  std::size_t num_unmatched = 0;         // no ground-truth surface within match_distance_m
+  std::size_t num_unmatched = 0;         // no observed surface within match_distance_m
   double unmatched_area_m2 = 0.0;
   // Matched to a triangle whose class is not in the ClassList (left out of the scores).
   std::size_t num_unlisted_truth = 0;

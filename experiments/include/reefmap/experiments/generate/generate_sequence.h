@@ -5,7 +5,7 @@
 // Besides the sequence format (sequence_writer.h) the folder holds
 //   scene.ply            the ground-truth static scene with per-face classes (sequence.yaml
 //                        scene_mesh); a dynamic diver is not part of it
-//   scene_observed.ply   the triangles any rendered ray hit (observed_surface.h)
+//   scene_visible.bin    the parts of scene.ply the cameras saw (observed_surface.h)
 //   spec.resolved.yaml   the fully resolved spec, seed included
 // and sequence.yaml provenance names the generator, version, spec file, seed and scene.
 
@@ -18,6 +18,11 @@
 namespace reefmap {
 
 inline constexpr const char* kResolvedSpecFile = "spec.resolved.yaml";
+// Version of the folder's files beyond the sequence format (scene meshes, visibility). Raised
+// whenever they change, so that caches of generated folders (reefmap run's runs/.cache) are
+// regenerated rather than scored with files of an older layout. 2: scene_visible.bin replaces
+// scene_observed.ply.
+inline constexpr int kGeneratedSequenceLayout = 2;
 
 struct GenerateOptions {
   bool overwrite = false;      // replace an existing output folder
@@ -29,7 +34,8 @@ struct GenerateSummary {
   std::string scene;                     // registry name
   std::size_t frames = 0;                // frames written
   std::size_t triangles = 0;             // static scene triangles
-  std::size_t observed_triangles = 0;    // of those, hit by at least one ray
+  std::size_t observed_triangles = 0;    // of those, seen at least in part (observed_surface.h)
+  double visible_area_m2 = 0.0;          // the observed surface's area
   std::size_t depth_pixels_clipped = 0;  // depth beyond 65535 / depth_scale, written as missing
   double render_ms_per_frame = 0.0;      // mean renderer time per frame
   double ms_per_frame = 0.0;             // mean wall time per frame: render, noise and writing
