@@ -49,6 +49,30 @@ TEST(ClassArea, HandMadeCase) {
   EXPECT_NEAR(r.mean_relative_error, (0.1 + 0.25) / 2.0, 1e-6);
 }
 
+// Sub-triangle observation: a coral square with one of its four level-2 sub-triangles per
+// triangle observed and a sand square fully observed count 0.25 m² of coral and 1 m² of sand;
+// a map covering both squares whole has exactly that coverage, not the squares' areas.
+TEST(ClassArea, GroundTruthAreaIsTheObservedPartOfEachTriangle) {
+  TriangleMesh mesh;
+  AddSquare(&mesh, 0.0f, 0.0f, 0.0f, 1.0f, 1);
+  AddSquare(&mesh, 3.0f, 0.0f, 0.0f, 1.0f, 2);
+  const std::uint64_t all = 0b1111;
+  const GroundTruthSurface gt(
+      mesh, SurfaceVisibility::FromBits({2, 2, 2, 2}, {0, 1, 2, 3, 4}, {0b0001, 0b1000, all, all}, 0.5));
+  const ClassList classes({{1, "coral"}, {2, "sand"}});
+  MapCloud map;
+  testing::AddElementGrid(&map, 0.0f, 0.0f, 0.0f, 1.0f, 0.02f, 1);
+  testing::AddElementGrid(&map, 3.0f, 0.0f, 0.0f, 1.0f, 0.02f, 2);
+  std::mt19937_64 rng(4);
+  const ClassAreaResult r = EvaluateClassArea(map, gt, classes, ClassAreaOptions{}, rng);
+  EXPECT_NEAR(r.classes[0].gt_area_m2, 0.25, 1e-6);
+  EXPECT_NEAR(r.classes[1].gt_area_m2, 1.0, 1e-6);
+  EXPECT_NEAR(r.gt_observed_area_m2, 1.25, 1e-6);
+  EXPECT_NEAR(r.classes[0].map_area_m2, 0.25, 0.01);  // samples of the observed part only
+  EXPECT_NEAR(r.classes[1].map_area_m2, 1.0, 0.01);
+  EXPECT_NEAR(r.mean_relative_error, 0.0, 0.01);
+}
+
 // Overlapping surfels: Σπr² counts the overlap twice, coverage does not. A 1 m² coral square
 // tiled by surfels 10 cm apart with 10 cm radii (each disc 0.0314 m², three times its cell),
 // the left half labelled coral, the right half rock.
