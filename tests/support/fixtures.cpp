@@ -23,6 +23,16 @@ ClassList TwoClasses() {
   return ClassList({{0, "background", 120, 120, 120}, {1, "blue_object", 20, 40, 220}});
 }
 
+PinholeCamera HalfKinectCamera() {
+  PinholeCamera camera;
+  camera.width = 320;
+  camera.height = 240;
+  camera.fx = camera.fy = 262.5;
+  camera.cx = 159.5;
+  camera.cy = 119.5;
+  return camera;
+}
+
 Frame MakeSyntheticFrame(const PinholeCamera& camera, std::size_t index, double stamp,
                          const std::vector<std::uint16_t>& class_ids) {
   Frame f;

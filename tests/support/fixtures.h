@@ -21,6 +21,9 @@ SE3d SyntheticPose(double t);
 
 ClassList TwoClasses();  // {0 "background", 1 "blue_object"}
 
+// The quickstart camera: a Kinect at half resolution (320×240, f = 262.5 px, centred).
+PinholeCamera HalfKinectCamera();
+
 struct TumFixtureOptions {
   std::size_t frames = 6;
   double rate_hz = 30.0;

@@ -29,6 +29,7 @@ void AssociateSurfels(const SurfelMap& map, const SuperpixelImage& image,
   out->superpixel_usable.assign(num_sp, 0);
   out->superpixel_matched.assign(num_sp, 0);
   out->free_space_violations.clear();
+  out->contradicted.clear();
   out->num_in_view = 0;
   out->num_matched = 0;
   out->num_usable_superpixels = 0;
@@ -84,10 +85,14 @@ void AssociateSurfels(const SurfelMap& map, const SuperpixelImage& image,
     const float dz = z - z_meas;
     if (dz < -options.free_space_tolerance_factor * tolerance) {
       if (check_free_space) out->free_space_violations.push_back(slots[i]);
+      out->contradicted.push_back(slots[i]);
       continue;
     }
-    if (std::abs(dz) > tolerance) continue;
-    if ((R_C_W * s.n_W).dot(o.n_C) < cos_gate) continue;
+    if (dz > tolerance) continue;  // behind the measured surface: occluded, no evidence either way
+    if (dz < -tolerance || (R_C_W * s.n_W).dot(o.n_C) < cos_gate) {
+      out->contradicted.push_back(slots[i]);
+      continue;
+    }
     out->match[i] = sp;
     ++out->num_matched;
     if (!out->superpixel_matched[sp]) {

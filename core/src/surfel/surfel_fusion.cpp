@@ -41,6 +41,10 @@ FusionCounts FuseAssociatedSurfels(const SurfelAssociation& association,
     if (observations) observations->push_back({slots[i], sp, false});
   }
 
+  for (SurfelSlot slot : association.contradicted) {
+    Surfel& s = (*map)[slot];
+    if (s.contradictions < 255) ++s.contradictions;
+  }
   for (SurfelSlot slot : association.free_space_violations) {
     if (options.free_space == FreeSpacePolicy::kRemove) {
       map->Free(slot);

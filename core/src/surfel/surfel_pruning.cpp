@@ -4,8 +4,32 @@
 
 namespace reefmap {
 
+std::string ToString(PruningRule rule) {
+  return rule == PruningRule::kRarelySeen ? "rarely_seen" : "contradicted";
+}
+
+std::optional<PruningRule> ParsePruningRule(const std::string& name) {
+  if (name == "rarely_seen") return PruningRule::kRarelySeen;
+  if (name == "contradicted") return PruningRule::kContradicted;
+  return std::nullopt;
+}
+
+SurfelPruningOptions SurfelPruningOptions::Wang2019() {
+  SurfelPruningOptions o;
+  o.rule = PruningRule::kRarelySeen;
+  o.min_observations = 3;
+  o.window_keyframes = 5;
+  return o;
+}
+
 Status SurfelPruningOptions::Validate() const {
+  if (rule != PruningRule::kRarelySeen && rule != PruningRule::kContradicted) {
+    return Status::Error("rule must be rarely_seen or contradicted");
+  }
   if (min_observations < 1) return Status::Error("min_observations must be >= 1");
+  if (min_contradictions < 1 || min_contradictions > 255) {
+    return Status::Error("min_contradictions must be in 1..255 (the per-surfel count saturates at 255)");
+  }
   return Status::Ok();
 }
 

@@ -60,8 +60,18 @@ void Bind(FieldBinder& b, SurfelFusionOptions& o) {
 }
 
 void Bind(FieldBinder& b, SurfelPruningOptions& o) {
+  // `preset: wang2019` starts from Wang et al.'s rule and constants; keys after it override.
+  std::string preset = "none";
+  b.Field("preset", preset);
+  if (preset == "wang2019") {
+    o = SurfelPruningOptions::Wang2019();
+  } else if (preset != "none") {
+    b.Fail("preset", "unknown preset '" + preset + "' (expected none or wang2019)");
+  }
+  BindOptionalEnum(b, "rule", o.rule, ParsePruningRule, "rarely_seen or contradicted");
   BindU32(b, "min_observations", o.min_observations);
   BindU32(b, "window_keyframes", o.window_keyframes);
+  BindU32(b, "min_contradictions", o.min_contradictions);
 }
 
 void Bind(FieldBinder& b, KeyframeSelectionOptions& o) {

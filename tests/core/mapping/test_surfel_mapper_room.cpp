@@ -11,6 +11,7 @@
 #include "reefmap/core/mapping/surfel_mapper.h"
 #include "reefmap/datasets/render/renderer.h"
 #include "reefmap/datasets/scenes/indoor_room.h"
+#include "support/fixtures.h"
 
 namespace reefmap {
 namespace {
@@ -61,12 +62,7 @@ TEST(SurfelMapperRoom, MeanSurfelToMeshDistanceIsUnderOneCentimetre) {
   render_options.render_instances = false;
   render_options.num_threads = 1;
   Renderer renderer(scene.mesh, render_options);
-  PinholeCamera camera;
-  camera.width = 320;
-  camera.height = 240;
-  camera.fx = camera.fy = 262.5;
-  camera.cx = 159.5;
-  camera.cy = 119.5;
+  const PinholeCamera camera = testing::HalfKinectCamera();
 
   SurfelMapperOptions options;
   options.superpixels.num_threads = 1;

@@ -263,8 +263,128 @@ TEST(SurfelFusion, ValidateNamesTheField) {
   EXPECT_NE(o.Validate().message().find("baseline_m"), std::string::npos);
 }
 
+// Which views contradict a surfel: plane at 2 m, one surfel per case at a superpixel's centre.
+TEST(SurfelFusion, ContradictionsAreUnoccludedViewsThatFailAGate) {
+  const PinholeCamera cam = SmallCamera();
+  SurfelFusionOptions o;
+  const SuperpixelImage image =
+      MakePlaneSuperpixels(cam, SE3d::Identity(), Eigen::Vector3d(0, 0, -1), -2.0, 8);
+  // The depth gate written out: max(2 cm, 1 px · z² / (7.5 cm · fx)) at z = 2 m.
+  const float tol = std::max(0.02f, 1.0f * 2.0f * 2.0f / (0.075f * static_cast<float>(cam.fx)));
+  struct Case {
+    const char* what;
+    float dz_tolerances;  // along the optical axis; > 0 is behind the plane
+    float tilt_deg;
+    bool matched, contradicted, violation;
+  };
+  const Case cases[] = {
+      {"on the plane", 0.0f, 0.0f, true, false, false},
+      {"behind the plane (occluded)", 2.0f, 0.0f, false, false, false},
+      {"in front, inside the free-space band", -2.0f, 0.0f, false, true, false},
+      {"far in front (free-space violation)", -4.0f, 0.0f, false, true, true},
+      {"on the plane, normal 45 degrees off", 0.0f, 45.0f, false, true, false},
+  };
+  for (const Case& c : cases) {
+    SurfelMap map;
+    Surfel s;
+    s.p_W = image.superpixels[30].p_C + Eigen::Vector3f(0, 0, c.dz_tolerances * tol);
+    s.n_W = Eigen::AngleAxisf(c.tilt_deg * static_cast<float>(M_PI) / 180.0f,
+                              Eigen::Vector3f::UnitX()) *
+            Eigen::Vector3f(0, 0, -1);
+    s.radius_m = 0.01f;
+    s.weight = 1.0f;
+    s.count = 1;
+    s.keyframe = 0;
+    const SurfelSlot slot = map.Allocate(s);
+    SurfelAssociation a;
+    AssociateSurfels(map, image, cam, SE3d::Identity(), o, &a);
+    EXPECT_EQ(a.num_matched, c.matched ? 1u : 0u) << c.what;
+    EXPECT_EQ(a.contradicted.size(), c.contradicted ? 1u : 0u) << c.what;
+    EXPECT_EQ(a.free_space_violations.size(), c.violation ? 1u : 0u) << c.what;
+    o.free_space = FreeSpacePolicy::kIgnore;  // keep the surfel to read its count
+    FuseAssociatedSurfels(a, image, SE3d::Identity(), 0, o, &map);
+    o.free_space = FreeSpacePolicy::kRemove;
+    EXPECT_EQ(map[slot].contradictions, c.contradicted ? 1u : 0u) << c.what;
+  }
+}
+
+TEST(SurfelFusion, ContradictionCountSaturates) {
+  const PinholeCamera cam = SmallCamera();
+  SurfelFusionOptions o;
+  o.free_space = FreeSpacePolicy::kIgnore;
+  const SuperpixelImage image =
+      MakePlaneSuperpixels(cam, SE3d::Identity(), Eigen::Vector3d(0, 0, -1), -2.0, 8);
+  SurfelMap map;
+  Surfel s;
+  s.p_W = image.superpixels[30].p_C * 0.5f;  // 1 m in front of the plane
+  s.n_W = Eigen::Vector3f(0, 0, -1);
+  s.radius_m = 0.01f;
+  s.weight = 1.0f;
+  s.count = 1;
+  s.keyframe = 0;
+  s.contradictions = 254;
+  const SurfelSlot slot = map.Allocate(s);
+  for (int i = 0; i < 3; ++i) {
+    SurfelAssociation a;
+    AssociateSurfels(map, image, cam, SE3d::Identity(), o, &a);
+    FuseAssociatedSurfels(a, image, SE3d::Identity(), 0, o, &map);
+  }
+  EXPECT_EQ(map[slot].contradictions, 255u);
+}
+
+TEST(SurfelPruning, RuleNamesRoundTripAndWangPresetIsThreeInFive) {
+  for (PruningRule r : {PruningRule::kRarelySeen, PruningRule::kContradicted}) {
+    EXPECT_EQ(ParsePruningRule(ToString(r)), r);
+  }
+  EXPECT_EQ(ToString(PruningRule::kRarelySeen), "rarely_seen");
+  EXPECT_FALSE(ParsePruningRule("seldom").has_value());
+  const SurfelPruningOptions wang = SurfelPruningOptions::Wang2019();
+  EXPECT_EQ(wang.rule, PruningRule::kRarelySeen);
+  EXPECT_EQ(wang.min_observations, 3u);
+  EXPECT_EQ(wang.window_keyframes, 5u);
+  SurfelPruningOptions o;
+  EXPECT_TRUE(o.Validate().ok());
+  o.min_contradictions = 0;
+  EXPECT_NE(o.Validate().message().find("min_contradictions"), std::string::npos);
+  o.min_contradictions = 256;
+  EXPECT_NE(o.Validate().message().find("min_contradictions"), std::string::npos);
+}
+
+// The evidence rule keeps a surfel seen once that no later view contradicted; the count rule
+// removes it.
+TEST(SurfelPruning, ContradictedRuleKeepsUncontradictedRarelySeenSurfels) {
+  SurfelMap map;
+  Surfel base;
+  base.keyframe = base.created_keyframe = 0;
+  base.count = 1;
+  Surfel unseen_again = base, contradicted_once = base, contradicted_twice = base, confirmed = base;
+  contradicted_once.contradictions = 1;
+  contradicted_twice.contradictions = 2;
+  confirmed.count = 3;
+  confirmed.contradictions = 7;
+  const SurfelSlot a = map.Allocate(unseen_again), b = map.Allocate(contradicted_once),
+                   c = map.Allocate(contradicted_twice), d = map.Allocate(confirmed);
+  SurfelPruningOptions o;
+  o.rule = PruningRule::kContradicted;
+  o.min_observations = 3;
+  o.window_keyframes = 5;
+  o.min_contradictions = 2;
+  EXPECT_EQ(PruneUnstableSurfels(4, o, &map), 0u) << "inside the window";
+  EXPECT_EQ(PruneUnstableSurfels(5, o, &map), 1u);
+  EXPECT_TRUE(map.IsLive(a));
+  EXPECT_TRUE(map.IsLive(b));
+  EXPECT_FALSE(map.IsLive(c));
+  EXPECT_TRUE(map.IsLive(d)) << "enough observations outweigh contradictions";
+  o.rule = PruningRule::kRarelySeen;
+  EXPECT_EQ(PruneUnstableSurfels(5, o, &map), 2u);
+  EXPECT_FALSE(map.IsLive(a));
+  EXPECT_FALSE(map.IsLive(b));
+  EXPECT_TRUE(map.IsLive(d));
+}
+
 TEST(SurfelPruning, UnstableSurfelsArePrunedAfterTheWindow) {
   SurfelPruningOptions o;
+  o.rule = PruningRule::kRarelySeen;
   o.min_observations = 3;
   o.window_keyframes = 4;
   SurfelMap map;

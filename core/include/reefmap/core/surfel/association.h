@@ -3,7 +3,8 @@
 // every active surfel is projected into the frame (frustum and depth-range tests) and matched to
 // the superpixel covering its pixel if it passes the depth gate (disparity-error tolerance) and
 // the normal gate. Surfels far in front of the measured surface are reported as free-space
-// violations.
+// violations. Surfels a measurement contradicts (in view, at a usable superpixel, not behind the
+// measured surface, yet unmatched) are listed as contradicted; free-space violations are among them.
 
 #include <cstddef>
 #include <cstdint>
@@ -24,6 +25,7 @@ struct SurfelAssociation {
   std::vector<std::uint8_t> superpixel_usable;    // per superpixel: IsUsableSuperpixel()
   std::vector<std::uint8_t> superpixel_matched;   // per superpixel: some surfel matched it
   std::vector<SurfelSlot> free_space_violations;  // empty when the policy is kIgnore
+  std::vector<SurfelSlot> contradicted;           // in view, not occluded, failed a gate
   std::size_t num_in_view = 0;                    // active surfels inside frustum and depth range
   std::size_t num_matched = 0;                    // active surfels matched to a superpixel
   std::size_t num_usable_superpixels = 0;

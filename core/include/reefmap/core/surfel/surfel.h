@@ -27,6 +27,10 @@ struct Surfel {
   KeyframeId last_update_keyframe = kNoKeyframe;  // reference keyframe of the last fusion
   KeyframeId created_keyframe = kNoKeyframe;      // reference keyframe at initialisation
   std::uint8_t r = 0, g = 0, b = 0;               // S_c: colour of the latest observation
+  // Frames whose measurement contradicted the surfel: it was in view and not occluded at a usable
+  // superpixel, yet failed the depth or normal gate (lay in front of the measured surface, or
+  // disagreed with its orientation). Saturates at 255; read by the "contradicted" pruning rule.
+  std::uint8_t contradictions = 0;
 };
 
 }  // namespace reefmap
