@@ -2,9 +2,9 @@
 # three pruning rules, the two that keep rarely-seen surface at two superpixel inlier ratios
 # (Wang et al.'s rule at the former ratio only), on the quickstart room and reef at two frame
 # densities (20 and 40 frames along the same path) and two depth-noise levels, three seeds
-# (120 runs). Every method spells its swept values out, so the table does not move when the
-# defaults do. The README's "Choosing the surfel defaults" section shows the table and the choice.
-#   ./build/reefmap run experiments/configs/ablation_surfel.yaml --jobs 2
+# (120 runs). Speed is not compared here (the benchmarks and the comparison do). Every method
+# spells its swept values out, so the table does not move when the defaults do. The README's "Choosing the surfel defaults" section shows the table and the choice.
+#   ./build/reefmap run experiments/configs/ablation_surfel.yaml
 experiment: ablation_surfel
 definitions:
   axes: &axes {trajectory.frames: [40, 20], depth_noise.preset: [kinect_v1, none]}
@@ -50,4 +50,3 @@ table:
     - F@2cm
     - mIoU
     - class area error
-    - frame time
