@@ -37,7 +37,7 @@ struct Survey {
 Survey RenderSurvey() {
   CoralReefOptions reef;
   reef.size_x_m = 6.0;
-  reef.size_y_m = 8.0;
+  reef.size_y_m = 14.0;
   reef.relief_amplitude_m = 0.5;
   reef.relief_wavelength_m = 4.0;
   reef.drop_height_m = 1.0;
@@ -57,11 +57,11 @@ Survey RenderSurvey() {
   survey.camera = testing::HalfKinectCamera();
   const PinholeCamera& camera = survey.camera;
   // Looking straight down (camera z = −world z) from 3.5 m, moving along world y (the image's
-  // short side, 2.7 m of seabed at 3 m range) in 0.5 m steps: each patch enters about 5 frames.
+  // short side, 2.7 m of seabed at 3 m range) in 0.9 m steps: each patch enters 2–3 frames.
   const Eigen::Matrix3d R_W_C = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
   const int num_frames = 12;
   for (int i = 0; i < num_frames; ++i) {
-    const SE3d T_W_C = MakeSE3(R_W_C, Eigen::Vector3d(0.0, -2.75 + 0.5 * i, 3.5));
+    const SE3d T_W_C = MakeSE3(R_W_C, Eigen::Vector3d(0.0, -4.95 + 0.9 * i, 3.5));
     const RenderedFrame rendered = renderer.Render(camera, T_W_C);
     Frame frame;
     frame.index = i;

@@ -287,7 +287,9 @@ TEST(SurfelFusion, ContradictionsAreUnoccludedViewsThatFailAGate) {
   for (const Case& c : cases) {
     SurfelMap map;
     Surfel s;
-    s.p_W = image.superpixels[30].p_C + Eigen::Vector3f(0, 0, c.dz_tolerances * tol);
+    // Moved along its viewing ray, so it stays on the same pixel.
+    const Eigen::Vector3f& p_C = image.superpixels[30].p_C;
+    s.p_W = p_C * ((p_C.z() + c.dz_tolerances * tol) / p_C.z());
     s.n_W = Eigen::AngleAxisf(c.tilt_deg * static_cast<float>(M_PI) / 180.0f,
                               Eigen::Vector3f::UnitX()) *
             Eigen::Vector3f(0, 0, -1);
