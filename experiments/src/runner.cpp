@@ -151,9 +151,12 @@ fs::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t seed, const fs
   if (generated != nullptr) *generated = false;
   if (!dataset.sequence.empty()) return dataset.sequence;
   const GeneratorSpec spec = LoadGeneratorSpec(dataset.generate, dataset.overrides, seed);
+  // The layout version keys the cache too: folders of an older layout are generated anew.
+  YAML::Node key;
+  key["spec"] = YAML::Clone(spec.resolved);
+  key["layout"] = kGeneratedSequenceLayout;
   const fs::path folder = runs_root / ".cache" /
-                          (dataset.name + "-seed" + std::to_string(seed) + "-" +
-                           StableHash(spec.resolved));
+                          (dataset.name + "-seed" + std::to_string(seed) + "-" + StableHash(key));
   if (fs::exists(folder / "sequence.yaml")) return folder;  // committed folders are complete
   // One process renders a cache entry; another one waits for it and then reuses it.
   const CacheEntryLock lock(folder, show_progress);
@@ -216,13 +219,13 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   if (Wants(run, "runtime") || Wants(run, "memory")) {
     report.runtime = SummariseRuntime(timings, created.mapper->Stats(), ReadPeakRssBytes());
   }
+  const auto evaluation_start = std::chrono::steady_clock::now();
   const MapCloud cloud = created.mapper->ExportCloud();
   CheckMapNotEmpty(cloud);
   const bool has_mesh = !info.scene_mesh.empty();
   if (has_mesh && (Wants(run, "geometry") || Wants(run, "semantics") || Wants(run, "class_area"))) {
-    // The observed part of the scene: accuracy against it, completeness of it.
-    const Scene observed = LoadObservedSurface(sequence);
-    const GroundTruthSurface truth(observed.mesh, {});
+    // Accuracy against the whole scene, completeness and class area of the part the cameras saw.
+    const GroundTruthSurface truth = LoadGroundTruthSurface(sequence, info.scene_mesh);
     const EvaluationOptions scoring = ReadEvaluationOptions(run.evaluation, "evaluation");
     // One generator per metric: class areas must not change when geometry is (not) evaluated.
     if (Wants(run, "geometry")) {
@@ -241,6 +244,8 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   if (Wants(run, "trajectory")) {
     AddTrajectoryMetrics(*created.mapper, input_truth, input_estimate, &report);
   }
+  const double evaluation_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - evaluation_start).count();
 
   WriteMetricsJson(staging.folder() / "metrics.json", report);
   WriteTimingsCsv(staging.folder() / "timings.csv", timings);
@@ -251,7 +256,7 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   std::ostringstream log;
   log << "sequence " << sequence.string() << "\nframes integrated " << result.frames.size()
       << ", bad " << result.bad_frames << ", rejected " << result.rejected_frames << "\nwall time "
-      << result.wall_time_s << " s\n";
+      << result.wall_time_s << " s\nevaluation time " << evaluation_s << " s\n";
   const std::vector<std::string> notes = RunNotes(run, info);
   for (const std::string& n : notes) log << "note: " << n << "\n";
   for (const std::string& p : result.problems) log << p << "\n";
