@@ -4,15 +4,23 @@
 # for the baselines, every fusion model for the surfels, three seeds. Hours on 2 cores: split
 # it with --shard i/N and merge with `reefmap table`.
 #   ./build/reefmap run experiments/configs/comparison.yaml --jobs 2
+# The room and the reef get CNN-like label noise (segmentation_noise preset cnn_like: similar
+# classes confused in persisting patches, wandering boundaries, drifting false blobs; per-frame
+# mIoU about 0.7), so that fusing many views has errors to correct: the "fusion gain" column is
+# the mIoU of the map's labels rendered into the input frames minus that of the input labels,
+# on the same pixels (metrics.json /fusion).
 experiment: comparison
 definitions:
   noise_levels: &noise_levels {depth_noise.preset: [none, kinect_v1, zed2_stereo]}
+  cnn_labels: &cnn_labels {segmentation_noise: {preset: cnn_like}}
 datasets:
   - name: room
     generate: scenes/indoor_room.yaml
+    overrides: *cnn_labels
     sweep: *noise_levels
   - name: reef
     generate: scenes/coral_reef.yaml
+    overrides: *cnn_labels
     sweep: *noise_levels
   - name: sinusoid
     generate: scenes/sinusoidal_seabed.yaml

@@ -49,6 +49,11 @@ void Bind(FieldBinder& b, EvaluationOptions& o) {
     c.Field("max_disc_radius_m", o.class_area.max_disc_radius_m);
     c.Nested("sampling", [&](FieldBinder& s) { Bind(s, o.class_area.sampling); });
   });
+  b.Nested("fusion", [&](FieldBinder& f) {
+    f.Field("max_frames", o.fusion.max_frames);
+    f.Field("match_distance_m", o.fusion.match_distance_m);
+    f.Field("max_disc_radius_m", o.fusion.max_disc_radius_m);
+  });
 }
 
 }  // namespace
@@ -65,6 +70,7 @@ EvaluationOptions ReadEvaluationOptions(const YAML::Node& block, const std::file
   ThrowIfInvalid(o.geometry.Validate(), file, sub("geometry"), "evaluation.geometry.");
   ThrowIfInvalid(o.semantics.Validate(), file, sub("semantics"), "evaluation.semantics.");
   ThrowIfInvalid(o.class_area.Validate(), file, sub("class_area"), "evaluation.class_area.");
+  ThrowIfInvalid(o.fusion.Validate(), file, sub("fusion"), "evaluation.fusion.");
   if (resolved) *resolved = r;
   return o;
 }

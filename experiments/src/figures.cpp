@@ -16,6 +16,7 @@
 #include "reefmap/datasets/map_io/ply_io.h"
 #include "reefmap/eval/plot/canvas.h"
 #include "reefmap/experiments/experiment_config.h"
+#include "reefmap/experiments/mapper_registry.h"
 #include "reefmap/experiments/run_store.h"
 
 namespace reefmap {
@@ -368,14 +369,9 @@ ClassList RunClasses(const RunRecord& run, std::vector<std::string>* notes) {
 }
 
 std::string BinaryClassOfInterest(const RunRecord& run, const ClassList& classes) {
-  const YAML::Node semantics = run.config["method"]["semantics"];
-  if (Str(semantics["model"], "") != "binary_logodds" || !semantics["binary_class_index"]) return "";
-  try {
-    const long index = semantics["binary_class_index"].as<long>();
-    if (index >= 0 && static_cast<std::size_t>(index) < classes.size()) return classes[index].name;
-  } catch (const YAML::Exception&) {
-  }
-  return "";
+  const std::optional<std::size_t> index =
+      BinaryClassIndex(run.config["method"]["semantics"], classes.size());
+  return index ? classes[*index].name : "";
 }
 
 std::vector<Eigen::Vector3d> RunCameraPath(const RunRecord& run, std::vector<std::string>* notes) {

@@ -147,6 +147,20 @@ std::vector<std::string> MapperNames() {
   return names;
 }
 
+std::optional<std::size_t> BinaryClassIndex(const YAML::Node& semantics, std::size_t num_classes) {
+  if (!semantics || !semantics.IsMap() || !semantics["model"] || !semantics["binary_class_index"]) {
+    return std::nullopt;
+  }
+  try {
+    if (semantics["model"].as<std::string>() != "binary_logodds") return std::nullopt;
+    const long index = semantics["binary_class_index"].as<long>();
+    if (index < 0 || static_cast<std::size_t>(index) >= num_classes) return std::nullopt;
+    return static_cast<std::size_t>(index);
+  } catch (const YAML::Exception&) {
+    return std::nullopt;
+  }
+}
+
 CreatedMapper CreateMapper(const std::string& name, const YAML::Node& options,
                            const YAML::Node& semantics, const OptionsSource& source,
                            const MapperContext& context) {

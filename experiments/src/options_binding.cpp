@@ -36,6 +36,9 @@ void YamlFieldReader::Field(const char* name, std::size_t& value) { Read(name, v
 void YamlFieldReader::Field(const char* name, bool& value) { Read(name, value); }
 void YamlFieldReader::Field(const char* name, std::string& value) { Read(name, value); }
 void YamlFieldReader::Field(const char* name, std::vector<double>& value) { Read(name, value); }
+void YamlFieldReader::Field(const char* name, std::vector<std::vector<std::string>>& value) {
+  Read(name, value);
+}
 
 void YamlFieldReader::Nested(const char* name, const std::function<void(FieldBinder&)>& bind) {
   consumed_.insert(name);

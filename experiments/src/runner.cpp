@@ -22,6 +22,7 @@
 #include "reefmap/eval/runtime/runtime_metrics.h"
 #include "reefmap/eval/semantics/class_area.h"
 #include "reefmap/eval/semantics/frame_segmentation.h"
+#include "reefmap/eval/semantics/fusion_gain.h"
 #include "reefmap/eval/semantics/map_semantics.h"
 #include "reefmap/eval/table/metric_columns.h"
 #include "reefmap/experiments/evaluation_options.h"
@@ -71,6 +72,14 @@ void AddTrajectoryMetrics(const Mapper& mapper, const std::vector<StampedPose>& 
   report->ate = ComputeAte(truth, estimate, AteOptions{});
   RpeOptions rpe;
   report->rpe = ComputeRpe(truth, estimate, rpe);
+}
+
+// The class of interest of a binary map, whose fusion gain is scored on {rest, interest}.
+std::optional<std::uint16_t> BinaryClassOfInterest(const YAML::Node& semantics,
+                                                   const ClassList& classes) {
+  const std::optional<std::size_t> index = BinaryClassIndex(semantics, classes.size());
+  if (!index) return std::nullopt;
+  return classes[*index].id;
 }
 
 void WriteText(const fs::path& path, const std::string& text) {
@@ -156,6 +165,15 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
                                     : segmentation_source.source != SegmentationSource::kNone;
   const bool evaluate_segmentation = Wants(run, "semantics") && has_input_labels &&
                                      info.has_gt_labels && info.classes.size() >= 2;
+  const EvaluationOptions scoring = ReadEvaluationOptions(run.evaluation, "evaluation");
+  std::optional<FusionGainEvaluator> fusion;
+  if (evaluate_segmentation) {
+    const std::size_t frames = run.dataset.max_frames > 0
+                                   ? std::min(run.dataset.max_frames, info.num_frames)
+                                   : info.num_frames;
+    fusion.emplace(info.classes, info.camera, frames,
+                   BinaryClassOfInterest(created.resolved["semantics"], info.classes), scoring.fusion);
+  }
   MapSequenceOptions map_options;
   map_options.max_frames = run.dataset.max_frames;
   map_options.show_progress = false;
@@ -164,7 +182,10 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   // frame's own pose when the pose source is ground truth).
   std::vector<StampedPose> input_truth, input_estimate;
   map_options.on_frame = [&](const Frame& f) {
-    if (evaluate_segmentation) segmentation.Add(f);
+    if (evaluate_segmentation) {
+      segmentation.Add(f);
+      fusion->Add(f);
+    }
     input_estimate.push_back({f.stamp, f.T_W_C});
     input_truth.push_back({f.stamp, f.T_W_C_gt ? *f.T_W_C_gt : f.T_W_C});
   };
@@ -183,7 +204,6 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
     // The observed part of the scene: accuracy against it, completeness of it.
     const Scene observed = LoadObservedSurface(sequence);
     const GroundTruthSurface truth(observed.mesh, {});
-    const EvaluationOptions scoring = ReadEvaluationOptions(run.evaluation, "evaluation");
     // One generator per metric: class areas must not change when geometry is (not) evaluated.
     if (Wants(run, "geometry")) {
       std::mt19937_64 rng(run.seed);
@@ -197,7 +217,10 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
       report.class_area = EvaluateClassArea(cloud, truth, info.classes, scoring.class_area, rng);
     }
   }
-  if (evaluate_segmentation) report.frame_segmentation = segmentation.Result();
+  if (evaluate_segmentation) {
+    report.frame_segmentation = segmentation.Result();
+    report.fusion = fusion->Evaluate(cloud);
+  }
   if (Wants(run, "trajectory")) {
     AddTrajectoryMetrics(*created.mapper, input_truth, input_estimate, &report);
   }

@@ -263,9 +263,12 @@ SemanticEstimate SemanticLayer::Estimate(std::size_t slot) const {
   Probabilities(slot, p);
   SemanticEstimate estimate;
   if (options_.model == FusionModel::kBinaryLogOdds) {
-    // p(class of interest) = 0.5 exactly counts as "not the class of interest".
-    estimate.label = SlotState(slot)[0] > 0.0f ? options_.binary_class_index
-                                                : options_.binary_rest_index;
+    // p(class of interest) = 0.5 counts as "not the class of interest". Equal numbers of hits
+    // and misses leave float rounding, not 0 (ln(0.95/0.05) and ln(0.05/0.95) differ in their
+    // last bit, 2.994 sums round up): states within kBinaryTieLogOdds of 0 are that tie, so a
+    // tie is decided the same way for every inverse sensor model.
+    estimate.label = SlotState(slot)[0] > kBinaryTieLogOdds ? options_.binary_class_index
+                                                             : options_.binary_rest_index;
   } else if (options_.model == FusionModel::kMulticlassLogOdds) {
     // Argmax of the log-odds, not of the normalised σ(l), which can round two saturated
     // classes to the same float.

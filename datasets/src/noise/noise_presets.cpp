@@ -39,4 +39,30 @@ DepthNoiseOptions LoadDepthNoisePreset(const std::string& name_or_file) {
   return o;
 }
 
+std::optional<SegmentationNoiseOptions> SegmentationNoisePreset(const std::string& name) {
+  if (name == "none") return SegmentationNoiseOptions{};
+  if (name != "cnn_like") return std::nullopt;
+  SegmentationNoiseOptions o;
+  // Classes a CNN mixes up: planar structure, objects among themselves, substrates, corals.
+  o.similar_classes = {{"floor", "wall"},
+                       {"furniture", "other_object", "blue_object"},
+                       {"sand", "rock"},
+                       {"coral_branching", "coral_mound", "coral_table"},
+                       {"rock", "coral_mound"}};
+  o.similar_confusion = 0.10;
+  o.confusion_scale_px = 24.0;
+  o.boundary_error_px = 3.0;
+  o.boundary_scale_px = 6.0;
+  o.temporal_correlation = 0.8;  // patches last about 5 frames
+  o.blobs_per_frame = 3;
+  o.blob_min_radius_px = 8.0;
+  o.blob_max_radius_px = 30.0;
+  o.blob_random_class = true;
+  o.blob_lifetime_frames = 5.0;
+  o.blob_speed_px = 4.0;
+  return o;
+}
+
+std::vector<std::string> SegmentationNoisePresetNames() { return {"none", "cnn_like"}; }
+
 }  // namespace reefmap

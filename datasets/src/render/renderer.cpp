@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 #include "reefmap/core/class_list.h"
 
@@ -33,7 +35,112 @@ struct SurfaceTable {
   std::vector<Eigen::Vector3f> normals_W;  // rotated into the world frame
   std::vector<Rgb8> shaded_front;  // albedo · (ambient + intensity · max(0, −n·l)), seen from the front
   std::vector<Rgb8> shaded_back;   // the same with −n, for triangles seen from behind
+  // Smooth shading only: 3 unit shading normals per triangle (corner k of triangle i at 3i + k),
+  // mesh frame and world frame.
+  std::vector<Eigen::Vector3f> corner_normals;
+  std::vector<Eigen::Vector3f> corner_normals_W;
 };
+
+// Per-corner shading normals: the area-weighted mean of the face normals at the corner's vertex
+// whose direction lies within `crease_deg` of the corner's own face. Vertices at the same
+// position count as one (a sphere's pole, the seams of appended parts).
+std::vector<Eigen::Vector3f> CornerNormals(const TriangleMesh& mesh,
+                                           const std::vector<Eigen::Vector3f>& face_normals,
+                                           double crease_deg) {
+  const std::size_t n = mesh.num_triangles();
+  struct PositionHash {
+    std::size_t operator()(const std::array<std::uint32_t, 3>& b) const {
+      return (std::size_t(b[0]) * 73856093u) ^ (std::size_t(b[1]) * 19349663u) ^ (std::size_t(b[2]) * 83492791u);
+    }
+  };
+  std::unordered_map<std::array<std::uint32_t, 3>, std::uint32_t, PositionHash> welded;
+  std::vector<std::uint32_t> point_of(mesh.num_vertices());
+  for (std::size_t i = 0; i < mesh.num_vertices(); ++i) {
+    std::array<std::uint32_t, 3> bits;
+    std::memcpy(bits.data(), mesh.vertices[i].data(), sizeof(bits));
+    point_of[i] = welded.emplace(bits, static_cast<std::uint32_t>(welded.size())).first->second;
+  }
+  std::vector<std::vector<std::uint32_t>> faces_at(welded.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) faces_at[point_of[mesh.triangles[i][k]]].push_back(static_cast<std::uint32_t>(i));
+  }
+  const float min_cos = static_cast<float>(std::cos(crease_deg * 3.14159265358979323846 / 180.0));
+  std::vector<Eigen::Vector3f> corners(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+      for (std::uint32_t j : faces_at[point_of[mesh.triangles[i][k]]]) {
+        if (face_normals[j].dot(face_normals[i]) >= min_cos) sum += mesh.FaceNormalScaled(j);
+      }
+      const float norm = sum.norm();
+      corners[3 * i + k] = norm > 0.0f ? Eigen::Vector3f(sum / norm) : face_normals[i];
+    }
+  }
+  return corners;
+}
+
+// The shading normal at barycentrics (bu, bv) of triangle `prim`: the interpolated corner
+// normals with smooth shading, else the face normal n_W (both flipped to the viewer's side).
+// Interpolated normals can turn away from the camera at silhouettes; there the face's is kept.
+Eigen::Vector3f ShadingNormal(const SurfaceTable& surfaces, unsigned prim, float bu, float bv,
+                              bool back, const Eigen::Vector3f& n_W,
+                              const Eigen::Vector3f& to_camera_W) {
+  if (surfaces.corner_normals_W.empty()) return n_W;
+  const Eigen::Vector3f* c = &surfaces.corner_normals_W[3 * static_cast<std::size_t>(prim)];
+  Eigen::Vector3f s = ((1.0f - bu - bv) * c[0] + bu * c[1] + bv * c[2]).normalized();
+  if (back) s = -s;
+  return s.allFinite() && s.dot(to_camera_W) > 0.0f ? s : n_W;
+}
+
+// What the per-pixel shading needs of the options, in single precision.
+struct PixelLights {
+  Eigen::Vector3f to_sun_W;  // direction towards the directional light (unit)
+  float sun = 0.0f;          // its diffuse weight
+  float ambient = 0.0f;
+  Eigen::Vector3f lamp_W;    // lamp position
+  float lamp_r2 = 0.0f;      // point_light_intensity · point_light_reference_m² (0: no lamp)
+  float specular = 0.0f;     // k_s
+  float exponent = 1.0f;     // s
+};
+
+PixelLights MakePixelLights(const RenderOptions& o) {
+  PixelLights l;
+  l.to_sun_W = -o.light_direction_W.normalized().cast<float>();
+  l.sun = static_cast<float>(o.light_intensity);
+  l.ambient = static_cast<float>(o.ambient);
+  l.lamp_W = o.point_light_W.cast<float>();
+  l.lamp_r2 = static_cast<float>(o.point_light_intensity * o.point_light_reference_m *
+                                 o.point_light_reference_m);
+  l.specular = static_cast<float>(o.specular_weight);
+  l.exponent = static_cast<float>(o.specular_exponent);
+  return l;
+}
+
+// Linear radiance (per channel, ≥ 0, 1 = white) of a surface point p_W with unit shading normal
+// n_W (facing the camera) and albedo, seen from the unit direction to_camera_W; the equation is
+// in render_options.h.
+Eigen::Array3f ShadePixel(const PixelLights& l, const Rgb8& albedo, const Eigen::Vector3f& n_W,
+                          const Eigen::Vector3f& p_W, const Eigen::Vector3f& to_camera_W) {
+  float diffuse = l.ambient, highlight = 0.0f;
+  const auto add_light = [&](const Eigen::Vector3f& to_light, float irradiance) {
+    const float cos_in = n_W.dot(to_light);
+    if (cos_in <= 0.0f || irradiance <= 0.0f) return;
+    diffuse += irradiance * cos_in;
+    if (l.specular > 0.0f) {
+      const Eigen::Vector3f half = (to_light + to_camera_W).normalized();
+      highlight += irradiance * std::pow(std::max(0.0f, n_W.dot(half)), l.exponent);
+    }
+  };
+  add_light(l.to_sun_W, l.sun);
+  if (l.lamp_r2 > 0.0f) {
+    const Eigen::Vector3f d = l.lamp_W - p_W;
+    const float d2 = d.squaredNorm();
+    constexpr float kSoftening2 = 0.01f;  // (0.1 m)²
+    add_light(d / std::sqrt(std::max(d2, 1e-12f)), l.lamp_r2 / (d2 + kSoftening2));
+  }
+  const Eigen::Array3f a(albedo[0] / 255.0f, albedo[1] / 255.0f, albedo[2] / 255.0f);
+  return a * diffuse + l.specular * highlight;
+}
 
 std::uint8_t ToByte(float x) {
   return static_cast<std::uint8_t>(std::min(std::max(x, 0.0f), 1.0f) * 255.0f + 0.5f);
@@ -45,6 +152,10 @@ void ShadeSurfaces(const RenderOptions& o, const Eigen::Matrix3f& R_W_M, Surface
   t->normals_W.resize(n);
   t->shaded_front.resize(n);
   t->shaded_back.resize(n);
+  t->corner_normals_W.resize(t->corner_normals.size());
+  for (std::size_t k = 0; k < t->corner_normals.size(); ++k) {
+    t->corner_normals_W[k] = R_W_M * t->corner_normals[k];
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3f n_W = R_W_M * t->normals[i];
     t->normals_W[i] = n_W;
@@ -60,9 +171,12 @@ void ShadeSurfaces(const RenderOptions& o, const Eigen::Matrix3f& R_W_M, Surface
 
 SurfaceTable MakeSurfaceTable(const TriangleMesh& mesh, const RenderOptions& o,
                               const Eigen::Matrix3f& R_W_M) {
-  SurfaceTable t{mesh.class_ids, mesh.instance_ids, mesh.colors, {}, {}, {}, {}};
+  SurfaceTable t{mesh.class_ids, mesh.instance_ids, mesh.colors, {}, {}, {}, {}, {}, {}};
   t.normals.resize(mesh.num_triangles());
   for (std::size_t i = 0; i < mesh.num_triangles(); ++i) t.normals[i] = mesh.FaceNormal(i);
+  if (o.smooth_shading_crease_deg > 0.0) {
+    t.corner_normals = CornerNormals(mesh, t.normals, o.smooth_shading_crease_deg);
+  }
   ShadeSurfaces(o, R_W_M, &t);
   return t;
 }
@@ -279,6 +393,8 @@ RenderedFrame Renderer::Render(const PinholeCamera& camera, const SE3d& T_W_C) {
   const Eigen::Array3f attenuation = o.attenuation_rgb_per_m.cast<float>();
   const Eigen::Array3f backscatter = o.backscatter_rgb_per_m.cast<float>();
   const Eigen::Array3f veiling = o.veiling_light_rgb.cast<float>();
+  const bool per_pixel = o.per_pixel_shading();
+  const PixelLights lights = MakePixelLights(o);
   const bool record_seen = o.record_seen;
   std::atomic<std::uint8_t>* seen = m.seen.get();
 
@@ -365,17 +481,25 @@ RenderedFrame Renderer::Render(const PinholeCamera& camera, const SE3d& T_W_C) {
           out.normals_C.ptr<cv::Vec3f>(v)[u] = cv::Vec3f(n_C.x(), n_C.y(), n_C.z());
         }
         if (o.render_rgb) {
-          const Rgb8& shaded = back ? surfaces.shaded_back[prim] : surfaces.shaded_front[prim];
           std::uint8_t* px = out.rgb.ptr<std::uint8_t>(v) + 3 * u;
-          if (o.underwater) {
+          const Rgb8& flat = back ? surfaces.shaded_back[prim] : surfaces.shaded_front[prim];
+          if (!per_pixel && !o.underwater) {
+            std::memcpy(px, flat.data(), 3);  // the precomputed bytes, exactly
+          } else {
+            Eigen::Array3f radiance = Eigen::Array3f(flat[0], flat[1], flat[2]) / 255.0f;
+            if (per_pixel) {
+              const Eigen::Vector3f to_camera_W = -dir_W.normalized();
+              const Eigen::Vector3f n_shade = ShadingNormal(surfaces, prim, packet.hit.u[i],
+                                                            packet.hit.v[i], back, n_W, to_camera_W);
+              radiance = ShadePixel(lights, surfaces.albedo[prim], n_shade, origin_W + z * dir_W,
+                                    to_camera_W);
+            }
             const float range = z * dir_W.norm();
             for (int c = 0; c < 3; ++c) {
-              const float direct = shaded[c] / 255.0f * std::exp(-attenuation[c] * range);
-              const float scatter = veiling[c] * (1.0f - std::exp(-backscatter[c] * range));
-              px[c] = ToByte(direct + scatter);
+              px[c] = ToByte(o.underwater ? radiance[c] * std::exp(-attenuation[c] * range) +
+                                                veiling[c] * (1.0f - std::exp(-backscatter[c] * range))
+                                          : radiance[c]);
             }
-          } else {
-            std::memcpy(px, shaded.data(), 3);
           }
         }
       }

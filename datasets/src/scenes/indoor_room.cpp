@@ -1,6 +1,7 @@
 #include "reefmap/datasets/scenes/indoor_room.h"
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "reefmap/datasets/scenes/primitives.h"
@@ -36,6 +37,10 @@ Status IndoorRoomOptions::Validate() const {
   REEFMAP_RETURN_IF_ERROR(GridSize(size_x_m, size_y_m, floor_cell_m, "floor_cell_m"));
   if (blue_objects < 0 || other_objects < 0) {
     return Status::Error("blue_objects and other_objects must be >= 0");
+  }
+  if (distractor_objects < 0 || distractor_objects > 64) {
+    return Status::Error("distractor_objects must lie in [0, 64] (got " +
+                         std::to_string(distractor_objects) + ")");
   }
   REEFMAP_RETURN_IF_ERROR(Positive(object_size_m, "object_size_m"));
   return Status::Ok();
@@ -91,9 +96,13 @@ Scene BuildIndoorRoom(const IndoorRoomOptions& o, std::uint64_t seed) {
   procedural::Random rng(seed);
   const Rgb8 others[] = {{220, 40, 40}, {40, 170, 60}, {240, 200, 30}, {240, 120, 20},
                          {150, 60, 170}, {240, 240, 240}};
-  const int total = o.blue_objects + o.other_objects;
+  // Hue / saturation / value of each: 194°/0.85/0.78, 263°/0.82/0.86, 223°/0.35/0.78, 226°/0.86/0.27.
+  const Rgb8 distractors[] = {{30, 160, 200}, {110, 40, 220}, {130, 150, 200}, {10, 24, 70}};
+  const int listed = o.blue_objects + o.other_objects;
+  const int total = listed + o.distractor_objects;
   for (int k = 0; k < total; ++k) {
     const bool blue = k < o.blue_objects;
+    const bool distractor = k >= listed;
     const double size = o.object_size_m * rng.Uniform(0.6, 1.4);
     const double r = 0.75 * size;
     double x = 0, y = 0;
@@ -108,8 +117,9 @@ Scene BuildIndoorRoom(const IndoorRoomOptions& o, std::uint64_t seed) {
     }
     if (!free) continue;  // the room is full; fewer objects is better than overlapping ones
     taken.push_back({x, y, r});
-    const Rgb8 color = blue ? Rgb8{30, static_cast<std::uint8_t>(50 + 40 * rng.Uniform()), 230}
-                            : others[k % 6];
+    const Rgb8 color = blue         ? Rgb8{30, static_cast<std::uint8_t>(50 + 40 * rng.Uniform()), 230}
+                       : distractor ? distractors[(k - listed) % 4]
+                                    : others[k % 6];
     const SurfaceAttributes s{blue ? sc::kBlueObject : sc::kOtherObject, instance++, color};
     const float h = static_cast<float>(size);
     switch (k % 3) {

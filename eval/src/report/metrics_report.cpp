@@ -42,10 +42,10 @@ json ToJson(const GeometryResult& r) {
           {"thresholds", thresholds}};
 }
 
-json ToJson(const ClassificationScores& s, const ClassList& classes) {
-  const bool named = classes.size() == s.per_class.size();
+json ToJson(const ClassificationScores& s, const std::vector<std::string>& names) {
+  const bool named = names.size() == s.per_class.size();
   const auto name = [&](std::size_t c) {
-    return named ? classes[c].name : "class_" + std::to_string(c);
+    return named ? names[c] : "class_" + std::to_string(c);
   };
   json per_class = json::object();
   json column_names = json::array();
@@ -70,6 +70,24 @@ json ToJson(const ClassificationScores& s, const ClassList& classes) {
           {"num_classes_in_gt", s.num_classes_in_gt},
           {"per_class", per_class},
           {"confusion", {{"columns", column_names}, {"rows", rows}}}};
+}
+
+json ToJson(const ClassificationScores& s, const ClassList& classes) {
+  std::vector<std::string> names;
+  for (const ClassInfo& c : classes.classes()) names.push_back(c.name);
+  return ToJson(s, names);
+}
+
+json ToJson(const FusionGainResult& r) {
+  return {{"num_frames", r.num_frames},
+          {"num_pixels", r.num_pixels},
+          {"num_truth_pixels", r.num_truth_pixels},
+          {"coverage", r.coverage},
+          {"frame_miou", r.frame.mean_iou},
+          {"map_miou", r.map.mean_iou},
+          {"gain", r.gain},
+          {"frame", ToJson(r.frame, r.class_names)},
+          {"map", ToJson(r.map, r.class_names)}};
 }
 
 json ToJson(const MapSemanticsResult& r, const ClassList& classes) {
@@ -198,6 +216,7 @@ std::string MetricsToJson(const MetricsReport& report) {
   if (report.frame_segmentation) {
     j["frame_segmentation"] = ToJson(*report.frame_segmentation, report.classes);
   }
+  if (report.fusion) j["fusion"] = ToJson(*report.fusion);
   if (report.class_area) j["class_area"] = ToJson(*report.class_area);
   if (report.runtime) j["runtime"] = ToJson(*report.runtime);
   if (report.ate_input) j["ate_input"] = ToJson(*report.ate_input);

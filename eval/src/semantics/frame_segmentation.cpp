@@ -24,7 +24,38 @@ void CheckGroundTruth(const cv::Mat& gt_labels, const cv::Size& size,
 
 }  // namespace
 
-FrameSegmentationEvaluator::FrameSegmentationEvaluator(const ClassList& classes) {
+std::string FrameDescription(const Frame& frame) {
+  return "frame " + std::to_string(frame.index) +
+         (frame.rgb_path.empty() ? "" : " (" + frame.rgb_path + ")");
+}
+
+cv::Mat FrameInputLabels(const Frame& frame, const ClassList& classes) {
+  if (!frame.labels.empty()) return frame.labels;
+  const std::string name = FrameDescription(frame);
+  if (frame.probabilities.empty()) {
+    throw InputError(name + ": neither labels nor probabilities to evaluate");
+  }
+  const cv::Mat& prob = frame.probabilities;
+  if (prob.depth() != CV_32F || static_cast<std::size_t>(prob.channels()) != classes.size()) {
+    throw InputError(name + ": probabilities must be CV_32F with one channel per class (" +
+                     std::to_string(classes.size()) + ")");
+  }
+  const int k = prob.channels();
+  cv::Mat labels(prob.size(), CV_16UC1);
+  for (int v = 0; v < prob.rows; ++v) {
+    const float* in = prob.ptr<float>(v);
+    auto* out = labels.ptr<std::uint16_t>(v);
+    for (int u = 0; u < prob.cols; ++u) {
+      const float* p = in + static_cast<std::ptrdiff_t>(u) * k;
+      int best = 0;
+      for (int c = 1; c < k; ++c) best = p[c] > p[best] ? c : best;  // ties → lowest index
+      out[u] = classes[static_cast<std::size_t>(best)].id;
+    }
+  }
+  return labels;
+}
+
+FrameSegmentationEvaluator::FrameSegmentationEvaluator(const ClassList& classes) : classes_(classes) {
   classes.Validate().WithContext("frame segmentation: class list: ").ThrowIfError();
   index_of_ = ClassIndexTable(classes);
   confusion_ = ConfusionMatrix(classes.size());
@@ -50,34 +81,7 @@ void FrameSegmentationEvaluator::Add(const cv::Mat& labels, const cv::Mat& gt_la
 }
 
 void FrameSegmentationEvaluator::Add(const Frame& frame) {
-  const std::string name = "frame " + std::to_string(frame.index) +
-                           (frame.rgb_path.empty() ? "" : " (" + frame.rgb_path + ")");
-  if (!frame.labels.empty()) {
-    Add(frame.labels, frame.gt_labels, name);
-    return;
-  }
-  if (frame.probabilities.empty()) {
-    throw InputError(name + ": neither labels nor probabilities to evaluate");
-  }
-  const cv::Mat& prob = frame.probabilities;
-  if (prob.depth() != CV_32F || static_cast<std::size_t>(prob.channels()) != confusion_.num_classes()) {
-    throw InputError(name + ": probabilities must be CV_32F with one channel per class (" +
-                     std::to_string(confusion_.num_classes()) + ")");
-  }
-  CheckGroundTruth(frame.gt_labels, prob.size(), name);
-  const int k = prob.channels();
-  cv::Mat predicted(prob.size(), CV_32SC1);
-  for (int v = 0; v < prob.rows; ++v) {
-    const float* in = prob.ptr<float>(v);
-    auto* out = predicted.ptr<int>(v);
-    for (int u = 0; u < prob.cols; ++u) {
-      const float* p = in + static_cast<std::ptrdiff_t>(u) * k;
-      int best = 0;
-      for (int c = 1; c < k; ++c) best = p[c] > p[best] ? c : best;  // ties → lowest index
-      out[u] = best;
-    }
-  }
-  AddIndices(predicted, frame.gt_labels);
+  Add(FrameInputLabels(frame, classes_), frame.gt_labels, FrameDescription(frame));
 }
 
 void FrameSegmentationEvaluator::AddIndices(const cv::Mat& predicted_index,

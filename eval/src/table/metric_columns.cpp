@@ -18,6 +18,7 @@ std::vector<MetricColumnSpec> StandardMapColumns() {
       {{"completeness@2cm", "%", kHigher, 1}, "/geometry/thresholds/0.02/completeness", 100.0},
       {{"F@2cm", "%", kHigher, 1}, "/geometry/thresholds/0.02/fscore", 100.0},
       {{"mIoU", "%", kHigher, 1}, "/map_semantics/area_weighted/mean_iou", 100.0},
+      {{"fusion gain", "pp", kHigher, 1}, "/fusion/gain", 100.0},
       {{"class area error", "%", kLower, 1}, "/class_area/mean_relative_error", 100.0},
       {{"frame time", "ms", kLower, 1}, "/runtime/frame_ms/median", 1.0},
       {{"fps", "Hz", kHigher, 1}, "/runtime/frames_per_second", 1.0},

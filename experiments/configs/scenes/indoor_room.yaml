@@ -11,6 +11,15 @@ trajectory:
   centre_m: [0.0, 0.0, 1.6]
   radius_m: 1.5
   pitch_down_deg: 35.0
+render:                # lit like the quickstart room: daylight, a ceiling lamp, glossy objects
+  light_intensity: 0.35
+  ambient: 0.2
+  point_light_intensity: 0.8
+  point_light_W: [0.0, 0.0, 2.9]
+  point_light_reference_m: 2.5
+  specular_weight: 0.35
+  specular_exponent: 40
+  smooth_shading_crease_deg: 40
 depth_noise: {preset: kinect_v1}
 segmentation_noise:
   boundary_shift_class_ids: [13]

@@ -19,8 +19,17 @@ trajectory:
   radius_m: 1.8
   height_above_m: 1.2
   revolutions: 1.0
-render:
+render:                # a lit room: daylight, a ceiling lamp, glossy objects (rgb only)
   light_direction_W: [0.3, 0.2, -1.0]
+  light_intensity: 0.35          # daylight from the windows
+  ambient: 0.2                   # light bounced off walls and ceiling
+  point_light_intensity: 0.8     # ceiling lamp over the room's middle, inverse-square fall-off
+  point_light_W: [0.0, 0.0, 2.4]
+  point_light_reference_m: 2.0
+  specular_weight: 0.35          # plastic and painted surfaces: white highlights
+  specular_exponent: 40
+  smooth_shading_crease_deg: 40  # round objects shade round, box edges stay sharp
+# camera_noise: the default consumer RGB-D colour camera (shot and read noise, Bayer, vignetting)
 depth_noise:
   preset: kinect_v1
   max_depth_m: 6.0      # the room's far walls stay in range

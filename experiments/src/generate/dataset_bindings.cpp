@@ -79,6 +79,7 @@ void Bind(FieldBinder& b, IndoorRoomOptions& o) {
   b.Field("floor_cell_m", o.floor_cell_m);
   b.Field("blue_objects", o.blue_objects);
   b.Field("other_objects", o.other_objects);
+  b.Field("distractor_objects", o.distractor_objects);
   b.Field("object_size_m", o.object_size_m);
 }
 
@@ -127,6 +128,12 @@ void Bind(FieldBinder& b, RenderOptions& o) {
   b.Field("light_intensity", o.light_intensity);
   b.Field("ambient", o.ambient);
   BindVector3(b, "background_rgb", o.background_rgb);
+  b.Field("point_light_intensity", o.point_light_intensity);
+  BindVector3(b, "point_light_W", o.point_light_W);
+  b.Field("point_light_reference_m", o.point_light_reference_m);
+  b.Field("specular_weight", o.specular_weight);
+  b.Field("specular_exponent", o.specular_exponent);
+  b.Field("smooth_shading_crease_deg", o.smooth_shading_crease_deg);
   b.Field("underwater", o.underwater);
   BindVector3(b, "attenuation_rgb_per_m", o.attenuation_rgb_per_m);
   BindVector3(b, "backscatter_rgb_per_m", o.backscatter_rgb_per_m);
@@ -135,6 +142,14 @@ void Bind(FieldBinder& b, RenderOptions& o) {
   b.Field("far_clip_m", o.far_clip_m);
   b.Field("max_backface_fraction", o.max_backface_fraction);
   b.Field("num_threads", o.num_threads);
+}
+
+void Bind(FieldBinder& b, CameraNoiseOptions& o) {
+  b.Field("vignetting", o.vignetting);
+  b.Field("blur_sigma_px", o.blur_sigma_px);
+  b.Field("bayer", o.bayer);
+  b.Field("full_well_electrons", o.full_well_electrons);
+  b.Field("read_noise_electrons", o.read_noise_electrons);
 }
 
 void Bind(FieldBinder& b, DepthNoiseOptions& o) {
@@ -199,6 +214,14 @@ void Bind(FieldBinder& b, SegmentationNoiseOptions& o) {
   b.Field("blob_min_radius_px", o.blob_min_radius_px);
   b.Field("blob_max_radius_px", o.blob_max_radius_px);
   b.Field("blob_random_class", o.blob_random_class);
+  b.Field("blob_lifetime_frames", o.blob_lifetime_frames);
+  b.Field("blob_speed_px", o.blob_speed_px);
+  b.Field("similar_classes", o.similar_classes);
+  b.Field("similar_confusion", o.similar_confusion);
+  b.Field("confusion_scale_px", o.confusion_scale_px);
+  b.Field("boundary_error_px", o.boundary_error_px);
+  b.Field("boundary_scale_px", o.boundary_scale_px);
+  b.Field("temporal_correlation", o.temporal_correlation);
 }
 
 void Bind(FieldBinder& b, PoseDriftOptions& o) {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <optional>
 #include <random>
 
 #include "reefmap/core/status.h"
@@ -79,6 +80,13 @@ GenerateSummary GenerateSequence(const GeneratorSpec& spec, const fs::path& out,
   std::mt19937_64 depth_rng(StreamSeed(spec.seed, 0));
   std::mt19937_64 segmentation_rng(StreamSeed(spec.seed, 1));
   std::mt19937_64 drift_rng(StreamSeed(spec.seed, 2));
+  std::mt19937_64 camera_rng(StreamSeed(spec.seed, 3));
+  std::optional<SegmentationNoiseModel> segmentation_noise;
+  try {
+    segmentation_noise.emplace(classes, spec.segmentation_noise);
+  } catch (const InputError& e) {
+    throw InputError(spec.file.string() + ": " + e.what());
+  }
   Trajectory odometry;
   if (spec.pose_drift) odometry = ApplyPoseDrift(ground_truth, *spec.pose_drift, drift_rng);
 
@@ -111,15 +119,14 @@ GenerateSummary GenerateSequence(const GeneratorSpec& spec, const fs::path& out,
       rendered = renderer.Render(spec.camera, pose.T);
       frame.depth_m = ApplyDepthNoise(rendered.depth_m, rendered.normals_C, spec.camera,
                                       spec.depth_noise, depth_rng);
-      frame.labels = ApplySegmentationNoise(rendered.labels, classes, spec.segmentation_noise,
-                                            segmentation_rng);
+      frame.labels = segmentation_noise->Apply(rendered.labels, segmentation_rng);
+      frame.rgb = ApplyCameraNoise(rendered.rgb, spec.camera, spec.camera_noise, camera_rng);
     } catch (const InputError& e) {
       throw InputError(FrameName(i, pose.stamp) + ": " + e.what());
     }
     render_ms += rendered.stats.time_ms;
     frame.index = i;
     frame.stamp = pose.stamp;
-    frame.rgb = rendered.rgb;
     frame.gt_labels = rendered.labels;
     frame.has_pose = true;
     if (spec.pose_drift) {

@@ -34,7 +34,8 @@ constexpr KindName kKindNames[] = {{TrajectoryKind::kLawnmower, "lawnmower"},
 
 const std::vector<std::string> kTopLevelKeys = {
     "scene",  "scene_options", "seed",       "camera",      "camera_preset",      "trajectory",
-    "render", "depth_noise",   "pose_drift", "diver",       "segmentation_noise", "depth_scale"};
+    "render", "camera_noise",  "depth_noise", "pose_drift", "diver",  "segmentation_noise",
+    "depth_scale"};
 
 
 template <typename T>
@@ -67,6 +68,33 @@ std::string ResolveRelative(const std::string& path, const fs::path& file) {
 std::string ResolvePresetReference(const std::string& name_or_file, const fs::path& file) {
   const std::string relative = ResolveRelative(name_or_file, file);
   return fs::is_regular_file(relative) ? relative : name_or_file;
+}
+
+// A built-in segmentation-noise preset, or a YAML file (relative to the spec) of the
+// segmentation_noise fields. `where` is the spec's preset key, for messages.
+SegmentationNoiseOptions LoadSegmentationNoisePreset(const std::string& name, const fs::path& file,
+                                                     const YAML::Node& where) {
+  if (const std::optional<SegmentationNoiseOptions> preset = SegmentationNoisePreset(name)) {
+    return *preset;
+  }
+  const fs::path preset_file = ResolveRelative(name, file);
+  if (!fs::is_regular_file(preset_file)) {
+    std::string known;
+    for (const std::string& n : SegmentationNoisePresetNames()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError(Where(file, where) + ": segmentation_noise.preset: '" + name +
+                     "' is neither a preset (" + known + ") nor a file");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(preset_file.string());
+  } catch (const YAML::Exception& e) {
+    throw InputError(preset_file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  SegmentationNoiseOptions o;
+  ReadOptions(root, preset_file, "segmentation noise preset: ", &o,
+              [](FieldBinder& b, SegmentationNoiseOptions& x) { Bind(b, x); });
+  ThrowIfInvalid(o.Validate(), preset_file, root, "segmentation noise preset: ");
+  return o;
 }
 
 void BindTrajectory(FieldBinder& b, TrajectorySpec& t) {
@@ -282,6 +310,19 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
                                    [](FieldBinder& b, RenderOptions& o) { Bind(b, o); });
   ThrowIfInvalid(spec.render.Validate(), file, root["render"], "render.");
 
+  // `camera_noise: none` is the exact render; a map overrides the default camera's fields.
+  const YAML::Node camera_block = root["camera_noise"];
+  const bool camera_none = camera_block && camera_block.IsScalar() && camera_block.Scalar() == "none";
+  if (camera_block && camera_block.IsScalar() && !camera_none) {
+    throw InputError(Where(file, camera_block) + ": camera_noise must be none or a map of its "
+                     "fields (got '" + camera_block.Scalar() + "')");
+  }
+  if (camera_none) spec.camera_noise = CameraNoiseOptions::None();
+  resolved["camera_noise"] = ReadOptions(camera_none ? YAML::Node() : camera_block, file,
+                                         "camera_noise.", &spec.camera_noise,
+                                         [](FieldBinder& b, CameraNoiseOptions& o) { Bind(b, o); });
+  ThrowIfInvalid(spec.camera_noise.Validate(), file, camera_block, "camera_noise.");
+
   // The preset is the base the block's other keys override, so it is read first.
   const YAML::Node depth_block = root["depth_noise"];
   if (depth_block && depth_block.IsMap() && depth_block["preset"]) {
@@ -307,9 +348,21 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
                                         });
   ThrowIfInvalid(spec.depth_noise.Validate(), file, depth_block, "depth_noise.");
 
+  // As for depth noise, the preset is the base the block's other keys override.
+  const YAML::Node segmentation_block = root["segmentation_noise"];
+  YAML::Node segmentation_preset;
+  if (segmentation_block && segmentation_block.IsMap() && segmentation_block["preset"]) {
+    segmentation_preset = segmentation_block["preset"];
+    spec.segmentation_noise_preset = Scalar<std::string>(segmentation_block, "preset", file);
+  }
+  spec.segmentation_noise =
+      LoadSegmentationNoisePreset(spec.segmentation_noise_preset, file, segmentation_preset);
   resolved["segmentation_noise"] =
-      ReadOptions(root["segmentation_noise"], file, "segmentation_noise.", &spec.segmentation_noise,
-                  [](FieldBinder& b, SegmentationNoiseOptions& o) { Bind(b, o); });
+      ReadOptions(segmentation_block, file, "segmentation_noise.", &spec,
+                  [](FieldBinder& b, GeneratorSpec& s) {
+                    b.Field("preset", s.segmentation_noise_preset);
+                    Bind(b, s.segmentation_noise);
+                  });
   ThrowIfInvalid(spec.segmentation_noise.Validate(), file, root["segmentation_noise"],
                  "segmentation_noise.");
 

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -67,6 +68,43 @@ TEST(BinaryLogOdds, ReachesTheClampAfterThePredictedNumberOfUpdates) {
     EXPECT_EQ(updates, predicted) << "case " << i;
     EXPECT_EQ(layer.SlotState(0)[0], c.max_log_odds) << "case " << i;
   }
+}
+
+// With one hard hit or miss per update the label is the sign of the clamped walk hits − misses,
+// and the clamp at ±10 is reached and left after the same numbers of steps for ±2.944 and
+// ±2.994 (10/2.944 = 3.40, 10/2.994 = 3.34): the thesis' printed value changes no label, only
+// the confidence — also on ties (equal hits and misses), which float rounding must not decide.
+TEST(BinaryLogOdds, ThePrintedLogOddsChangeNoHardLabel) {
+  SemanticOptions from_p = OptionsFor(FusionModel::kBinaryLogOdds, 2);
+  SemanticOptions printed = from_p;
+  printed.ism_log_odds = IsmLogOdds::kThesisPrinted;
+  SemanticLayer a(from_p), b(printed);
+  const int slots = 20000;
+  a.Resize(slots);
+  b.Resize(slots);
+  std::mt19937 rng(3);
+  int ties = 0, confidence_differs = 0;
+  for (int slot = 0; slot < slots; ++slot) {
+    const int updates = 1 + static_cast<int>(rng() % 24);
+    const double p_hit = (rng() % 1001) / 1000.0;
+    int walk = 0;  // hits − misses, clamped like the log-odds (±4 steps saturate)
+    for (int t = 0; t < updates; ++t) {
+      const bool hit = (rng() % 1000) / 1000.0 < p_hit;
+      Observe(a, slot, hit ? 1 : 0, 1);
+      Observe(b, slot, hit ? 1 : 0, 1);
+      walk = std::clamp(walk + (hit ? 1 : -1), -4, 4);
+    }
+    ASSERT_EQ(a.Label(slot), b.Label(slot)) << "slot " << slot << ", " << updates << " updates";
+    // A tie is "not the class of interest" for both.
+    if (std::abs(a.SlotState(slot)[0]) < 1e-3f) {
+      ++ties;
+      EXPECT_EQ(a.Label(slot), 0);
+    }
+    if (walk > 0 && walk < 4) EXPECT_EQ(a.Label(slot), 1);
+    confidence_differs += a.Confidence(slot) != b.Confidence(slot);
+  }
+  EXPECT_GT(ties, 500);
+  EXPECT_GT(confidence_differs, slots / 4);  // saturated slots (±10) agree
 }
 
 TEST(BinaryLogOdds, ReachesTheLowerClampAfterThePredictedNumberOfMisses) {

@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "reefmap/datasets/noise/pose_drift.h"
 #include "reefmap/datasets/noise/segmentation_noise.h"
@@ -61,6 +63,185 @@ TEST(SegmentationNoise, BlobsDropDiscsAndUnknownStaysUnknown) {
   EXPECT_EQ(cv::countNonZero(noisy == kUnknownClassId), 160 + s.changed_blobs -
                                                             cv::countNonZero(noisy.row(0) != kUnknownClassId));
   EXPECT_EQ(cv::countNonZero(noisy == 0), 0);  // every known pixel was confused to rock
+}
+
+ClassList FourClasses() {
+  return ClassList({{0, "floor", 1, 1, 1}, {1, "wall", 2, 2, 2}, {2, "table", 3, 3, 3},
+                    {7, "chair", 4, 4, 4}});
+}
+
+// Four vertical stripes, one per class.
+cv::Mat Stripes(int w = 320, int h = 240) {
+  cv::Mat labels(h, w, CV_16UC1);
+  const std::uint16_t ids[4] = {0, 1, 2, 7};
+  for (int u = 0; u < w; ++u) labels.col(u).setTo(ids[4 * u / w]);
+  return labels;
+}
+
+// IoU of two masks (CV_8U, non-zero = set).
+double MaskIoU(const cv::Mat& a, const cv::Mat& b) {
+  const double inter = cv::countNonZero(a & b), uni = cv::countNonZero(a | b);
+  return uni > 0 ? inter / uni : 0.0;
+}
+
+TEST(SegmentationNoise, SimilarClassConfusionGoesOnlyToTheGroupAtItsRate) {
+  const cv::Mat labels = Stripes();
+  SegmentationNoiseOptions o;
+  o.similar_classes = {{"floor", "wall"}, {"table", "sofa"}};  // no sofa here: table stays alone
+  o.similar_confusion = 0.25;
+  o.confusion_scale_px = 8.0;
+  SegmentationNoiseModel model(FourClasses(), o);
+  ASSERT_EQ(model.similar_indices()[0], std::vector<int>({1}));
+  ASSERT_EQ(model.similar_indices()[1], std::vector<int>({0}));
+  EXPECT_TRUE(model.similar_indices()[2].empty());
+  std::mt19937_64 rng(7);
+  double floor_as_wall = 0.0, wall_as_floor = 0.0;
+  const int frames = 20;
+  for (int f = 0; f < frames; ++f) {
+    SegmentationNoiseSummary s;
+    const cv::Mat noisy = model.Apply(labels, rng, &s);
+    const cv::Mat floor = labels == 0, wall = labels == 1, table = labels == 2, chair = labels == 7;
+    floor_as_wall += cv::countNonZero(floor & (noisy == 1)) / double(cv::countNonZero(floor));
+    wall_as_floor += cv::countNonZero(wall & (noisy == 0)) / double(cv::countNonZero(wall));
+    // Floor and wall only swap with each other; the table and chair keep every pixel.
+    EXPECT_EQ(cv::countNonZero(floor & (noisy != 0) & (noisy != 1)), 0);
+    EXPECT_EQ(cv::countNonZero(wall & (noisy != 0) & (noisy != 1)), 0);
+    EXPECT_EQ(cv::countNonZero(table & (noisy != 2)), 0);
+    EXPECT_EQ(cv::countNonZero(chair & (noisy != 7)), 0);
+    EXPECT_EQ(s.changed_confusion, cv::countNonZero(noisy != labels));
+  }
+  // The field's (1 − 0.25) quantile: a quarter of each confusable class, in patches.
+  EXPECT_NEAR(floor_as_wall / frames, 0.25, 0.05);
+  EXPECT_NEAR(wall_as_floor / frames, 0.25, 0.05);
+}
+
+TEST(SegmentationNoise, ConfusedPatchesAreContiguousAndPersistOverFrames) {
+  const cv::Mat labels(240, 320, CV_16UC1, cv::Scalar(0));  // all floor
+  SegmentationNoiseOptions o;
+  o.similar_classes = {{"floor", "wall"}};
+  o.similar_confusion = 0.2;
+  o.confusion_scale_px = 12.0;
+  const auto consecutive_overlap = [&](double rho) {
+    o.temporal_correlation = rho;
+    SegmentationNoiseModel model(FourClasses(), o);
+    std::mt19937_64 rng(11);
+    cv::Mat previous = model.Apply(labels, rng) == 1;
+    double sum = 0.0;
+    for (int f = 0; f < 10; ++f) {
+      const cv::Mat now = model.Apply(labels, rng) == 1;
+      sum += MaskIoU(previous, now);
+      previous = now;
+    }
+    return sum / 10.0;
+  };
+  // Independent 20 % masks overlap by chance: IoU ≈ 0.2² / (0.4 − 0.04) ≈ 0.11.
+  EXPECT_LT(consecutive_overlap(0.0), 0.2);
+  EXPECT_GT(consecutive_overlap(0.9), 0.5);
+  // Patches, not salt: most confused pixels have all four neighbours confused too.
+  o.temporal_correlation = 0.0;
+  SegmentationNoiseModel model(FourClasses(), o);
+  std::mt19937_64 rng(12);
+  const cv::Mat confused = model.Apply(labels, rng) == 1;
+  cv::Mat eroded;
+  cv::erode(confused, eroded, cv::Mat::ones(3, 3, CV_8U));
+  EXPECT_GT(cv::countNonZero(eroded), 0.7 * cv::countNonZero(confused));
+}
+
+TEST(SegmentationNoise, PersistentBlobsOverlapBetweenFramesWhereFreshOnesDoNot) {
+  const cv::Mat labels(240, 320, CV_16UC1, cv::Scalar(0));
+  SegmentationNoiseOptions o;
+  o.blobs_per_frame = 3;
+  o.blob_min_radius_px = 10.0;
+  o.blob_max_radius_px = 20.0;
+  const auto consecutive_overlap = [&](double lifetime, double speed) {
+    o.blob_lifetime_frames = lifetime;
+    o.blob_speed_px = speed;
+    SegmentationNoiseModel model(FourClasses(), o);
+    std::mt19937_64 rng(5);
+    cv::Mat previous = model.Apply(labels, rng) == kUnknownClassId;
+    double sum = 0.0;
+    const int frames = 40;
+    for (int f = 0; f < frames; ++f) {
+      const cv::Mat now = model.Apply(labels, rng) == kUnknownClassId;
+      EXPECT_GT(cv::countNonZero(now), 0);
+      sum += MaskIoU(previous, now);
+      previous = now;
+    }
+    return sum / frames;
+  };
+  // Fresh blobs cover ~3 % of the image: consecutive masks barely touch.
+  EXPECT_LT(consecutive_overlap(1.0, 0.0), 0.08);
+  // Mean lifetime 10 frames: 90 % survive each step, moving 2 px (a fifth of the radius).
+  EXPECT_GT(consecutive_overlap(10.0, 2.0), 0.6);
+  // Survivors move: with speed the overlap is below the static one.
+  EXPECT_LT(consecutive_overlap(10.0, 6.0), consecutive_overlap(10.0, 0.0));
+}
+
+TEST(SegmentationNoise, BoundaryDisplacementMovesLabelsOnlyNearBoundaries) {
+  const cv::Mat labels = Stripes();
+  SegmentationNoiseOptions o;
+  o.boundary_error_px = 3.0;
+  o.boundary_scale_px = 6.0;
+  SegmentationNoiseModel model(FourClasses(), o);
+  std::mt19937_64 rng(9);
+  SegmentationNoiseSummary s;
+  const cv::Mat noisy = model.Apply(labels, rng, &s);
+  const cv::Mat changed = noisy != labels;
+  EXPECT_EQ(s.changed_boundary, cv::countNonZero(changed));
+  // The stripes' borders are at u = 80, 160, 240; displacements of σ = 3 px stay within 6σ.
+  int near = 0;
+  for (int v = 0; v < labels.rows; ++v) {
+    for (int u = 0; u < labels.cols; ++u) {
+      if (!changed.at<std::uint8_t>(v, u)) continue;
+      const int distance = std::min({std::abs(u - 80), std::abs(u - 160), std::abs(u - 240)});
+      ASSERT_LE(distance, 18) << u << ", " << v;
+      if (distance <= 6) ++near;
+    }
+  }
+  EXPECT_GT(cv::countNonZero(changed), 3 * 240);  // every border wanders
+  EXPECT_GT(near, 0.9 * cv::countNonZero(changed));
+}
+
+TEST(SegmentationNoise, NewFieldsAreValidatedByName) {
+  using testing::ExpectInputError;
+  const cv::Mat labels = Stripes(40, 30);
+  const auto expect_invalid = [&](const SegmentationNoiseOptions& o, const std::string& field) {
+    ExpectInputError([&] { SegmentationNoiseModel(FourClasses(), o); }, {"segmentation_noise." + field});
+  };
+  SegmentationNoiseOptions o;
+  o.blob_lifetime_frames = 0.5;
+  expect_invalid(o, "blob_lifetime_frames");
+  o = {};
+  o.blob_speed_px = -1.0;
+  expect_invalid(o, "blob_speed_px");
+  o = {};
+  o.similar_confusion = 1.0;
+  o.similar_classes = {{"floor", "wall"}};
+  expect_invalid(o, "similar_confusion");
+  o = {};
+  o.similar_confusion = 0.1;
+  expect_invalid(o, "similar_confusion");  // without groups
+  o = {};
+  o.similar_classes = {{"floor"}};
+  expect_invalid(o, "similar_classes group 0");
+  o = {};
+  o.confusion_scale_px = 0.0;
+  expect_invalid(o, "confusion_scale_px");
+  o = {};
+  o.boundary_error_px = -2.0;
+  expect_invalid(o, "boundary_error_px");
+  o = {};
+  o.boundary_scale_px = std::nan("");
+  expect_invalid(o, "boundary_scale_px");
+  o = {};
+  o.temporal_correlation = 1.0;
+  expect_invalid(o, "temporal_correlation");
+  // Groups that name none of the sequence's classes in pairs: the preset does not fit it.
+  o = {};
+  o.similar_classes = {{"sand", "rock"}, {"floor", "coral"}};
+  o.similar_confusion = 0.1;
+  ExpectInputError([&] { SegmentationNoiseModel(FourClasses(), o); },
+                   {"segmentation_noise.similar_classes", "no group", "floor, wall, table, chair"});
 }
 
 TEST(SegmentationNoise, RejectsMismatchedInput) {

@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -228,6 +230,129 @@ TEST(Renderer, UnderwaterColourFollowsBeerLambertAndBackscatter) {
   EXPECT_LT(f.rgb.at<cv::Vec3b>(v, u)[0], 200 * 0.3);
 }
 
+// A 20 m floor slab whose top face is z = 0, of the given albedo.
+TriangleMesh FloorSlab(const Rgb8& albedo) {
+  TriangleMesh floor = MakeBox({10.0f, 10.0f, 0.1f}, {0, kNoInstanceId, albedo});
+  floor.Transform(SE3d(Eigen::Translation3d(0, 0, -0.1)));
+  return floor;
+}
+
+// The shading equation of render_options.h, written out for the floor's top face (normal +z)
+// and a lamp, in double precision: albedo·(ambient + E·cos) + k_s·E·(n·h)^s per channel, 8-bit.
+double ExpectedFloorByte(const RenderOptions& o, double albedo, const Eigen::Vector3d& p,
+                         const Eigen::Vector3d& camera) {
+  const Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d to_lamp = o.point_light_W - p;
+  const double d2 = to_lamp.squaredNorm();
+  const double irradiance = o.point_light_intensity * o.point_light_reference_m *
+                            o.point_light_reference_m / (d2 + 0.1 * 0.1);
+  const Eigen::Vector3d w = to_lamp / std::sqrt(d2);
+  const Eigen::Vector3d h = (w + (camera - p).normalized()).normalized();
+  const double cos_in = std::max(0.0, n.dot(w));
+  double value = albedo / 255.0 * (o.ambient + irradiance * cos_in);
+  if (cos_in > 0.0) value += o.specular_weight * irradiance * std::pow(std::max(0.0, n.dot(h)), o.specular_exponent);
+  return std::min(1.0, value) * 255.0;
+}
+
+TEST(Renderer, LampLightFallsOffWithTheInverseSquareOfItsDistance) {
+  RenderOptions options;
+  options.ambient = 0.05;
+  options.light_intensity = 0.0;
+  options.point_light_intensity = 0.6;
+  options.point_light_reference_m = 1.5;
+  options.point_light_W = {0.3, -0.2, 2.0};
+  Renderer renderer(FloorSlab({200, 120, 40}), options);
+  const PinholeCamera cam = SmallCamera(64, 48);
+  const SE3d T_W_C = LookAt({-1.0, 0.5, 3.0}, {0.5, 0.0, 0.0}, Eigen::Vector3d::UnitX());
+  const RenderedFrame f = renderer.Render(cam, T_W_C);
+  const double albedo[3] = {200, 120, 40};
+  int checked = 0;
+  double darkest = 255.0, brightest = 0.0;
+  for (int v = 0; v < cam.height; v += 3) {
+    for (int u = 0; u < cam.width; u += 3) {
+      const float z = f.depth_m.at<float>(v, u);
+      ASSERT_GT(z, 0.0f);
+      const Eigen::Vector3d p = T_W_C * cam.BackProject(u, v, z);
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_NEAR(f.rgb.at<cv::Vec3b>(v, u)[c], ExpectedFloorByte(options, albedo[c], p, T_W_C.translation()),
+                    0.6) << "pixel " << u << ", " << v << " channel " << c;
+      }
+      darkest = std::min(darkest, double(f.rgb.at<cv::Vec3b>(v, u)[0]));
+      brightest = std::max(brightest, double(f.rgb.at<cv::Vec3b>(v, u)[0]));
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 300);
+  EXPECT_GT(brightest, 1.5 * darkest);  // the fall-off is visible across the view
+}
+
+TEST(Renderer, HighlightsAreWhiteAndSitWhereTheLampMirrorsIntoTheCamera) {
+  RenderOptions options;
+  options.ambient = 0.1;
+  options.light_intensity = 0.0;
+  options.point_light_intensity = 0.5;
+  options.point_light_W = {0.0, 0.0, 2.0};
+  options.specular_weight = 1.0;
+  options.specular_exponent = 30.0;
+  Renderer renderer(FloorSlab({30, 60, 230}), options);
+  const PinholeCamera cam = SmallCamera(65, 49);  // odd: pixel (32, 24) looks straight down
+  const SE3d T_W_C = LookAt({0.0, 0.0, 3.0}, {0.0, 0.0, 0.0}, Eigen::Vector3d::UnitX());
+  const RenderedFrame f = renderer.Render(cam, T_W_C);
+  const double albedo[3] = {30, 60, 230};
+  for (int v = 0; v < cam.height; v += 4) {
+    for (int u = 0; u < cam.width; u += 4) {
+      const Eigen::Vector3d p = T_W_C * cam.BackProject(u, v, f.depth_m.at<float>(v, u));
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_NEAR(f.rgb.at<cv::Vec3b>(v, u)[c], ExpectedFloorByte(options, albedo[c], p, T_W_C.translation()),
+                    0.6) << "pixel " << u << ", " << v << " channel " << c;
+      }
+    }
+  }
+  // The highlight adds the same amount to every channel: the blue floor desaturates there.
+  const auto saturation = [&](int u, int v) {
+    const cv::Vec3b p = f.rgb.at<cv::Vec3b>(v, u);
+    const double hi = std::max({p[0], p[1], p[2]}), lo = std::min({p[0], p[1], p[2]});
+    return (hi - lo) / hi;
+  };
+  EXPECT_LT(saturation(32, 24), 0.6);
+  EXPECT_GT(saturation(0, 0), 0.75);
+  EXPECT_GT(f.rgb.at<cv::Vec3b>(24, 32)[0], 3 * f.rgb.at<cv::Vec3b>(0, 0)[0]);
+}
+
+TEST(Renderer, SmoothShadingRemovesFacetStepsButKeepsBoxEdges) {
+  RenderOptions flat;
+  flat.ambient = 0.2;
+  flat.light_intensity = 0.8;
+  flat.light_direction_W = {0.4, 0.3, -1.0};
+  RenderOptions smooth = flat;
+  smooth.smooth_shading_crease_deg = 40.0;
+  const TriangleMesh sphere = MakeEllipsoid(Eigen::Vector3f::Constant(1.0f), 16, {0, 1, {200, 200, 200}});
+  const PinholeCamera cam = SmallCamera(120, 120);
+  const SE3d T_W_C = LookAt({0.0, 0.0, 3.5}, {0.0, 0.0, 0.0}, Eigen::Vector3d::UnitX());
+  const auto largest_step = [&](const RenderOptions& o) {
+    Renderer renderer(sphere, o);
+    const RenderedFrame f = renderer.Render(cam, T_W_C);
+    int step = 0;
+    for (int v = 0; v < cam.height; ++v) {
+      for (int u = 0; u + 1 < cam.width; ++u) {
+        const float z0 = f.depth_m.at<float>(v, u), z1 = f.depth_m.at<float>(v, u + 1);
+        if (z0 == 0.0f || z1 == 0.0f || std::abs(z0 - z1) > 0.02f) continue;  // silhouettes
+        step = std::max(step, std::abs(int(f.rgb.at<cv::Vec3b>(v, u)[1]) - int(f.rgb.at<cv::Vec3b>(v, u + 1)[1])));
+      }
+    }
+    return step;
+  };
+  const int flat_step = largest_step(flat), smooth_step = largest_step(smooth);
+  EXPECT_GT(flat_step, 10);  // 16 facets around: ~22° between neighbouring faces
+  EXPECT_LT(smooth_step, flat_step / 2);
+  // A box's faces meet at 90°, beyond the crease: the smooth render equals the flat one.
+  const TriangleMesh box = MakeBox({0.8f, 0.6f, 0.5f}, {0, 1, {180, 90, 60}});
+  const SE3d oblique = LookAt({2.5, 1.8, 2.2}, {0.0, 0.0, 0.0}, Eigen::Vector3d::UnitZ());
+  Renderer flat_box(box, flat), smooth_box(box, smooth);
+  const RenderedFrame a = flat_box.Render(cam, oblique), b = smooth_box.Render(cam, oblique);
+  EXPECT_LE(cv::norm(a.rgb, b.rgb, cv::NORM_INF), 1.0);
+}
+
 TEST(Renderer, RepeatedRendersAreByteIdentical) {
   const Scene scene = BuildSinusoidalSeabed(SinusoidalSeabedOptions{}, 3);
   Renderer renderer(scene.mesh, RenderOptions{});
@@ -248,6 +373,17 @@ TEST(Renderer, RejectsBadInputWithClearMessages) {
   RenderOptions bad;
   bad.far_clip_m = -1.0;
   ExpectInputError([&] { Renderer r(MakeBox({1, 1, 1}, {}), bad); }, {"render.far_clip_m"});
+  const auto expect_bad = [&](const std::function<void(RenderOptions&)>& spoil, const std::string& field) {
+    RenderOptions o;
+    spoil(o);
+    ExpectInputError([&] { Renderer r(MakeBox({1, 1, 1}, {}), o); }, {"render." + field});
+  };
+  expect_bad([](RenderOptions& o) { o.point_light_intensity = -0.1; }, "point_light_intensity");
+  expect_bad([](RenderOptions& o) { o.point_light_W.x() = std::nan(""); }, "point_light_W");
+  expect_bad([](RenderOptions& o) { o.point_light_reference_m = 0.0; }, "point_light_reference_m");
+  expect_bad([](RenderOptions& o) { o.specular_weight = -1.0; }, "specular_weight");
+  expect_bad([](RenderOptions& o) { o.specular_exponent = 0.5; }, "specular_exponent");
+  expect_bad([](RenderOptions& o) { o.smooth_shading_crease_deg = 180.0; }, "smooth_shading_crease_deg");
 
   Renderer renderer(MakeBox({1.0f, 1.0f, 1.0f}, {}), RenderOptions{});
   PinholeCamera cam = SmallCamera();

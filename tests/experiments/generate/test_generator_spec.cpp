@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "reefmap/experiments/experiment_config.h"
+#include "reefmap/datasets/noise/noise_presets.h"
 #include "reefmap/experiments/generate/generator_spec.h"
 #include "support/expect_error.h"
 #include "support/temp_dir.h"
@@ -127,6 +128,81 @@ TEST(GeneratorSpec, ErrorsNameTheKeyAndLine) {
   ExpectInputError([&] { Load(dir, "scene: flat_seabed\ntrajectory: {type: tum_file}\n"); },
                    {"trajectory.file is required"});
   ExpectInputError([&] { LoadGeneratorSpec(dir / "missing.yaml"); }, {"missing.yaml", "not found"});
+}
+
+TEST(GeneratorSpec, CameraNoiseAndSegmentationPresetsResolve) {
+  TempDir dir;
+  const GeneratorSpec plain = Load(dir, "scene: flat_seabed\n");
+  EXPECT_TRUE(plain.camera_noise.enabled());  // a generated camera is a real camera by default
+  EXPECT_GT(plain.camera_noise.full_well_electrons, 0.0);
+  EXPECT_EQ(plain.segmentation_noise_preset, "none");
+  EXPECT_EQ(plain.segmentation_noise.similar_confusion, 0.0);
+
+  const GeneratorSpec exact = Load(dir, "scene: flat_seabed\ncamera_noise: none\n");
+  EXPECT_FALSE(exact.camera_noise.enabled());
+  const GeneratorSpec tuned = Load(dir, "scene: flat_seabed\ncamera_noise: {blur_sigma_px: 0.8, bayer: false}\n");
+  EXPECT_EQ(tuned.camera_noise.blur_sigma_px, 0.8);
+  EXPECT_FALSE(tuned.camera_noise.bayer);
+  EXPECT_EQ(tuned.camera_noise.full_well_electrons, CameraNoiseOptions{}.full_well_electrons);
+
+  const GeneratorSpec cnn = Load(dir, "scene: indoor_room\nsegmentation_noise: {preset: cnn_like, blobs_per_frame: 1}\n");
+  const SegmentationNoiseOptions preset = *SegmentationNoisePreset("cnn_like");
+  EXPECT_EQ(cnn.segmentation_noise.similar_confusion, preset.similar_confusion);
+  EXPECT_EQ(cnn.segmentation_noise.similar_classes, preset.similar_classes);
+  EXPECT_EQ(cnn.segmentation_noise.blobs_per_frame, 1);  // the block's key overrides the preset
+  EXPECT_EQ(cnn.resolved["segmentation_noise"]["preset"].as<std::string>(), "cnn_like");
+  const GeneratorSpec again = ParseGeneratorSpec(cnn.resolved, dir / "spec.yaml");
+  EXPECT_EQ(CanonicalYaml(again.resolved), CanonicalYaml(cnn.resolved));
+
+  // A preset file beside the spec, with the same fields.
+  WriteTextFile(dir / "my_cnn.yaml", "similar_classes: [[floor, wall]]\nsimilar_confusion: 0.3\n");
+  const GeneratorSpec file = Load(dir, "scene: indoor_room\nsegmentation_noise: {preset: my_cnn.yaml}\n");
+  EXPECT_EQ(file.segmentation_noise.similar_confusion, 0.3);
+  ASSERT_EQ(file.segmentation_noise.similar_classes.size(), 1u);
+  EXPECT_EQ(file.segmentation_noise.similar_classes[0][1], "wall");
+
+  const GeneratorSpec room = Load(dir, "scene: indoor_room\nscene_options: {distractor_objects: 3}\n"
+                                       "render: {point_light_intensity: 0.5, specular_weight: 0.3, "
+                                       "smooth_shading_crease_deg: 30}\n");
+  EXPECT_EQ(std::get<IndoorRoomOptions>(room.scene).distractor_objects, 3);
+  EXPECT_EQ(room.render.point_light_intensity, 0.5);
+  EXPECT_EQ(room.render.specular_weight, 0.3);
+  EXPECT_EQ(room.render.smooth_shading_crease_deg, 30.0);
+}
+
+TEST(GeneratorSpec, NewFieldsNameTheFieldWhenInvalid) {
+  TempDir dir;
+  const auto expect = [&](const std::string& block, std::initializer_list<std::string> fragments) {
+    ExpectInputError([&] { Load(dir, "scene: indoor_room\n" + block + "\n"); }, fragments);
+  };
+  expect("render: {point_light_intensity: -1}", {"spec.yaml:2", "render.point_light_intensity"});
+  expect("render: {point_light_W: [0, 0]}", {"render.point_light_W"});
+  expect("render: {point_light_reference_m: 0}", {"spec.yaml:2", "render.point_light_reference_m"});
+  expect("render: {specular_weight: -0.5}", {"spec.yaml:2", "render.specular_weight"});
+  expect("render: {specular_exponent: 0.2}", {"spec.yaml:2", "render.specular_exponent"});
+  expect("render: {smooth_shading_crease_deg: 200}", {"spec.yaml:2", "render.smooth_shading_crease_deg"});
+  expect("camera_noise: {vignetting: 2}", {"spec.yaml:2", "camera_noise.vignetting"});
+  expect("camera_noise: {blur_sigma_px: -1}", {"spec.yaml:2", "camera_noise.blur_sigma_px"});
+  expect("camera_noise: {bayer: maybe}", {"spec.yaml:2", "camera_noise.bayer has the wrong type"});
+  expect("camera_noise: {full_well_electrons: 3}", {"spec.yaml:2", "camera_noise.full_well_electrons"});
+  expect("camera_noise: {read_noise_electrons: -1}", {"spec.yaml:2", "camera_noise.read_noise_electrons"});
+  expect("camera_noise: {gain: 2}", {"unknown key 'camera_noise.gain'", "full_well_electrons"});
+  expect("camera_noise: noisy", {"spec.yaml:2", "camera_noise must be none or a map"});
+  expect("scene_options: {distractor_objects: -1}", {"scene_options.", "distractor_objects"});
+  expect("segmentation_noise: {preset: cnn_deep}",
+         {"spec.yaml:2", "segmentation_noise.preset", "cnn_deep", "cnn_like"});
+  expect("segmentation_noise: {preset: cnn_like, similar_confusion: 1.5}",
+         {"spec.yaml:2", "segmentation_noise.similar_confusion"});
+  expect("segmentation_noise: {similar_classes: [[floor]]}", {"segmentation_noise.similar_classes group 0"});
+  expect("segmentation_noise: {similar_classes: floor}", {"segmentation_noise.similar_classes has the wrong type"});
+  expect("segmentation_noise: {confusion_scale_px: 0}", {"segmentation_noise.confusion_scale_px"});
+  expect("segmentation_noise: {boundary_error_px: -1}", {"segmentation_noise.boundary_error_px"});
+  expect("segmentation_noise: {boundary_scale_px: -3}", {"segmentation_noise.boundary_scale_px"});
+  expect("segmentation_noise: {temporal_correlation: 1}", {"segmentation_noise.temporal_correlation"});
+  expect("segmentation_noise: {blob_lifetime_frames: 0}", {"segmentation_noise.blob_lifetime_frames"});
+  expect("segmentation_noise: {blob_speed_px: -2}", {"segmentation_noise.blob_speed_px"});
+  WriteTextFile(dir / "bad_cnn.yaml", "similar_confusion: 0.2\nblob_colour: red\n");
+  expect("segmentation_noise: {preset: bad_cnn.yaml}", {"bad_cnn.yaml:2", "unknown key", "blob_colour"});
 }
 
 TEST(Trajectory, FramesGiveExactlyThatManyPosesAlongTheSamePath) {

@@ -7,6 +7,7 @@
 //                max_disc_radius_m: 0.25, sampling: {density_per_m2: 5e4, max_samples: 4000000}}
 //     semantics: {match_distance_m: 0.05, add_element_radius: true, max_radius_m: 0.25}
 //     class_area: {method: coverage, coverage_threshold_m: 0.05, max_disc_radius_m: 0.25}  # or element_sum
+//     fusion: {max_frames: 20, match_distance_m: 0.05, max_disc_radius_m: 0.25}  # fusion gain
 //
 // A non-empty block enters each run's resolved config (and hash): changing how runs are scored
 // re-runs them rather than mixing scores.
@@ -18,6 +19,7 @@
 
 #include "reefmap/eval/geometry/geometry_metrics.h"
 #include "reefmap/eval/semantics/class_area.h"
+#include "reefmap/eval/semantics/fusion_gain.h"
 #include "reefmap/eval/semantics/map_semantics.h"
 
 namespace reefmap {
@@ -26,6 +28,7 @@ struct EvaluationOptions {
   GeometryOptions geometry;
   MapSemanticsOptions semantics;
   ClassAreaOptions class_area;
+  FusionGainOptions fusion;
 };
 
 // Reads (null = defaults) and validates the block; errors name the file, key and line.

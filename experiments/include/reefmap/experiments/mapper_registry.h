@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,11 @@ const std::vector<MapperEntry>& MapperCatalog();
 // only (fewer than two classes); empty when the sequence has classes.
 std::string GeometryOnlyNote(const ClassList& classes);
 std::vector<std::string> MapperNames();
+
+// The class of interest of a binary map: its ClassList index when the resolved semantics block
+// (CreatedMapper::resolved["semantics"], or the copy in a run's config.resolved.yaml) is
+// binary_logodds with a binary_class_index below `num_classes`; nullopt otherwise.
+std::optional<std::size_t> BinaryClassIndex(const YAML::Node& semantics, std::size_t num_classes);
 
 // Builds mapper `name`; unknown names, unknown keys and invalid values throw InputError naming
 // the file, key and line. For a sequence with fewer than two classes (HasSemanticClasses: a

@@ -28,6 +28,8 @@ class FieldBinder {
   virtual void Field(const char* name, bool& value) = 0;
   virtual void Field(const char* name, std::string& value) = 0;
   virtual void Field(const char* name, std::vector<double>& value) = 0;
+  // A list of lists of strings, e.g. groups of class names: [[floor, wall], [sand, rock]].
+  virtual void Field(const char* name, std::vector<std::vector<std::string>>& value) = 0;
   // A nested Options block.
   virtual void Nested(const char* name, const std::function<void(FieldBinder&)>& bind) = 0;
 
@@ -63,6 +65,7 @@ class YamlFieldReader final : public FieldBinder {
   void Field(const char* name, bool& value) override;
   void Field(const char* name, std::string& value) override;
   void Field(const char* name, std::vector<double>& value) override;
+  void Field(const char* name, std::vector<std::vector<std::string>>& value) override;
   void Nested(const char* name, const std::function<void(FieldBinder&)>& bind) override;
   [[noreturn]] void Fail(const char* name, const std::string& message) override;
 
@@ -89,6 +92,9 @@ class YamlFieldWriter final : public FieldBinder {
   void Field(const char* name, bool& value) override { node_[name] = value; }
   void Field(const char* name, std::string& value) override { node_[name] = value; }
   void Field(const char* name, std::vector<double>& value) override { node_[name] = value; }
+  void Field(const char* name, std::vector<std::vector<std::string>>& value) override {
+    node_[name] = value;
+  }
   void Nested(const char* name, const std::function<void(FieldBinder&)>& bind) override;
   [[noreturn]] void Fail(const char* name, const std::string& message) override;
 

@@ -33,6 +33,10 @@ struct SemanticUpdateSummary {
   std::size_t num_without_pixels = 0;  // elements with no labelled pixel (nothing to fuse)
 };
 
+// A binary log-odds state within this of 0 is a tie (p = 0.5: "not the class of interest"):
+// float rounding of equal hit and miss counts, far below any real evidence (±2.9 per update).
+inline constexpr float kBinaryTieLogOdds = 1e-4f;
+
 class SemanticLayer {
  public:
   // Fixed inverse sensor model from the options. Throws InputError if options are invalid.

@@ -3,6 +3,7 @@
 // result struct lives in metrics_report.cpp and nowhere else.
 //
 // Layout: one object per present metric ("geometry", "map_semantics", "frame_segmentation",
+// "fusion" (semantics/fusion_gain.h: /fusion/gain = /fusion/map_miou − /fusion/frame_miou),
 // "class_area", "runtime", "ate_input", "ate", "rpe", "navigation"); per-class entries are keyed by class
 // name, thresholds by τ in metres ("0.01"), stages by stage name, so that JSON pointers such as
 // "/geometry/thresholds/0.02/completeness" or "/map_semantics/area_weighted/mean_iou" name one
@@ -20,6 +21,7 @@
 #include "reefmap/eval/runtime/runtime_metrics.h"
 #include "reefmap/eval/semantics/class_area.h"
 #include "reefmap/eval/semantics/frame_segmentation.h"
+#include "reefmap/eval/semantics/fusion_gain.h"
 #include "reefmap/eval/semantics/map_semantics.h"
 #include "reefmap/eval/trajectory/trajectory_metrics.h"
 
@@ -36,6 +38,7 @@ struct MetricsReport {
   std::optional<GeometryResult> geometry;
   std::optional<MapSemanticsResult> map_semantics;
   std::optional<FrameSegmentationResult> frame_segmentation;
+  std::optional<FusionGainResult> fusion;
   std::optional<ClassAreaResult> class_area;
   std::optional<RuntimeResult> runtime;
   // ATE of the poses the mapper was given (its input trajectory, every integrated frame).

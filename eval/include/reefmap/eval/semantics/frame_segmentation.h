@@ -22,6 +22,14 @@ struct FrameSegmentationResult {
   ClassificationScores scores;         // per pixel; accuracy is the pixel accuracy
 };
 
+// "frame N (rgb path)", for messages.
+std::string FrameDescription(const Frame& frame);
+
+// The frame's segmentation input as CV_16UC1 class ids: frame.labels, or the per-pixel argmax of
+// frame.probabilities (channels in `classes` order, ties → lowest index). Throws InputError
+// naming the frame when it has neither, or probabilities of the wrong type or channel count.
+cv::Mat FrameInputLabels(const Frame& frame, const ClassList& classes);
+
 class FrameSegmentationEvaluator {
  public:
   // Throws InputError for an invalid class list.
@@ -41,6 +49,7 @@ class FrameSegmentationEvaluator {
  private:
   void AddIndices(const cv::Mat& predicted_index, const cv::Mat& gt_labels);
 
+  ClassList classes_;
   std::vector<int> index_of_;
   ConfusionMatrix confusion_;
   std::size_t num_frames_ = 0;

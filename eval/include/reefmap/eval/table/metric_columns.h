@@ -17,8 +17,10 @@ struct MetricColumnSpec {
 };
 
 // The columns of the mapping comparison: accuracy (mean, cm), completeness and F-score at 2 cm
-// (%), area-weighted mIoU (%), mean class-area relative error (%), median frame time (ms),
-// frames per second, map size (MiB) and peak RSS (MiB).
+// (%), area-weighted mIoU (%), fusion gain (percentage points: the mIoU of the map's labels
+// rendered into the input frames minus that of the input labels, on the same pixels —
+// /fusion/gain, semantics/fusion_gain.h), mean class-area relative error (%), median frame time
+// (ms), frames per second, map size (MiB) and peak RSS (MiB).
 std::vector<MetricColumnSpec> StandardMapColumns();
 
 // The trajectory columns (cm, RMSE after SE(3) alignment, metrics.json's /ate_input and /ate):

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "reefmap/core/geometry/pinhole_camera.h"
+#include "reefmap/datasets/noise/camera_noise.h"
 #include "reefmap/datasets/noise/depth_noise.h"
 #include "reefmap/datasets/noise/pose_drift.h"
 #include "reefmap/datasets/noise/segmentation_noise.h"
@@ -32,6 +33,7 @@ void Bind(FieldBinder& b, SceneSpec& spec);
 void Bind(FieldBinder& b, PinholeCamera& o);
 // Shading, underwater model, clip range and threads; what to render is the generator's choice.
 void Bind(FieldBinder& b, RenderOptions& o);
+void Bind(FieldBinder& b, CameraNoiseOptions& o);
 void Bind(FieldBinder& b, DepthNoiseOptions& o);
 // confusion_matrix is a flat row-major list of n² numbers (rows = true class, in the sequence's
 // class order); boundary shifts are the parallel lists boundary_shift_class_ids and

@@ -10,8 +10,12 @@
 //   #   type: lawnmower | orbit | line | loop | tum_file (file: poses.txt, relative to the spec)
 //   #   frames: N > 0 samples the path with exactly N poses (speed derived); 0 uses speed_mps
 //   render: {underwater: true, …}      # RenderOptions
+//   camera_noise: {full_well_electrons: 2000, …}  # CameraNoiseOptions (a consumer RGB-D
+//                                      #   colour camera by default; none = the exact render)
 //   depth_noise: {preset: kinect_v1}   # none | preset name | preset file, then field overrides
 //   segmentation_noise: {blobs_per_frame: 2, …}   # labels/ is noisy, gt_labels/ exact
+//   #   or {preset: cnn_like, …}: a preset name (none, cnn_like) or a YAML file of these
+//   #   fields, relative to the spec; the block's other keys override it
 //   pose_drift: {…}                    # optional: odometry.txt drifts from groundtruth.txt
 //   diver: {start_m: [0, 0, 1], velocity_mps: [0.2, 0, 0], yaw_deg: 0, height_m: 1.8}  # optional
 //   depth_scale: 5000                  # depth PNG units per metre
@@ -29,6 +33,7 @@
 #include "reefmap/core/geometry/pinhole_camera.h"
 #include "reefmap/core/geometry/se3.h"
 #include "reefmap/datasets/io/association.h"
+#include "reefmap/datasets/noise/camera_noise.h"
 #include "reefmap/datasets/noise/depth_noise.h"
 #include "reefmap/datasets/noise/pose_drift.h"
 #include "reefmap/datasets/noise/segmentation_noise.h"
@@ -83,9 +88,11 @@ struct GeneratorSpec {
   std::string camera_preset;        // preset name when the camera came from one
   TrajectorySpec trajectory;        // camera path (T_W_C)
   RenderOptions render;             // shading and underwater model
+  CameraNoiseOptions camera_noise;  // lens and sensor between the render and rgb/
   std::string depth_noise_preset = "none";  // none | preset name | preset file
   DepthNoiseOptions depth_noise;    // the preset with the spec's overrides
-  SegmentationNoiseOptions segmentation_noise;  // turns gt_labels into labels
+  std::string segmentation_noise_preset = "none";  // preset name or file
+  SegmentationNoiseOptions segmentation_noise;  // the preset with the spec's overrides; turns gt_labels into labels
   std::optional<PoseDriftOptions> pose_drift;   // set: odometry.txt is written
   std::optional<DiverPlacement> diver;          // set: a dynamic diver is rendered
   double depth_scale = 5000.0;      // depth PNG units per metre
