@@ -69,8 +69,7 @@ TEST(FusionGain, ScoresTheMapAndTheInputOnTheSamePixels) {
   // Each pixel's wall point takes the label of the nearest disc: exact away from x = 0, and the
   // border falls between pixel columns 39 and 40.
   EXPECT_DOUBLE_EQ(r.map.mean_iou, 1.0);
-  EXPECT_NEAR(r.gain, r.map.mean_iou - r.frame.mean_iou, 1e-12);
-  EXPECT_GT(r.gain, 0.19);
+  EXPECT_NEAR(r.gain, 1.0 - 0.5 * (0.8 + 0.75), 1e-9);  // 0.225
   ASSERT_EQ(r.class_names.size(), 3u);
   EXPECT_EQ(r.class_names[2], "blue_object");
   EXPECT_EQ(r.frame.num_classes_in_gt, 2u);  // the class set is the pixels', the same on both sides

@@ -42,6 +42,43 @@ TEST(MetricColumns, TableFromMetricsJsonOfSeveralRuns) {
             "| voxel | – | **30.0** |\n");
 }
 
+// The standard "fusion gain" column: metrics.json /fusion/gain, the difference of the two mIoUs
+// written beside it, in percentage points.
+TEST(MetricColumns, FusionGainColumnReadsTheGainOfTheSamePixels) {
+  MetricsReport report;
+  FusionGainResult fusion;
+  ConfusionMatrix frame(2), map(2);
+  frame.Add(0, 0, 6.0);  // frame: IoU 6/8 and 2/4 → mIoU 0.625
+  frame.Add(1, 0, 2.0);
+  frame.Add(1, 1, 2.0);
+  map.Add(0, 0, 6.0);    // map: IoU 1 and 1 → mIoU 1
+  map.Add(1, 1, 4.0);
+  fusion.frame = ScoreConfusion(frame);
+  fusion.map = ScoreConfusion(map);
+  fusion.gain = fusion.map.mean_iou - fusion.frame.mean_iou;
+  fusion.class_names = {"rest", "blue_object"};
+  report.fusion = fusion;
+  const auto flat = FlattenMetricsJson(MetricsToJson(report), "run");
+  const auto value = [&](const std::string& pointer) {
+    for (const auto& [p, v] : flat) {
+      if (p == pointer) return v;
+    }
+    return std::nan("");
+  };
+  EXPECT_DOUBLE_EQ(value("/fusion/frame_miou"), 0.625);
+  EXPECT_DOUBLE_EQ(value("/fusion/map_miou"), 1.0);
+  EXPECT_DOUBLE_EQ(value("/fusion/gain"), 0.375);
+  EXPECT_DOUBLE_EQ(value("/fusion/frame/per_class/blue_object/iou"), 0.5);
+  std::vector<MetricColumnSpec> columns;
+  for (const MetricColumnSpec& spec : StandardMapColumns()) {
+    if (spec.column.name == "fusion gain") columns.push_back(spec);
+  }
+  ASSERT_EQ(columns.size(), 1u);
+  const ResultsTable table = BuildResultsTable({"method"}, columns, {{{"surfel"}, {flat}}});
+  EXPECT_EQ(RenderTable(table, TableFormat::kMarkdown),
+            "| method | fusion gain [pp] ↑ |\n|---|---:|\n| surfel | 37.5 |\n");
+}
+
 // rows: method — a seed's value is the mean over datasets, so ± spreads over seeds only. Two
 // datasets whose accuracy differs by 10 with a seed effect of ±1: pooling all four runs would
 // give a std of about 5.8; the macro average gives exactly the seed spread.

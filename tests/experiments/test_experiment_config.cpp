@@ -159,6 +159,20 @@ TEST(ExperimentConfig, EvaluationBlockScoresRunsAndEntersTheirHash) {
         LoadExperimentConfig(WriteConfig(dir, base + "evaluation: {class_area: {method: pixels}}\n"), kMappers);
       },
       {"exp.yaml:6", "pixels"});
+  const ExperimentConfig fusion = LoadExperimentConfig(
+      WriteConfig(dir, base + "evaluation: {fusion: {max_frames: 5, match_distance_m: 0.1}}\n"), kMappers);
+  const EvaluationOptions f = ReadEvaluationOptions(fusion.Runs()[0].evaluation, "x");
+  EXPECT_EQ(f.fusion.max_frames, 5u);
+  EXPECT_EQ(f.fusion.match_distance_m, 0.1);
+  EXPECT_NE(fusion.Runs()[0].Hash(), plain.Runs()[0].Hash());
+  ExpectInputError(
+      [&] { LoadExperimentConfig(WriteConfig(dir, base + "evaluation: {fusion: {max_frames: 0}}\n"), kMappers); },
+      {"exp.yaml:6", "evaluation.fusion.max_frames"});
+  ExpectInputError(
+      [&] {
+        LoadExperimentConfig(WriteConfig(dir, base + "evaluation: {fusion: {match_distance_m: -1}}\n"), kMappers);
+      },
+      {"exp.yaml:6", "evaluation.fusion.match_distance_m"});
 }
 
 // camera: of a sequence dataset (a TUM or ICL-NUIM folder recorded with another sensor): a preset

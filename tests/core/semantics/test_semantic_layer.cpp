@@ -87,12 +87,13 @@ TEST(BinaryLogOdds, ThePrintedLogOddsChangeNoHardLabel) {
   for (int slot = 0; slot < slots; ++slot) {
     const int updates = 1 + static_cast<int>(rng() % 24);
     const double p_hit = (rng() % 1001) / 1000.0;
-    int walk = 0;  // hits − misses, clamped like the log-odds (±4 steps saturate)
+    // Reference: the walk in double with ln(19) = 2.944 per step, clamped at ±10.
+    double walk = 0.0;
     for (int t = 0; t < updates; ++t) {
       const bool hit = (rng() % 1000) / 1000.0 < p_hit;
       Observe(a, slot, hit ? 1 : 0, 1);
       Observe(b, slot, hit ? 1 : 0, 1);
-      walk = std::clamp(walk + (hit ? 1 : -1), -4, 4);
+      walk = std::clamp(walk + (hit ? 1.0 : -1.0) * std::log(19.0), -10.0, 10.0);
     }
     ASSERT_EQ(a.Label(slot), b.Label(slot)) << "slot " << slot << ", " << updates << " updates";
     // A tie is "not the class of interest" for both.
@@ -100,11 +101,34 @@ TEST(BinaryLogOdds, ThePrintedLogOddsChangeNoHardLabel) {
       ++ties;
       EXPECT_EQ(a.Label(slot), 0);
     }
-    if (walk > 0 && walk < 4) EXPECT_EQ(a.Label(slot), 1);
+    if (walk > 1e-3) EXPECT_EQ(a.Label(slot), 1);
+    if (walk < -1e-3) EXPECT_EQ(a.Label(slot), 0);
     confidence_differs += a.Confidence(slot) != b.Confidence(slot);
   }
   EXPECT_GT(ties, 500);
   EXPECT_GT(confidence_differs, slots / 4);  // saturated slots (±10) agree
+}
+
+// Where the clamp lies between three steps of the two models (8.9: 3 · 2.944 < 8.9 < 3 · 2.994)
+// the printed value saturates one update earlier and forgets more: after 4 hits and 3 misses
+// ±2.944 says 8.9 − 3 · 2.944 = +0.068 (the class), ±2.994 says 8.9 − 3 · 2.994 = −0.082.
+TEST(BinaryLogOdds, AClampBetweenTheirThirdStepsSeparatesTheTwoModelsLabels) {
+  SemanticOptions from_p = OptionsFor(FusionModel::kBinaryLogOdds, 2);
+  from_p.max_log_odds = 8.9f;
+  from_p.min_log_odds = -8.9f;
+  SemanticOptions printed = from_p;
+  printed.ism_log_odds = IsmLogOdds::kThesisPrinted;
+  SemanticLayer a(from_p), b(printed);
+  a.Resize(1);
+  b.Resize(1);
+  for (int hit : {1, 1, 1, 1, 0, 0, 0}) {
+    Observe(a, 0, hit, 1);
+    Observe(b, 0, hit, 1);
+  }
+  EXPECT_NEAR(a.SlotState(0)[0], 8.9 - 3.0 * std::log(19.0), 1e-4);
+  EXPECT_NEAR(b.SlotState(0)[0], 8.9 - 3.0 * 2.994, 1e-4);
+  EXPECT_EQ(a.Label(0), 1);
+  EXPECT_EQ(b.Label(0), 0);
 }
 
 TEST(BinaryLogOdds, ReachesTheLowerClampAfterThePredictedNumberOfMisses) {

@@ -1,9 +1,11 @@
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include "reefmap/datasets/noise/noise_presets.h"
 #include "reefmap/datasets/noise/pose_drift.h"
 #include "reefmap/datasets/noise/segmentation_noise.h"
 #include "reefmap/datasets/trajectory/scripted_paths.h"
@@ -200,6 +202,40 @@ TEST(SegmentationNoise, BoundaryDisplacementMovesLabelsOnlyNearBoundaries) {
   }
   EXPECT_GT(cv::countNonZero(changed), 3 * 240);  // every border wanders
   EXPECT_GT(near, 0.9 * cv::countNonZero(changed));
+}
+
+// The whole cnn_like preset on a room-like view that stays still: a CNN's errors on one view
+// recur in the next (persisting patches, blobs that drift, boundaries that wander back and
+// forth), so the error masks of consecutive frames overlap far more than those of two
+// independent runs of the same preset on the same frame — which still share the boundaries and
+// the confusable classes.
+TEST(SegmentationNoise, CnnLikeErrorsRecurInConsecutiveFrames) {
+  const ClassList room({{0, "floor", 1, 1, 1}, {1, "wall", 2, 2, 2}, {2, "furniture", 3, 3, 3},
+                        {3, "other_object", 4, 4, 4}, {4, "blue_object", 5, 5, 5}});
+  cv::Mat labels(240, 320, CV_16UC1, cv::Scalar(1));
+  labels.rowRange(140, 240).setTo(0);
+  labels(cv::Rect(40, 90, 90, 80)).setTo(2);
+  labels(cv::Rect(170, 120, 50, 40)).setTo(3);
+  labels(cv::Rect(240, 100, 40, 60)).setTo(4);
+  const std::optional<SegmentationNoiseOptions> preset = SegmentationNoisePreset("cnn_like");
+  ASSERT_TRUE(preset.has_value());
+  SegmentationNoiseModel a(room, *preset), b(room, *preset);
+  std::mt19937_64 rng_a(31), rng_b(32);
+  cv::Mat previous = a.Apply(labels, rng_a) != labels;
+  double consecutive = 0.0, independent = 0.0, error_rate = 0.0;
+  const int frames = 12;
+  for (int f = 0; f < frames; ++f) {
+    const cv::Mat now = a.Apply(labels, rng_a) != labels;
+    const cv::Mat other = b.Apply(labels, rng_b) != labels;
+    consecutive += MaskIoU(previous, now) / frames;
+    independent += MaskIoU(now, other) / frames;
+    error_rate += cv::countNonZero(now) / double(labels.total()) / frames;
+    previous = now;
+  }
+  EXPECT_GT(error_rate, 0.05);  // the preset errs on a good share of the pixels
+  EXPECT_LT(error_rate, 0.3);
+  EXPECT_GT(consecutive, 0.35);  // measured 0.51 against 0.09
+  EXPECT_GT(consecutive, 3.0 * independent) << consecutive << " vs " << independent;
 }
 
 TEST(SegmentationNoise, NewFieldsAreValidatedByName) {
