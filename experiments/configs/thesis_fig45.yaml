@@ -29,7 +29,9 @@ seeds: [1]
 metrics: [geometry, semantics, runtime]
 # The thesis reports how well the blue objects are found: precision, recall and IoU of
 # blue_object (%), per frame (the colour threshold's pixels against the ground truth) and fused
-# (the map's elements, area-weighted), next to geometry and speed.
+# (the map's elements, area-weighted), next to geometry and the fusion gain (both labelled on
+# the same pixels, so the two sides compare). Speed is the quickstart's column: both variants
+# run the same code, so a difference in frame time here would only be the machine's load.
 table:
   metrics:
     - accuracy
@@ -47,4 +49,3 @@ table:
     - {name: map blue IoU, pointer: /map_semantics/area_weighted/per_class/blue_object/iou,
        unit: "%", scale: 100, better: higher, decimals: 1}
     - fusion gain
-    - frame time

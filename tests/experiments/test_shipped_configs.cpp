@@ -58,6 +58,27 @@ TEST(ShippedConfigs, EveryExperimentLoadsAndExpands) {
   EXPECT_EQ(comparison.datasets.size(), 9u);  // 3 scenes × 3 noise levels
   // 4 fusion models + thesis preset + 2 pixel strides + 3 + 3 resolutions
   EXPECT_EQ(comparison.methods.size(), 13u);
+  // The room and the reef carry CNN-like label noise, so that fusion has errors to correct; the
+  // default table shows the fusion gain.
+  int cnn_like = 0;
+  for (const DatasetSpec& d : comparison.datasets) {
+    const bool labelled_scene = d.name.rfind("room", 0) == 0 || d.name.rfind("reef", 0) == 0;
+    const YAML::Node preset = d.overrides["segmentation_noise"]["preset"];
+    EXPECT_EQ(labelled_scene, preset && preset.as<std::string>() == "cnn_like") << d.name;
+    cnn_like += labelled_scene;
+  }
+  EXPECT_EQ(cnn_like, 6);
+  bool default_has_gain = false;
+  for (const MetricColumnSpec& c : DefaultTableColumns()) default_has_gain |= c.column.name == "fusion gain";
+  EXPECT_TRUE(default_has_gain);
+  // Fig. 4.5 shows blue precision, recall and IoU per frame and fused, side by side, and the gain.
+  const ExperimentConfig fig45 = LoadExperimentConfig(kConfigs / "thesis_fig45.yaml", MapperNames());
+  std::vector<std::string> columns;
+  for (const MetricColumnSpec& c : fig45.table.columns) columns.push_back(c.column.name);
+  EXPECT_EQ(columns, std::vector<std::string>({"accuracy", "F@2cm", "frame blue precision",
+                                               "frame blue recall", "frame blue IoU",
+                                               "map blue precision", "map blue recall",
+                                               "map blue IoU", "fusion gain"}));
 }
 
 }  // namespace
