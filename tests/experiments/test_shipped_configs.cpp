@@ -63,8 +63,9 @@ TEST(ShippedConfigs, EveryExperimentLoadsAndExpands) {
   int cnn_like = 0;
   for (const DatasetSpec& d : comparison.datasets) {
     const bool labelled_scene = d.name.rfind("room", 0) == 0 || d.name.rfind("reef", 0) == 0;
-    const YAML::Node preset = d.overrides["segmentation_noise"]["preset"];
-    EXPECT_EQ(labelled_scene, preset && preset.as<std::string>() == "cnn_like") << d.name;
+    const YAML::Node noise = d.overrides["segmentation_noise"];
+    const bool uses_cnn_like = noise && noise["preset"] && noise["preset"].as<std::string>() == "cnn_like";
+    EXPECT_EQ(labelled_scene, uses_cnn_like) << d.name;
     cnn_like += labelled_scene;
   }
   EXPECT_EQ(cnn_like, 6);
