@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -67,6 +68,67 @@ TEST(BinaryLogOdds, ReachesTheClampAfterThePredictedNumberOfUpdates) {
     EXPECT_EQ(updates, predicted) << "case " << i;
     EXPECT_EQ(layer.SlotState(0)[0], c.max_log_odds) << "case " << i;
   }
+}
+
+// With one hard hit or miss per update the label is the sign of the clamped walk hits − misses,
+// and the clamp at ±10 is reached and left after the same numbers of steps for ±2.944 and
+// ±2.994 (10/2.944 = 3.40, 10/2.994 = 3.34): the thesis' printed value changes no label, only
+// the confidence — also on ties (equal hits and misses), which float rounding must not decide.
+TEST(BinaryLogOdds, ThePrintedLogOddsChangeNoHardLabel) {
+  SemanticOptions from_p = OptionsFor(FusionModel::kBinaryLogOdds, 2);
+  SemanticOptions printed = from_p;
+  printed.ism_log_odds = IsmLogOdds::kThesisPrinted;
+  SemanticLayer a(from_p), b(printed);
+  const int slots = 20000;
+  a.Resize(slots);
+  b.Resize(slots);
+  std::mt19937 rng(3);
+  int ties = 0, confidence_differs = 0;
+  for (int slot = 0; slot < slots; ++slot) {
+    const int updates = 1 + static_cast<int>(rng() % 24);
+    const double p_hit = (rng() % 1001) / 1000.0;
+    // Reference: the walk in double with ln(19) = 2.944 per step, clamped at ±10.
+    double walk = 0.0;
+    for (int t = 0; t < updates; ++t) {
+      const bool hit = (rng() % 1000) / 1000.0 < p_hit;
+      Observe(a, slot, hit ? 1 : 0, 1);
+      Observe(b, slot, hit ? 1 : 0, 1);
+      walk = std::clamp(walk + (hit ? 1.0 : -1.0) * std::log(19.0), -10.0, 10.0);
+    }
+    ASSERT_EQ(a.Label(slot), b.Label(slot)) << "slot " << slot << ", " << updates << " updates";
+    // A tie is "not the class of interest" for both.
+    if (std::abs(a.SlotState(slot)[0]) < 1e-3f) {
+      ++ties;
+      EXPECT_EQ(a.Label(slot), 0);
+    }
+    if (walk > 1e-3) EXPECT_EQ(a.Label(slot), 1);
+    if (walk < -1e-3) EXPECT_EQ(a.Label(slot), 0);
+    confidence_differs += a.Confidence(slot) != b.Confidence(slot);
+  }
+  EXPECT_GT(ties, 500);
+  EXPECT_GT(confidence_differs, slots / 4);  // saturated slots (±10) agree
+}
+
+// Where the clamp lies between three steps of the two models (8.9: 3 · 2.944 < 8.9 < 3 · 2.994)
+// the printed value saturates one update earlier and forgets more: after 4 hits and 3 misses
+// ±2.944 says 8.9 − 3 · 2.944 = +0.068 (the class), ±2.994 says 8.9 − 3 · 2.994 = −0.082.
+TEST(BinaryLogOdds, AClampBetweenTheirThirdStepsSeparatesTheTwoModelsLabels) {
+  SemanticOptions from_p = OptionsFor(FusionModel::kBinaryLogOdds, 2);
+  from_p.max_log_odds = 8.9f;
+  from_p.min_log_odds = -8.9f;
+  SemanticOptions printed = from_p;
+  printed.ism_log_odds = IsmLogOdds::kThesisPrinted;
+  SemanticLayer a(from_p), b(printed);
+  a.Resize(1);
+  b.Resize(1);
+  for (int hit : {1, 1, 1, 1, 0, 0, 0}) {
+    Observe(a, 0, hit, 1);
+    Observe(b, 0, hit, 1);
+  }
+  EXPECT_NEAR(a.SlotState(0)[0], 8.9 - 3.0 * std::log(19.0), 1e-4);
+  EXPECT_NEAR(b.SlotState(0)[0], 8.9 - 3.0 * 2.994, 1e-4);
+  EXPECT_EQ(a.Label(0), 1);
+  EXPECT_EQ(b.Label(0), 0);
 }
 
 TEST(BinaryLogOdds, ReachesTheLowerClampAfterThePredictedNumberOfMisses) {
