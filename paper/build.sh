@@ -147,8 +147,8 @@ if [ -d "$build/figures/baseline" ]; then
     printf '\\newcommand{\\baseline%sDataset}{%s}\n' "$kind" "$dataset" >> "$flags"
   done
 fi
-section drift drift.yaml drift.yaml
-section ablation ablation_surfel.yaml ablation_surfel.yaml
+section drift "" drift.yaml            # 24 runs, about half an hour on 2 cores: full build only
+section ablation "" ablation_surfel.yaml  # 120 runs, hours: full build only
 # The fusion gain is a column of comparison.yaml's table (noisy segmentation in, fused map out).
 if [ "$full" = 1 ] && [ -f "$gen/table_baseline.md" ] && grep -q "fusion gain" "$gen/table_baseline.md"; then
   flag havefusion true

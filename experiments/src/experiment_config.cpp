@@ -297,7 +297,7 @@ std::vector<DatasetSpec> ParseDatasets(const YAML::Node& list, const fs::path& f
     CheckedVariantCount(axes, out.size(), limits, file, d["sweep"] ? d["sweep"] : d, ctx);
     Expand(axes, [&](const std::string& suffix, const auto& assign) {
       DatasetSpec v = base;
-      v.overrides = DeepCopy(base.overrides);
+      v.overrides.reset(DeepCopy(base.overrides));  // rebind: `=` would write into base's node
       for (const auto& [key, value] : assign) v.overrides[key] = value;
       v.name = CheckedName(base.name + suffix, file, d, ctx + "name");
       if (v.pose_source == PoseSource::kOdometry && !v.generate.empty() &&
@@ -512,10 +512,12 @@ std::vector<RunSpec> ExperimentConfig::Runs() const {
     for (const MethodSpec& m : methods) {
       for (std::uint64_t s : seeds) {
         RunSpec r{experiment, d, m, s, metrics, clone(scoring)};
-        r.dataset.overrides = clone(d.overrides);
-        r.method.options = clone(m.options);
-        r.method.semantics = clone(m.semantics);
-        r.method.segmentation = clone(m.segmentation);
+        // reset(), not `=`: assigning to a copied YAML::Node writes through to the node it
+        // shares with d and m (yaml-cpp's set_ref), so every run would still share one tree.
+        r.dataset.overrides.reset(clone(d.overrides));
+        r.method.options.reset(clone(m.options));
+        r.method.semantics.reset(clone(m.semantics));
+        r.method.segmentation.reset(clone(m.segmentation));
         runs.push_back(std::move(r));
       }
     }

@@ -110,7 +110,7 @@ void ExpectNothingLooksCompleteThatIsNot(const fs::path& runs) {
     for (const auto& e : fs::directory_iterator(runs / ".cache")) {
       if (!e.is_directory() || IsStagingFolderName(e.path().filename().string())) continue;
       EXPECT_TRUE(fs::is_regular_file(e.path() / "sequence.yaml")) << e.path();
-      EXPECT_TRUE(fs::is_regular_file(e.path() / "scene_observed.ply")) << e.path();
+      EXPECT_TRUE(fs::is_regular_file(e.path() / "scene_visible.bin")) << e.path();
     }
   }
 }

@@ -61,6 +61,44 @@ seeds: [3, 4]
   EXPECT_EQ(hashes.size(), runs.size());
 }
 
+// Parallel workers (reefmap run --jobs) change the YAML of their own run while others read
+// theirs: runs must not share a node with each other or with the config, or yaml-cpp's shared
+// memory is written from two threads at once (it crashed --jobs 2 on sweeps).
+TEST(ExperimentConfig, EveryRunOwnsItsYaml) {
+  TempDir dir;
+  const auto file = WriteConfig(dir, R"(
+experiment: own
+datasets:
+  - {name: flat, generate: scene.yaml, overrides: {trajectory.frames: 4}, sweep: {noise.depth.preset: [none, kinect_v1]}}
+methods:
+  - {name: octo, mapper: octomap, options: {resolution_m: 0.1}, semantics: {num_classes: 3}}
+seeds: [1, 2]
+)");
+  const ExperimentConfig c = LoadExperimentConfig(file, kMappers);
+  ASSERT_EQ(c.datasets.size(), 2u);
+  EXPECT_EQ(c.datasets[0].overrides["noise.depth.preset"].as<std::string>(), "none");
+  EXPECT_EQ(c.datasets[1].overrides["noise.depth.preset"].as<std::string>(), "kinect_v1");
+  std::vector<RunSpec> runs = c.Runs();
+  ASSERT_EQ(runs.size(), 4u);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    for (std::size_t j = 0; j < runs.size(); ++j) {
+      if (i == j) continue;
+      EXPECT_FALSE(runs[i].method.options.is(runs[j].method.options)) << i << " " << j;
+      EXPECT_FALSE(runs[i].method.semantics.is(runs[j].method.semantics)) << i << " " << j;
+      EXPECT_FALSE(runs[i].dataset.overrides.is(runs[j].dataset.overrides)) << i << " " << j;
+    }
+    EXPECT_FALSE(runs[i].method.options.is(c.methods[0].options));
+  }
+  runs[0].method.options["resolution_m"] = 0.5;
+  runs[0].dataset.overrides["trajectory.frames"] = 9;
+  EXPECT_EQ(runs[1].method.options["resolution_m"].as<double>(), 0.1);
+  EXPECT_EQ(c.methods[0].options["resolution_m"].as<double>(), 0.1);
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    EXPECT_EQ(runs[i].dataset.overrides["trajectory.frames"].as<int>(), 4) << i;
+  }
+  EXPECT_EQ(c.datasets[0].overrides["trajectory.frames"].as<int>(), 4);
+}
+
 TEST(ExperimentConfig, AnchorsMergeKeysAndIncludesShareBlocks) {
   TempDir dir;
   WriteTextFile(dir / "common.yaml", "seeds: [7]\nmetrics: [geometry, runtime]\n");
