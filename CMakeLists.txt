@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-# C is needed: PCL pulls VTK, whose targets need MPI's C bindings (DESIGN.md, known trap).
+# C is needed: PCL pulls VTK, whose targets need MPI's C bindings (a known packaging trap of Debian's PCL).
 project(reefmap VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)

@@ -1,4 +1,4 @@
-// Per-frame integration time of the baseline mappers (issue 6 speed goals) at 640×480 on the
+// Per-frame integration time of the baseline mappers (against the baselines' per-frame speed goals) at 640×480 on the
 // same synthetic frames, at 2, 5 and 10 cm voxels, plus the map's bytes after the run.
 //
 // Scene: the height field z = 0.15 sin(2x) cos(1.5y) seen from 1.5 m above by a camera moving

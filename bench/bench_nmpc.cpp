@@ -1,4 +1,4 @@
-// NMPC solve time per control step (issue 9 target: ≤ 10 ms median at N = 20 on one core).
+// NMPC solve time per control step (target: ≤ 10 ms median at N = 20 on one core).
 //
 // Each benchmark iteration is one control step of a closed loop: build the terrain-following
 // reference, solve the warm-started NMPC (fixed iteration budget, one thread), apply the first

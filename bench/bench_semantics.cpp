@@ -1,4 +1,4 @@
-// Per-frame cost of the semantic update (issue 5 speed goals): a 640×480 frame segmented into
+// Per-frame cost of the semantic update (against its per-frame budget): a 640×480 frame segmented into
 // 8×8-pixel superpixels (4800), label histograms built from a synthetic label image, and 4800
 // slots of a 100,000-slot layer updated. Targets on one thread: binary ≤ 0.3 ms, 20-class
 // multi-class ≤ 1 ms. Run with --benchmark_repetitions=9 and read the medians.

@@ -1,4 +1,4 @@
-// Surfel mapping speed (issue 4): per-stage medians at 640×480 on one thread, and per-frame time
+// Surfel mapping speed: per-stage medians at 640×480 on one thread, and per-frame time
 // over a long loop while the map grows. Frames are rendered analytically (a camera flying over a
 // sinusoidal heightfield with a checker texture), outside the timed region.
 //

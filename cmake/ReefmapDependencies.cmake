@@ -23,7 +23,7 @@ find_package(embree 3 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Ceres 2 REQUIRED)
 find_package(octomap REQUIRED)
-# Known trap (DESIGN.md): PCL pulls VTK, whose exported targets need MPI::MPI_C.
+# Known packaging trap: PCL pulls VTK, whose exported targets need MPI::MPI_C.
 find_package(MPI COMPONENTS C)
 find_package(PCL 1.10 REQUIRED COMPONENTS common io kdtree search filters)
 

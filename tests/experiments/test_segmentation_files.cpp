@@ -1,4 +1,4 @@
-// Segmentation source `files` (issue 5 §1): label images, probability images (.npy) and binary
+// Segmentation source `files`: label images, probability images (.npy) and binary
 // masks from any segmenter, matched to frames by rgb stem or index, through a class map.
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// PixelSurfelMapper: one surfel per pixel block (issue 6 §3). The shared property suite runs it
+// PixelSurfelMapper: one surfel per pixel block. The shared property suite runs it
 // too (mapper_cases.h); these tests pin the block geometry.
 
 #include <cmath>

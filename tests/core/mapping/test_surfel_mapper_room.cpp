@@ -1,5 +1,5 @@
 // End-to-end accuracy: the surfel mapper on a rendered indoor room with ground-truth poses and
-// noiseless depth (issue 4: mean surfel-to-mesh distance under 1 cm).
+// noiseless depth (the target: mean surfel-to-mesh distance under 1 cm).
 
 #include <algorithm>
 #include <cmath>

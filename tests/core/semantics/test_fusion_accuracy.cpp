@@ -1,4 +1,4 @@
-// Fused labels under segmentation noise (issue 5 "done when"): 10,000 elements, 5 classes,
+// Fused labels under segmentation noise: 10,000 elements, 5 classes,
 // 20 observations each, each observation correct with probability 0.7 and otherwise uniform
 // over the four other classes (fixed seed). Every model is also checked against a plain
 // double-precision reference implementation of its update on the same observations.

@@ -1,5 +1,6 @@
 // Per-superpixel measurements: label histograms and mean probabilities against a direct
-// reference, and every bad-input case named in issue 5.
+// reference, and every bad-input case: unknown and out-of-range labels, wrong image type and size,
+// empty class list, bad superpixel ids, probabilities that do not sum to one or are not finite.
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The strict .npy reader and its writer (probability images from disk, issue 5 §1).
+// The strict .npy reader and its writer (probability images from disk).
 
 #include <cmath>
 #include <cstdint>

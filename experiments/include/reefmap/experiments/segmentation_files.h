@@ -1,5 +1,5 @@
 #pragma once
-// Segmentation from files on disk (issue 5 §1): the output of any segmenter (a CNN, a labelling
+// Segmentation from files on disk: the output of any segmenter (a CNN, a labelling
 // tool, the thesis' mask generator), one file per frame in one folder:
 //   labels         <folder>/<name>.png   8- or 16-bit single-channel ids of the segmenter
 //   probabilities  <folder>/<name>.npy   float32 or float64, shape (H, W, C), C order: what

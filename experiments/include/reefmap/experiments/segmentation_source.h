@@ -1,5 +1,5 @@
 #pragma once
-// Where the labels a mapper receives come from (issue 5, segmentation sources):
+// Where the labels a mapper receives come from:
 //   sequence          the sequence's labels/ (e.g. the generator's noisy segmentation, or any
 //                     CNN's output written as label images)        — default
 //   ground_truth      the sequence's gt_labels/ (an oracle segmenter)

@@ -1,5 +1,5 @@
 #pragma once
-// Pixel-surfel ablation (issue 6 §3): the surfel pipeline of SurfelMapper with one surfel per
+// Pixel-surfel ablation: the surfel pipeline of SurfelMapper with one surfel per
 // stride×stride pixel block instead of one per SLIC superpixel — the comparison that shows what
 // superpixels buy.
 //

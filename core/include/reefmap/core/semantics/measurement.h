@@ -1,5 +1,5 @@
 #pragma once
-// Per-superpixel semantic measurements of one frame (issue 5 §2): the histogram of a
+// Per-superpixel semantic measurements of one frame: the histogram of a
 // superpixel's pixel labels, or the mean of its pixels' class probabilities.
 
 #include <cstdint>
