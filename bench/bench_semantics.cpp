@@ -110,7 +110,7 @@ void BM_UpdateSlots(benchmark::State& state) {
     const SemanticUpdateSummary summary = layer.Update(m, scene.slot_of_element);
     benchmark::DoNotOptimize(summary.num_updated);
   }
-  state.SetLabel(FusionModelName(model));
+  state.SetLabel(EnumName(model));
 }
 BENCHMARK(BM_UpdateSlots)
     ->ArgsProduct({{int(FusionModel::kBinaryLogOdds)}, {2}, {0, 1}})
@@ -134,7 +134,7 @@ void BM_SemanticFrame(benchmark::State& state) {
     const SemanticUpdateSummary summary = layer.Update(m, scene.slot_of_element);
     benchmark::DoNotOptimize(summary.num_updated);
   }
-  state.SetLabel(FusionModelName(model));
+  state.SetLabel(EnumName(model));
 }
 BENCHMARK(BM_SemanticFrame)
     ->ArgsProduct({{int(FusionModel::kBinaryLogOdds)}, {2}, {0, 1}})

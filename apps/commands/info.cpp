@@ -26,7 +26,7 @@ void Print(const SequenceSummary& s) {
   const SequenceInfo& i = s.info;
   const PinholeCamera& c = i.camera;
   std::printf("sequence     %s\n", i.folder.string().c_str());
-  std::printf("format       %s (%s)\n", ToString(i.format).c_str(), i.description.c_str());
+  std::printf("format       %s (%s)\n", EnumName(i.format), i.description.c_str());
   std::printf("frames       %zu associated (%zu good, %zu bad); unmatched rgb %zu, depth %zu\n",
               i.num_frames, s.good_frames, s.bad_frames.size(), i.unmatched_rgb,
               i.unmatched_depth);
@@ -61,8 +61,8 @@ void Print(const SequenceSummary& s) {
 
 int RunInfo(const InfoArgs& a) {
   SequenceReadOptions options;
-  options.format = ParseSequenceFormat(a.format);
-  options.pose_source = ParsePoseSource(a.pose_source);
+  ParseEnum(a.format, &options.format).ThrowIfError();
+  ParseEnum(a.pose_source, &options.pose_source).ThrowIfError();
   options.camera_preset = a.camera;
   options.max_association_dt_s = a.max_dt_s;
   std::unique_ptr<SequenceReader> reader = OpenSequence(a.folder, options);

@@ -83,8 +83,8 @@ int RunMap(const MapArgs& a) {
   if (!a.config.empty()) ProtectInputPath(a.config);
   if (!a.camera.empty() && std::filesystem::exists(a.camera)) ProtectInputPath(a.camera);
   SequenceReadOptions read_options;
-  read_options.format = ParseSequenceFormat(a.format);
-  read_options.pose_source = ParsePoseSource(a.pose_source);
+  ParseEnum(a.format, &read_options.format).ThrowIfError();
+  ParseEnum(a.pose_source, &read_options.pose_source).ThrowIfError();
   read_options.camera_preset = a.camera;
   auto reader = OpenSequence(a.sequence, read_options);
   const SequenceInfo& info = reader->info();
@@ -104,7 +104,8 @@ int RunMap(const MapArgs& a) {
   YAML::Node resolved_segmentation;
   const SegmentationSourceOptions segmentation = ReadSegmentationSource(
       block["segmentation"], source, info.classes, &resolved_segmentation);
-  const MapOutputOptions output_options{ParseColourBy(a.colour_by), a.per_class, true, true};
+  MapOutputOptions output_options{ColourBy::kRgb, a.per_class, true, true};
+  ParseEnum(a.colour_by, &output_options.colour_by).ThrowIfError();
   {
     // Absurd resolutions fail now, not after the machine's memory is gone.
     ObservedRegion region;
@@ -117,7 +118,7 @@ int RunMap(const MapArgs& a) {
   {
     YAML::Node resolved;
     resolved["sequence"] = std::filesystem::absolute(a.sequence).string();
-    resolved["format"] = ToString(info.format);
+    resolved["format"] = EnumName(info.format);
     resolved["pose_source"] = a.pose_source;
     resolved["method"] = a.method;
     resolved["seed"] = a.seed;

@@ -30,13 +30,19 @@ struct PreviewArgs {
   int scale = 1;
 };
 
+FramePanel PanelOf(const PreviewArgs& a) {
+  FramePanel panel = FramePanel::kRgb;
+  ParseEnum(a.panel, &panel).ThrowIfError();
+  return panel;
+}
+
 // The panel's options from the command line; the segmentation block is read like a method's.
 FramePanelOptions PanelOptions(const PreviewArgs& a, const ClassList& classes) {
   FramePanelOptions o;
   if (a.grid_size_px > 0) o.slic.grid_size_px = a.grid_size_px;
   o.scale = a.scale;
   o.mask_class = a.object_class;
-  const FramePanel panel = ParseFramePanel(a.panel);
+  const FramePanel panel = PanelOf(a);
   if (panel == FramePanel::kMask && a.object_class.empty()) {
     throw InputError("--panel mask needs --class (the class drawn black)");
   }
@@ -61,7 +67,7 @@ int RunPreview(const PreviewArgs& a) {
   ProtectInputPath(a.folder);
   CheckOutputFile(a.out, a.overwrite);
   SequenceReadOptions read_options;
-  read_options.format = ParseSequenceFormat(a.format);
+  ParseEnum(a.format, &read_options.format).ThrowIfError();
   std::unique_ptr<SequenceReader> reader = OpenSequence(a.folder, read_options);
   const SequenceInfo& info = reader->info();
   if (a.frame >= info.num_frames) {
@@ -76,7 +82,7 @@ int RunPreview(const PreviewArgs& a) {
     if (a.panel.empty()) {
       WriteRgbPng(a.out, MakeContactSheet(r.frame, info.classes, a.sheet));
     } else {
-      WriteRgbPng(a.out, MakeFramePanel(r.frame, info.camera, info.classes, ParseFramePanel(a.panel),
+      WriteRgbPng(a.out, MakeFramePanel(r.frame, info.camera, info.classes, PanelOf(a),
                                         PanelOptions(a, info.classes)));
     }
     std::printf("wrote %s (frame %zu of %s)\n", a.out.c_str(), a.frame, a.folder.c_str());

@@ -22,7 +22,7 @@ namespace {
 
 TableFormat TableFormatFromName(const std::string& name) {
   TableFormat format = TableFormat::kMarkdown;
-  ParseTableFormat(name, &format).ThrowIfError();
+  ParseEnum(name, &format).ThrowIfError();
   return format;
 }
 

@@ -35,7 +35,7 @@ int RunSimulate(const SimulateArgs& a) {
   options.show_progress = !a.quiet;
   const SimulateSummary s = RunSimulation(config, a.out, options);
   std::printf("mission      %s (%s, scene %s, seed %llu)\n", config.name.c_str(),
-              ToString(config.kind), config.scene_name.c_str(),
+              EnumName(config.kind), config.scene_name.c_str(),
               static_cast<unsigned long long>(config.seed));
   std::printf("simulated    %.1f s in %zu control steps\n", s.simulated_s, s.steps);
   std::printf("wall time    %.2f s closed loop (%.2f ms rendering per step), %.2f s scene build\n",

@@ -7,26 +7,6 @@
 namespace reefmap {
 namespace {
 
-// The completeness and precision element choices share their names: extent | centres.
-template <typename E>
-void BindExtentOrCentres(FieldBinder& b, const char* name, E& value, E extent, E centres) {
-  b.Enum(
-      name, value, [=](E e) { return std::string(e == centres ? "centres" : "extent"); },
-      [=](const std::string& text) {
-        if (text == "centres") return centres;
-        if (text == "extent") return extent;
-        throw InputError("unknown " + std::string(name) + " '" + text + "' (extent, centres)");
-      });
-}
-const char* ToString(ClassAreaMethod m) {
-  return m == ClassAreaMethod::kCoverage ? "coverage" : "element_sum";
-}
-ClassAreaMethod ParseClassAreaMethod(const std::string& name) {
-  if (name == "coverage") return ClassAreaMethod::kCoverage;
-  if (name == "element_sum") return ClassAreaMethod::kElementSum;
-  throw InputError("unknown class area method '" + name + "' (coverage, element_sum)");
-}
-
 void Bind(FieldBinder& b, SurfaceSamplingOptions& o) {
   b.Field("density_per_m2", o.density_per_m2);
   b.Field("max_samples", o.max_samples);
@@ -35,11 +15,9 @@ void Bind(FieldBinder& b, SurfaceSamplingOptions& o) {
 void Bind(FieldBinder& b, EvaluationOptions& o) {
   b.Nested("geometry", [&](FieldBinder& g) {
     g.Field("thresholds_m", o.geometry.thresholds_m);
-    BindExtentOrCentres(g, "completeness_elements", o.geometry.completeness_elements,
-                        CompletenessElements::kDiscs, CompletenessElements::kCentres);
+    g.Enum("completeness_elements", o.geometry.completeness_elements);
     g.Field("max_disc_radius_m", o.geometry.max_disc_radius_m);
-    BindExtentOrCentres(g, "precision_elements", o.geometry.precision_elements,
-                        PrecisionElements::kExtent, PrecisionElements::kCentres);
+    g.Enum("precision_elements", o.geometry.precision_elements);
     g.Field("extent_samples", o.geometry.extent_samples);
     g.Nested("sampling", [&](FieldBinder& s) { Bind(s, o.geometry.sampling); });
   });
@@ -49,8 +27,7 @@ void Bind(FieldBinder& b, EvaluationOptions& o) {
     s.Field("max_radius_m", o.semantics.max_radius_m);
   });
   b.Nested("class_area", [&](FieldBinder& c) {
-    c.Enum("method", o.class_area.method, [](ClassAreaMethod m) { return std::string(ToString(m)); },
-           ParseClassAreaMethod);
+    c.Enum("method", o.class_area.method);
     c.Field("coverage_threshold_m", o.class_area.coverage_threshold_m);
     c.Field("max_disc_radius_m", o.class_area.max_disc_radius_m);
     c.Nested("sampling", [&](FieldBinder& s) { Bind(s, o.class_area.sampling); });

@@ -273,11 +273,8 @@ std::vector<DatasetSpec> ParseDatasets(const YAML::Node& list, const fs::path& f
     }
     if (d["pose_source"]) {
       const std::string source = As<std::string>(d["pose_source"], file, ctx + "pose_source");
-      if (source != "groundtruth" && source != "odometry") {
-        Fail(file, d["pose_source"],
-             ctx + "pose_source '" + source + "' (expected groundtruth or odometry)");
-      }
-      base.pose_source = ParsePoseSource(source);
+      const Status parsed = ParseEnum(source, &base.pose_source);
+      if (!parsed.ok()) Fail(file, d["pose_source"], ctx + "pose_source: " + parsed.message());
     }
     if (base.pose_source == PoseSource::kOdometry && !base.sequence.empty() &&
         !fs::is_regular_file(base.sequence / "odometry.txt")) {
@@ -459,7 +456,7 @@ YAML::Node RunSpec::Resolved() const {
   d["overrides"] = dataset.overrides ? dataset.overrides : YAML::Node(YAML::NodeType::Map);
   d["max_frames"] = dataset.max_frames;
   // Only a non-default pose source enters the hash, so runs made before the key existed resume.
-  if (dataset.pose_source != PoseSource::kGroundTruth) d["pose_source"] = ToString(dataset.pose_source);
+  if (dataset.pose_source != PoseSource::kGroundTruth) d["pose_source"] = EnumName(dataset.pose_source);
   // Only when set, so runs made before the key existed keep their hash and resume.
   if (dataset.allow_bad_frames) d["allow_bad_frames"] = true;
   n["dataset"] = d;

@@ -13,24 +13,6 @@
 namespace reefmap {
 namespace fs = std::filesystem;
 
-ColourBy ParseColourBy(const std::string& name) {
-  if (name == "rgb") return ColourBy::kRgb;
-  if (name == "label") return ColourBy::kLabel;
-  if (name == "confidence") return ColourBy::kConfidence;
-  if (name == "entropy") return ColourBy::kEntropy;
-  throw InputError("unknown colouring '" + name + "' (expected rgb, label, confidence or entropy)");
-}
-
-std::string ToString(ColourBy colour_by) {
-  switch (colour_by) {
-    case ColourBy::kRgb: return "rgb";
-    case ColourBy::kLabel: return "label";
-    case ColourBy::kConfidence: return "confidence";
-    case ColourBy::kEntropy: return "entropy";
-  }
-  return "?";
-}
-
 namespace {
 
 // Blue (0) → green (0.5) → red (1).

@@ -208,7 +208,7 @@ void PreflightExperiment(const ExperimentConfig& config) {
 
 SequenceReadOptions DatasetReadOptions(const DatasetSpec& dataset) {
   SequenceReadOptions options;
-  options.format = ParseSequenceFormat(dataset.format);
+  ParseEnum(dataset.format, &options.format).ThrowIfError();
   options.camera_preset = dataset.camera;
   options.pose_source = dataset.pose_source;
   return options;

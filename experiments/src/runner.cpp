@@ -191,7 +191,7 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   RunStaging staging(runs_root, run, replace_existing);
   YAML::Node resolved = run.Resolved();
   resolved["dataset"]["sequence_folder"] = sequence.string();
-  resolved["dataset"]["pose_source"] = ToString(run.dataset.pose_source);
+  resolved["dataset"]["pose_source"] = EnumName(run.dataset.pose_source);
   resolved["method"]["options"] = created.resolved["options"];
   resolved["method"]["semantics"] = created.resolved["semantics"];
   YAML::Node resolved_segmentation;

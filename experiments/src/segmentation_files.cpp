@@ -15,34 +15,6 @@ namespace reefmap {
 
 namespace fs = std::filesystem;
 
-std::string ToString(SegmentationFileKind kind) {
-  switch (kind) {
-    case SegmentationFileKind::kLabels: return "labels";
-    case SegmentationFileKind::kProbabilities: return "probabilities";
-    case SegmentationFileKind::kBinaryMask: return "binary_mask";
-  }
-  return "?";
-}
-
-SegmentationFileKind ParseSegmentationFileKind(const std::string& name) {
-  for (auto k : {SegmentationFileKind::kLabels, SegmentationFileKind::kProbabilities,
-                 SegmentationFileKind::kBinaryMask}) {
-    if (name == ToString(k)) return k;
-  }
-  throw InputError("unknown segmentation file kind '" + name +
-                   "' (expected labels, probabilities or binary_mask)");
-}
-
-std::string ToString(SegmentationFileNaming naming) {
-  return naming == SegmentationFileNaming::kStem ? "stem" : "index";
-}
-
-SegmentationFileNaming ParseSegmentationFileNaming(const std::string& name) {
-  if (name == "stem") return SegmentationFileNaming::kStem;
-  if (name == "index") return SegmentationFileNaming::kIndex;
-  throw InputError("unknown file naming '" + name + "' (expected stem or index)");
-}
-
 namespace {
 
 std::string Line(const fs::path& file, const YAML::Node& node) {

@@ -8,27 +8,6 @@ namespace reefmap {
 
 namespace fs = std::filesystem;
 
-SegmentationSource ParseSegmentationSource(const std::string& name) {
-  if (name == "sequence") return SegmentationSource::kSequence;
-  if (name == "ground_truth") return SegmentationSource::kGroundTruth;
-  if (name == "colour_threshold") return SegmentationSource::kColourThreshold;
-  if (name == "files") return SegmentationSource::kFiles;
-  if (name == "none") return SegmentationSource::kNone;
-  throw InputError("unknown segmentation source '" + name +
-                   "' (expected sequence, ground_truth, colour_threshold, files or none)");
-}
-
-std::string ToString(SegmentationSource source) {
-  switch (source) {
-    case SegmentationSource::kSequence: return "sequence";
-    case SegmentationSource::kGroundTruth: return "ground_truth";
-    case SegmentationSource::kColourThreshold: return "colour_threshold";
-    case SegmentationSource::kFiles: return "files";
-    case SegmentationSource::kNone: return "none";
-  }
-  return "?";
-}
-
 namespace {
 
 void Bind(FieldBinder& b, ColourThresholdOptions& o) {
@@ -41,17 +20,14 @@ void Bind(FieldBinder& b, ColourThresholdOptions& o) {
 }
 
 void Bind(FieldBinder& b, SegmentationSourceOptions& o) {
-  b.Enum("source", o.source, [](SegmentationSource s) { return ToString(s); },
-         ParseSegmentationSource);
+  b.Enum("source", o.source);
   b.Field("object_class", o.object_class);
   b.Field("background_class", o.background_class);
   b.Nested("colour_threshold", [&](FieldBinder& c) { Bind(c, o.colour_threshold); });
   b.Field("folder", o.files.folder);
-  b.Enum("kind", o.files.kind, [](SegmentationFileKind k) { return ToString(k); },
-         ParseSegmentationFileKind);
+  b.Enum("kind", o.files.kind);
   b.Field("class_map", o.files.class_map);
-  b.Enum("naming", o.files.naming, [](SegmentationFileNaming n) { return ToString(n); },
-         ParseSegmentationFileNaming);
+  b.Enum("naming", o.files.naming);
   b.Field("index_digits", o.files.index_digits);
   b.Field("ignore_unmapped_ids", o.files.ignore_unmapped_ids);
   b.Field("probability_sum_tolerance", o.files.probability_sum_tolerance);
@@ -113,7 +89,7 @@ void ReadFileSource(const YAML::Node& block, const OptionsSource& source, const 
     mask.background_class_id = ClassId(classes, o->background_class, source, "background_class");
   } else {
     if (f.class_map.empty()) {
-      throw InputError(KeyWhere(block, source, "kind") + ": kind " + ToString(f.kind) +
+      throw InputError(KeyWhere(block, source, "kind") + ": kind " + EnumName(f.kind) +
                        " needs class_map (segmenter ids → class names)");
     }
     f.class_map = ResolveBeside(f.class_map, source.file).string();
@@ -136,7 +112,7 @@ SegmentationSourceOptions ReadSegmentationSource(const YAML::Node& block,
   const bool makes_labels = o.source != SegmentationSource::kSequence &&
                             o.source != SegmentationSource::kNone;
   if (makes_labels && !HasSemanticClasses(classes)) {
-    throw InputError(KeyWhere(block, source, "source") + ": " + ToString(o.source) +
+    throw InputError(KeyWhere(block, source, "source") + ": " + EnumName(o.source) +
                      " gives labels, but the sequence has " +
                      (classes.empty() ? std::string("no classes") : std::string("only 1 class")) +
                      " and is mapped geometry only (use source sequence or none)");
@@ -159,7 +135,7 @@ SegmentationSourceOptions ReadSegmentationSource(const YAML::Node& block,
     (*resolved)["class_map"] = o.files.class_map;
   } else if (!o.files.folder.empty() || !o.files.class_map.empty()) {
     throw InputError(KeyWhere(block, source, o.files.folder.empty() ? "class_map" : "folder") +
-                     ": only used by source files (source is " + ToString(o.source) + ")");
+                     ": only used by source files (source is " + EnumName(o.source) + ")");
   }
   return o;
 }

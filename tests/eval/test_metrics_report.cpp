@@ -65,21 +65,21 @@ TEST(MetricTypes, NamesRoundTripAndUnknownNamesListTheValidOnes) {
   for (TrajectoryAlignment a :
        {TrajectoryAlignment::kNone, TrajectoryAlignment::kSE3, TrajectoryAlignment::kSim3}) {
     TrajectoryAlignment parsed = TrajectoryAlignment::kNone;
-    ASSERT_TRUE(ParseTrajectoryAlignment(TrajectoryAlignmentName(a), &parsed).ok());
+    ASSERT_TRUE(ParseEnum(EnumName(a), &parsed).ok());
     EXPECT_EQ(parsed, a);
   }
   TableFormat format = TableFormat::kCsv;
-  ASSERT_TRUE(ParseTableFormat("tex", &format).ok());
+  ASSERT_TRUE(ParseEnum("tex", &format).ok());
   EXPECT_EQ(format, TableFormat::kLatex);
-  const Status bad = ParseTableFormat("html", &format);
+  const Status bad = ParseEnum("html", &format);
   EXPECT_FALSE(bad.ok());
   testing::ExpectContains(bad.message(), "'html'");
   testing::ExpectContains(bad.message(), "md, tex, csv");
   MetricDirection direction;
-  EXPECT_TRUE(ParseMetricDirection("higher_is_better", &direction).ok());
+  EXPECT_TRUE(ParseEnum("higher_is_better", &direction).ok());
   EXPECT_EQ(direction, MetricDirection::kHigherIsBetter);
   RpeDeltaUnit unit;
-  EXPECT_FALSE(ParseRpeDeltaUnit("meters", &unit).ok());
+  EXPECT_FALSE(ParseEnum("meters", &unit).ok());
 }
 
 }  // namespace

@@ -5,17 +5,17 @@
 #include "support/expect_error.h"
 
 namespace reefmap {
+
+enum class Mode { kFast, kExact };
+template <>
+struct EnumNames<Mode> {
+  static constexpr const char* kWhat = "mode";
+  static constexpr EnumNameEntry<Mode> kTable[] = {{Mode::kFast, "fast"}, {Mode::kExact, "exact"}};
+};
+
 namespace {
 
 using testing::ExpectInputError;
-
-enum class Mode { kFast, kExact };
-std::string ToString(Mode m) { return m == Mode::kFast ? "fast" : "exact"; }
-Mode ParseMode(const std::string& s) {
-  if (s == "fast") return Mode::kFast;
-  if (s == "exact") return Mode::kExact;
-  throw InputError("unknown mode '" + s + "'");
-}
 
 struct Inner {
   double sigma_m = 0.01;
@@ -31,7 +31,7 @@ struct Outer {
 
 void Bind(FieldBinder& b, Inner& o) {
   b.Field("sigma_m", o.sigma_m);
-  b.Enum("mode", o.mode, [](Mode m) { return ToString(m); }, ParseMode);
+  b.Enum("mode", o.mode);
 }
 void Bind(FieldBinder& b, Outer& o) {
   b.Field("iterations", o.iterations);
@@ -75,7 +75,7 @@ TEST(OptionsBinding, UnknownKeysWrongTypesAndBadEnumsAreErrors) {
   ExpectInputError([&] { ReadOptions(YAML::Load("{iterations: many}"), "f.yaml", "opts.", &o, kBind); },
                    {"opts.iterations has the wrong type"});
   ExpectInputError([&] { ReadOptions(YAML::Load("{inner: {mode: slow}}"), "f.yaml", "", &o, kBind); },
-                   {"f.yaml:1", "inner.mode", "unknown mode 'slow'"});
+                   {"f.yaml:1", "inner.mode", "unknown mode 'slow' (valid: fast, exact)"});
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ TEST(PixelSurfelRegistry, BadOptionsNameTheKey) {
                    {"exp.yaml", "unknown key 'methods[0].options.superpixels'"});
   ExpectInputError([] { Make("{pixel_stride: 0}"); }, {"pixel_stride", "0"});
   ExpectInputError([] { Make("{position: corner}"); },
-                   {"methods[0].options.position", "centre_pixel or valid_mean"});
+                   {"methods[0].options.position", "unknown pixel surfel position 'corner' (valid: centre_pixel, valid_mean)"});
   ExpectInputError([] { Make("{}", "{num_classes: 5}"); }, {"semantics.num_classes is 5"});
 }
 

@@ -316,7 +316,7 @@ TEST(SegmentationFiles, BadBlocksNameTheKey) {
   ExpectInputError([&] { fx.Read("{source: files, folder: cnn, kind: logits, class_map: labels_map.yaml}"); },
                    {"methods[cnn].segmentation.kind", "unknown segmentation file kind 'logits'"});
   ExpectInputError([&] { fx.Read("{source: files, folder: cnn, naming: stamp, class_map: labels_map.yaml}"); },
-                   {"segmentation.naming", "stem or index"});
+                   {"segmentation.naming", "unknown file naming 'stamp' (valid: stem, index)"});
   ExpectInputError(
       [&] { fx.Read("{source: files, folder: cnn, kind: binary_mask, class_map: labels_map.yaml}"); },
       {"segmentation.class_map", "not a class map"});

@@ -8,21 +8,6 @@
 
 namespace reefmap {
 
-std::string ToString(PixelSurfelPosition position) {
-  switch (position) {
-    case PixelSurfelPosition::kCentrePixel: return "centre_pixel";
-    case PixelSurfelPosition::kValidMean: return "valid_mean";
-  }
-  return "unknown";
-}
-
-std::optional<PixelSurfelPosition> ParsePixelSurfelPosition(const std::string& name) {
-  for (PixelSurfelPosition p : {PixelSurfelPosition::kCentrePixel, PixelSurfelPosition::kValidMean}) {
-    if (name == ToString(p)) return p;
-  }
-  return std::nullopt;
-}
-
 Status PixelSurfelMapperOptions::Validate() const {
   if (pixel_stride < 1 || pixel_stride > 128) {
     return Status::Error("pixel_stride must be in 1..128, got " + std::to_string(pixel_stride));

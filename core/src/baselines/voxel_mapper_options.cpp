@@ -5,25 +5,6 @@
 
 namespace reefmap {
 
-const char* TsdfWeightingName(TsdfWeighting weighting) {
-  switch (weighting) {
-    case TsdfWeighting::kConstant: return "constant";
-    case TsdfWeighting::kInverseSquareDepth: return "inverse_square_depth";
-  }
-  return "unknown";
-}
-
-Status ParseTsdfWeighting(const std::string& name, TsdfWeighting* weighting) {
-  for (TsdfWeighting w : {TsdfWeighting::kConstant, TsdfWeighting::kInverseSquareDepth}) {
-    if (name == TsdfWeightingName(w)) {
-      *weighting = w;
-      return Status::Ok();
-    }
-  }
-  return Status::Error("unknown TSDF weighting '" + name +
-                       "' (valid: constant, inverse_square_depth)");
-}
-
 Status VoxelMapperOptions::Validate() const {
   if (!(voxel_size_m > 0.0f) || !std::isfinite(voxel_size_m)) {
     return Status::Error("voxel_size_m must be > 0, got " + std::to_string(voxel_size_m));

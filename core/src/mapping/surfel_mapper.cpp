@@ -8,23 +8,17 @@
 #include "reefmap/core/posegraph/surfel_deformation.h"
 #include "reefmap/core/surfel/disc_mesh.h"
 #include "reefmap/core/surfel/surfel_fusion.h"
+#include "reefmap/core/geometry/angles.h"
 
 namespace reefmap {
-namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
-
-
-}  // namespace
-
 Status SurfelMapperOptions::Validate() const {
-  if (Status s = superpixels.Validate(); !s.ok()) return s.WithContext("superpixels.");
-  if (Status s = fusion.Validate(); !s.ok()) return s.WithContext("fusion.");
-  if (Status s = pruning.Validate(); !s.ok()) return s.WithContext("pruning.");
-  if (Status s = keyframes.Validate(); !s.ok()) return s.WithContext("keyframes.");
+  REEFMAP_RETURN_IF_ERROR(superpixels.Validate().WithContext("superpixels."));
+  REEFMAP_RETURN_IF_ERROR(fusion.Validate().WithContext("fusion."));
+  REEFMAP_RETURN_IF_ERROR(pruning.Validate().WithContext("pruning."));
+  REEFMAP_RETURN_IF_ERROR(keyframes.Validate().WithContext("keyframes."));
   if (local_map_hops < 0) return Status::Error("local_map_hops must be >= 0");
-  if (Status s = loop_closure.Validate(); !s.ok()) return s.WithContext("loop_closure.");
-  if (Status s = optimizer.Validate(); !s.ok()) return s.WithContext("optimizer.");
+  REEFMAP_RETURN_IF_ERROR(loop_closure.Validate().WithContext("loop_closure."));
+  REEFMAP_RETURN_IF_ERROR(optimizer.Validate().WithContext("optimizer."));
   if (!(odometry_translation_sigma_m > 0.0 && std::isfinite(odometry_translation_sigma_m))) {
     return Status::Error("odometry_translation_sigma_m must be > 0");
   }

@@ -4,24 +4,24 @@
 #include <cmath>
 #include <limits>
 
+#include "reefmap/core/option_checks.h"
+
 namespace reefmap {
 
 Status SensorRig::Validate() const {
-  if (Status s = forward_camera.Validate(); !s) return s.WithContext("forward_camera.");
-  if (Status s = downward_camera.Validate(); !s) return s.WithContext("downward_camera.");
+  REEFMAP_RETURN_IF_ERROR(forward_camera.Validate().WithContext("forward_camera."));
+  REEFMAP_RETURN_IF_ERROR(downward_camera.Validate().WithContext("downward_camera."));
   if (!IsFinite(T_B_Cf)) return Status::Error("T_B_Cf must be finite");
   if (!IsFinite(T_B_Cd)) return Status::Error("T_B_Cd must be finite");
   return Status::Ok();
 }
 
 Status AnalyticSensorsOptions::Validate() const {
-  if (Status s = rig.Validate(); !s) return s.WithContext("rig.");
+  REEFMAP_RETURN_IF_ERROR(rig.Validate().WithContext("rig."));
   if (downward_stride_px < 1) return Status::Error("downward_stride_px must be >= 1");
-  if (!(std::isfinite(max_range_m) && max_range_m > 0.0))
-    return Status::Error("max_range_m must be > 0");
-  if (!(std::isfinite(march_step_m) && march_step_m > 0.0))
-    return Status::Error("march_step_m must be > 0");
-  if (Status s = depth_noise.Validate(); !s) return s.WithContext("depth_noise.");
+  REEFMAP_RETURN_IF_ERROR(Positive(max_range_m, "max_range_m"));
+  REEFMAP_RETURN_IF_ERROR(Positive(march_step_m, "march_step_m"));
+  REEFMAP_RETURN_IF_ERROR(depth_noise.Validate().WithContext("depth_noise."));
   if (!diver_semi_axes_m.allFinite() || (diver_semi_axes_m.array() <= 0.0).any())
     return Status::Error("diver_semi_axes_m must be > 0");
   if (diver_class_id == background_class_id)

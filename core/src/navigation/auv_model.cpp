@@ -4,11 +4,12 @@
 #include <cmath>
 
 #include "reefmap/core/navigation/rk4.h"
+#include "reefmap/core/option_checks.h"
 
 namespace reefmap {
 
 Status AuvModelOptions::Validate() const {
-  if (!(std::isfinite(mass_kg) && mass_kg > 0.0)) return Status::Error("mass_kg must be > 0");
+  REEFMAP_RETURN_IF_ERROR(Positive(mass_kg, "mass_kg"));
   if (!added_mass_kg.allFinite() || (added_mass_kg.array() < 0.0).any())
     return Status::Error("added_mass_kg must be finite and >= 0");
   if (!linear_damping_Nspm.allFinite() || (linear_damping_Nspm.array() < 0.0).any())
@@ -16,14 +17,10 @@ Status AuvModelOptions::Validate() const {
   if (!quadratic_damping_Ns2pm2.allFinite() || (quadratic_damping_Ns2pm2.array() < 0.0).any())
     return Status::Error("quadratic_damping_Ns2pm2 must be finite and >= 0");
   if (!std::isfinite(net_buoyancy_N)) return Status::Error("net_buoyancy_N must be finite");
-  if (!(std::isfinite(attitude_time_constant_s) && attitude_time_constant_s > 0.0))
-    return Status::Error("attitude_time_constant_s must be > 0");
-  if (!(std::isfinite(max_rate_radps) && max_rate_radps > 0.0))
-    return Status::Error("max_rate_radps must be > 0");
-  if (!(std::isfinite(max_forward_thrust_N) && max_forward_thrust_N >= 0.0))
-    return Status::Error("max_forward_thrust_N must be finite and >= 0");
-  if (!(std::isfinite(max_reverse_thrust_N) && max_reverse_thrust_N >= 0.0))
-    return Status::Error("max_reverse_thrust_N must be finite and >= 0");
+  REEFMAP_RETURN_IF_ERROR(Positive(attitude_time_constant_s, "attitude_time_constant_s"));
+  REEFMAP_RETURN_IF_ERROR(Positive(max_rate_radps, "max_rate_radps"));
+  REEFMAP_RETURN_IF_ERROR(NonNegative(max_forward_thrust_N, "max_forward_thrust_N"));
+  REEFMAP_RETURN_IF_ERROR(NonNegative(max_reverse_thrust_N, "max_reverse_thrust_N"));
   return Status::Ok();
 }
 

@@ -4,12 +4,13 @@
 #include <cmath>
 #include <string>
 
+#include "reefmap/core/option_checks.h"
+
 namespace reefmap {
 
 Status DiverDetectorOptions::Validate() const {
   if (min_pixels < 1) return Status::Error("min_pixels must be >= 1");
-  if (!(std::isfinite(box_noise_sigma_px) && box_noise_sigma_px >= 0.0))
-    return Status::Error("box_noise_sigma_px must be finite and >= 0");
+  REEFMAP_RETURN_IF_ERROR(NonNegative(box_noise_sigma_px, "box_noise_sigma_px"));
   if (!(miss_probability >= 0.0 && miss_probability <= 1.0))
     return Status::Error("miss_probability must be in [0, 1]");
   if (!(false_positive_probability >= 0.0 && false_positive_probability <= 1.0))
@@ -17,8 +18,7 @@ Status DiverDetectorOptions::Validate() const {
   if (false_positive_min_size_px < 1 || false_positive_max_size_px < false_positive_min_size_px)
     return Status::Error(
         "false_positive_min_size_px must be >= 1 and <= false_positive_max_size_px");
-  if (!(std::isfinite(max_depth_m) && max_depth_m > 0.0))
-    return Status::Error("max_depth_m must be > 0");
+  REEFMAP_RETURN_IF_ERROR(Positive(max_depth_m, "max_depth_m"));
   if (!std::isfinite(surface_to_centre_m))
     return Status::Error("surface_to_centre_m must be finite");
   return Status::Ok();
@@ -41,20 +41,6 @@ void CheckImages(const cv::Mat& labels, const cv::Mat& depth_m, const PinholeCam
 }
 
 }  // namespace
-
-const char* ToString(CentreLinePixels pixels) {
-  return pixels == CentreLinePixels::kAll ? "all" : "diver_mask";
-}
-
-Status ParseCentreLinePixels(const std::string& name, CentreLinePixels* pixels) {
-  for (CentreLinePixels p : {CentreLinePixels::kAll, CentreLinePixels::kDiverMask}) {
-    if (name == ToString(p)) {
-      *pixels = p;
-      return Status::Ok();
-    }
-  }
-  return Status::Error("unknown centre_line_pixels '" + name + "' (all, diver_mask)");
-}
 
 int CentreLineMean(const cv::Mat& depth_m, const PinholeCamera& camera, const SE3d& T_W_C,
                    const BoundingBox& box, double max_depth_m, double surface_to_centre_m,

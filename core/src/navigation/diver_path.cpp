@@ -3,41 +3,21 @@
 #include <algorithm>
 #include <cmath>
 
+#include "reefmap/core/option_checks.h"
+
 namespace reefmap {
-
-const char* ToString(DiverPathKind kind) {
-  switch (kind) {
-    case DiverPathKind::kSinusoid:
-      return "sinusoid";
-    case DiverPathKind::kWaypoints:
-      return "waypoints";
-  }
-  return "unknown";
-}
-
-Status ParseDiverPathKind(const std::string& name, DiverPathKind* kind) {
-  for (DiverPathKind k : {DiverPathKind::kSinusoid, DiverPathKind::kWaypoints}) {
-    if (name == ToString(k)) {
-      *kind = k;
-      return Status::Ok();
-    }
-  }
-  return Status::Error("unknown diver path kind '" + name + "' (expected sinusoid or waypoints)");
-}
 
 Status DiverPathOptions::Validate() const {
   if (!std::isfinite(amplitude_m)) return Status::Error("amplitude_m must be finite");
   if (!std::isfinite(angular_frequency_radpm))
     return Status::Error("angular_frequency_radpm must be finite");
   if (!start_xy_m.allFinite()) return Status::Error("start_xy_m must be finite");
-  if (!(std::isfinite(speed_mps) && speed_mps >= 0.0))
-    return Status::Error("speed_mps must be finite and >= 0");
+  REEFMAP_RETURN_IF_ERROR(NonNegative(speed_mps, "speed_mps"));
   if (!(std::isfinite(height_above_terrain_m) && height_above_terrain_m > 0.0))
     return Status::Error(
         "height_above_terrain_m must be > 0 (the diver must stay above the "
         "terrain)");
-  if (!(std::isfinite(max_duration_s) && max_duration_s > 0.0))
-    return Status::Error("max_duration_s must be > 0");
+  REEFMAP_RETURN_IF_ERROR(Positive(max_duration_s, "max_duration_s"));
   if (kind == DiverPathKind::kWaypoints) {
     if (waypoints_xy_m.size() < 2) return Status::Error("waypoints_xy_m needs at least 2 points");
     for (std::size_t i = 0; i < waypoints_xy_m.size(); ++i) {

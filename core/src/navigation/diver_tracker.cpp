@@ -3,43 +3,9 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "reefmap/core/option_checks.h"
+
 namespace reefmap {
-
-const char* ToString(TrackerPreset preset) {
-  switch (preset) {
-    case TrackerPreset::kThesis:
-      return "thesis";
-    case TrackerPreset::kTuned:
-      return "tuned";
-  }
-  return "unknown";
-}
-
-Status ParseTrackerPreset(const std::string& name, TrackerPreset* preset) {
-  for (TrackerPreset p : {TrackerPreset::kThesis, TrackerPreset::kTuned}) {
-    if (name == ToString(p)) {
-      *preset = p;
-      return Status::Ok();
-    }
-  }
-  return Status::Error("unknown tracker preset '" + name + "' (expected thesis or tuned)");
-}
-
-const char* ToString(ProcessNoiseModel model) {
-  return model == ProcessNoiseModel::kDiagonal ? "diagonal" : "white_noise_acceleration";
-}
-
-Status ParseProcessNoiseModel(const std::string& name, ProcessNoiseModel* model) {
-  for (ProcessNoiseModel m :
-       {ProcessNoiseModel::kDiagonal, ProcessNoiseModel::kWhiteNoiseAcceleration}) {
-    if (name == ToString(m)) {
-      *model = m;
-      return Status::Ok();
-    }
-  }
-  return Status::Error("unknown process_noise '" + name +
-                       "' (expected diagonal or white_noise_acceleration)");
-}
 
 DiverTrackerOptions DiverTrackerOptions::ForPreset(TrackerPreset preset) {
   DiverTrackerOptions o;
@@ -54,15 +20,11 @@ DiverTrackerOptions DiverTrackerOptions::ForPreset(TrackerPreset preset) {
 }
 
 Status DiverTrackerOptions::Validate() const {
-  if (!(std::isfinite(dt_s) && dt_s > 0.0)) return Status::Error("dt_s must be > 0");
-  if (!(std::isfinite(process_noise_diagonal) && process_noise_diagonal >= 0.0))
-    return Status::Error("process_noise_diagonal must be finite and >= 0");
-  if (!(std::isfinite(accel_spectral_density_m2ps3) && accel_spectral_density_m2ps3 >= 0.0))
-    return Status::Error("accel_spectral_density_m2ps3 must be finite and >= 0");
-  if (!(std::isfinite(measurement_variance_m2) && measurement_variance_m2 > 0.0))
-    return Status::Error("measurement_variance_m2 must be > 0");
-  if (!(std::isfinite(initial_velocity_variance_m2ps2) && initial_velocity_variance_m2ps2 >= 0.0))
-    return Status::Error("initial_velocity_variance_m2ps2 must be finite and >= 0");
+  REEFMAP_RETURN_IF_ERROR(Positive(dt_s, "dt_s"));
+  REEFMAP_RETURN_IF_ERROR(NonNegative(process_noise_diagonal, "process_noise_diagonal"));
+  REEFMAP_RETURN_IF_ERROR(NonNegative(accel_spectral_density_m2ps3, "accel_spectral_density_m2ps3"));
+  REEFMAP_RETURN_IF_ERROR(Positive(measurement_variance_m2, "measurement_variance_m2"));
+  REEFMAP_RETURN_IF_ERROR(NonNegative(initial_velocity_variance_m2ps2, "initial_velocity_variance_m2ps2"));
   return Status::Ok();
 }
 

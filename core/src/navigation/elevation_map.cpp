@@ -4,12 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "reefmap/core/option_checks.h"
+
 namespace reefmap {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-bool Positive(double v) { return std::isfinite(v) && v > 0.0; }
 
 std::int64_t FloorMod(std::int64_t a, std::int64_t n) {
   const std::int64_t r = a % n;
@@ -17,30 +17,6 @@ std::int64_t FloorMod(std::int64_t a, std::int64_t n) {
 }
 
 }  // namespace
-
-const char* ToString(PointNoiseModel model) {
-  switch (model) {
-    case PointNoiseModel::kKinect:
-      return "kinect";
-    case PointNoiseModel::kStereo:
-      return "stereo";
-    case PointNoiseModel::kConstant:
-      return "constant";
-  }
-  return "unknown";
-}
-
-Status ParsePointNoiseModel(const std::string& name, PointNoiseModel* model) {
-  for (PointNoiseModel m :
-       {PointNoiseModel::kKinect, PointNoiseModel::kStereo, PointNoiseModel::kConstant}) {
-    if (name == ToString(m)) {
-      *model = m;
-      return Status::Ok();
-    }
-  }
-  return Status::Error("unknown depth noise model '" + name +
-                       "' (expected kinect, stereo or constant)");
-}
 
 PointNoiseOptions PointNoiseOptions::Kinect() {
   PointNoiseOptions o;
@@ -55,18 +31,14 @@ PointNoiseOptions PointNoiseOptions::Stereo() {
 }
 
 Status PointNoiseOptions::Validate() const {
-  if (!(std::isfinite(kinect_a_m) && kinect_a_m >= 0.0))
-    return Status::Error("kinect_a_m must be finite and >= 0");
-  if (!(std::isfinite(kinect_b_per_m) && kinect_b_per_m >= 0.0))
-    return Status::Error("kinect_b_per_m must be finite and >= 0");
+  REEFMAP_RETURN_IF_ERROR(NonNegative(kinect_a_m, "kinect_a_m"));
+  REEFMAP_RETURN_IF_ERROR(NonNegative(kinect_b_per_m, "kinect_b_per_m"));
   if (!std::isfinite(kinect_c_m)) return Status::Error("kinect_c_m must be finite");
-  if (!(std::isfinite(kinect_lateral_factor) && kinect_lateral_factor >= 0.0))
-    return Status::Error("kinect_lateral_factor must be finite and >= 0");
-  if (!Positive(stereo_focal_px)) return Status::Error("stereo_focal_px must be > 0");
-  if (!Positive(stereo_baseline_m)) return Status::Error("stereo_baseline_m must be > 0");
-  if (!Positive(stereo_disparity_sigma_px))
-    return Status::Error("stereo_disparity_sigma_px must be > 0");
-  if (!Positive(constant_sigma_m)) return Status::Error("constant_sigma_m must be > 0");
+  REEFMAP_RETURN_IF_ERROR(NonNegative(kinect_lateral_factor, "kinect_lateral_factor"));
+  REEFMAP_RETURN_IF_ERROR(Positive(stereo_focal_px, "stereo_focal_px"));
+  REEFMAP_RETURN_IF_ERROR(Positive(stereo_baseline_m, "stereo_baseline_m"));
+  REEFMAP_RETURN_IF_ERROR(Positive(stereo_disparity_sigma_px, "stereo_disparity_sigma_px"));
+  REEFMAP_RETURN_IF_ERROR(Positive(constant_sigma_m, "constant_sigma_m"));
   return Status::Ok();
 }
 
@@ -96,17 +68,16 @@ double PointNoiseOptions::LateralSigma(double z_m) const {
 }
 
 Status ElevationMapOptions::Validate() const {
-  if (!Positive(resolution_m)) return Status::Error("resolution_m must be > 0");
-  if (!Positive(length_m)) return Status::Error("length_m must be > 0");
+  REEFMAP_RETURN_IF_ERROR(Positive(resolution_m, "resolution_m"));
+  REEFMAP_RETURN_IF_ERROR(Positive(length_m, "length_m"));
   if (length_m / resolution_m < 2.0 || length_m / resolution_m > 1e4)
     return Status::Error("length_m / resolution_m must be in [2, 10000] cells");
-  if (Status s = noise.Validate(); !s) return s.WithContext("noise.");
-  if (!Positive(mahalanobis_gate)) return Status::Error("mahalanobis_gate must be > 0");
-  if (!Positive(min_variance_m2)) return Status::Error("min_variance_m2 must be > 0");
+  REEFMAP_RETURN_IF_ERROR(noise.Validate().WithContext("noise."));
+  REEFMAP_RETURN_IF_ERROR(Positive(mahalanobis_gate, "mahalanobis_gate"));
+  REEFMAP_RETURN_IF_ERROR(Positive(min_variance_m2, "min_variance_m2"));
   if (!(std::isfinite(max_variance_m2) && max_variance_m2 >= min_variance_m2))
     return Status::Error("max_variance_m2 must be finite and >= min_variance_m2");
-  if (!(std::isfinite(multi_height_noise_m2) && multi_height_noise_m2 >= 0.0))
-    return Status::Error("multi_height_noise_m2 must be finite and >= 0");
+  REEFMAP_RETURN_IF_ERROR(NonNegative(multi_height_noise_m2, "multi_height_noise_m2"));
   return Status::Ok();
 }
 

@@ -5,29 +5,30 @@
 #include <limits>
 #include <sstream>
 
+#include "reefmap/core/option_checks.h"
+
 namespace reefmap {
 
 Status DiverMissionOptions::Validate() const {
   if (!(std::isfinite(dt_s) && dt_s > 0.0))
     return Status::Error("dt_s must be > 0 (got " + std::to_string(dt_s) + ")");
-  if (!(std::isfinite(duration_s) && duration_s > 0.0))
-    return Status::Error("duration_s must be > 0");
+  REEFMAP_RETURN_IF_ERROR(Positive(duration_s, "duration_s"));
   if (!(std::isfinite(metrics_start_s) && metrics_start_s >= 0.0 && metrics_start_s < duration_s))
     return Status::Error("metrics_start_s must be in [0, duration_s)");
   if (!robot_start_W.allFinite()) return Status::Error("robot_start_W must be finite");
   if (!std::isfinite(robot_start_yaw_rad))
     return Status::Error("robot_start_yaw_rad must be finite");
-  if (Status s = diver.Validate(); !s) return s.WithContext("diver.");
+  REEFMAP_RETURN_IF_ERROR(diver.Validate().WithContext("diver."));
   if (diver.max_duration_s < duration_s)
     return Status::Error("diver.max_duration_s must be >= duration_s");
-  if (Status s = elevation_map.Validate(); !s) return s.WithContext("elevation_map.");
-  if (Status s = detector.Validate(); !s) return s.WithContext("detector.");
-  if (Status s = tracker.Validate(); !s) return s.WithContext("tracker.");
+  REEFMAP_RETURN_IF_ERROR(elevation_map.Validate().WithContext("elevation_map."));
+  REEFMAP_RETURN_IF_ERROR(detector.Validate().WithContext("detector."));
+  REEFMAP_RETURN_IF_ERROR(tracker.Validate().WithContext("tracker."));
   if (std::abs(tracker.dt_s - dt_s) > 1e-12)
     return Status::Error("tracker.dt_s must equal dt_s (the filter runs once per control step)");
-  if (Status s = trajectory.Validate(); !s) return s.WithContext("trajectory.");
-  if (Status s = controller.Validate(); !s) return s.WithContext("controller.");
-  if (Status s = vehicle.Validate(); !s) return s.WithContext("vehicle.");
+  REEFMAP_RETURN_IF_ERROR(trajectory.Validate().WithContext("trajectory."));
+  REEFMAP_RETURN_IF_ERROR(controller.Validate().WithContext("controller."));
+  REEFMAP_RETURN_IF_ERROR(vehicle.Validate().WithContext("vehicle."));
   return Status::Ok();
 }
 

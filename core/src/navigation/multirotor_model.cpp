@@ -2,21 +2,19 @@
 
 #include <algorithm>
 
+#include "reefmap/core/option_checks.h"
+
 namespace reefmap {
 
 Status MultirotorModelOptions::Validate() const {
-  if (!(std::isfinite(mass_kg) && mass_kg > 0.0)) return Status::Error("mass_kg must be > 0");
-  if (!(std::isfinite(gravity_mps2) && gravity_mps2 >= 0.0))
-    return Status::Error("gravity_mps2 must be finite and >= 0");
+  REEFMAP_RETURN_IF_ERROR(Positive(mass_kg, "mass_kg"));
+  REEFMAP_RETURN_IF_ERROR(NonNegative(gravity_mps2, "gravity_mps2"));
   if (!drag_Nspm.allFinite() || (drag_Nspm.array() < 0.0).any())
     return Status::Error("drag_Nspm must be finite and >= 0");
-  if (!(std::isfinite(roll_time_constant_s) && roll_time_constant_s > 0.0))
-    return Status::Error("roll_time_constant_s must be > 0");
-  if (!(std::isfinite(pitch_time_constant_s) && pitch_time_constant_s > 0.0))
-    return Status::Error("pitch_time_constant_s must be > 0");
-  if (!(std::isfinite(roll_gain) && roll_gain > 0.0)) return Status::Error("roll_gain must be > 0");
-  if (!(std::isfinite(pitch_gain) && pitch_gain > 0.0))
-    return Status::Error("pitch_gain must be > 0");
+  REEFMAP_RETURN_IF_ERROR(Positive(roll_time_constant_s, "roll_time_constant_s"));
+  REEFMAP_RETURN_IF_ERROR(Positive(pitch_time_constant_s, "pitch_time_constant_s"));
+  REEFMAP_RETURN_IF_ERROR(Positive(roll_gain, "roll_gain"));
+  REEFMAP_RETURN_IF_ERROR(Positive(pitch_gain, "pitch_gain"));
   return Status::Ok();
 }
 

@@ -7,33 +7,15 @@
 #include <cmath>
 #include <limits>
 
+#include "reefmap/core/option_checks.h"
+
 namespace reefmap {
-
-const char* ToString(NmpcJacobian jacobian) {
-  switch (jacobian) {
-    case NmpcJacobian::kAutoDiff:
-      return "autodiff";
-    case NmpcJacobian::kNumericDiff:
-      return "numeric";
-  }
-  return "unknown";
-}
-
-Status ParseNmpcJacobian(const std::string& name, NmpcJacobian* jacobian) {
-  for (NmpcJacobian j : {NmpcJacobian::kAutoDiff, NmpcJacobian::kNumericDiff}) {
-    if (name == ToString(j)) {
-      *jacobian = j;
-      return Status::Ok();
-    }
-  }
-  return Status::Error("unknown NMPC jacobian '" + name + "' (expected autodiff or numeric)");
-}
 
 Status NmpcOptions::Validate() const {
   if (horizon_steps < 1 || horizon_steps > 200)
     return Status::Error("horizon_steps must be in [1, 200]");
-  if (!(std::isfinite(step_s) && step_s > 0.0)) return Status::Error("step_s must be > 0");
-  if (Status s = model.Validate(); !s) return s.WithContext("model.");
+  REEFMAP_RETURN_IF_ERROR(Positive(step_s, "step_s"));
+  REEFMAP_RETURN_IF_ERROR(model.Validate().WithContext("model."));
   if (!state_weights.allFinite() || (state_weights.array() < 0.0).any())
     return Status::Error("state_weights must be finite and >= 0");
   if (!input_weights.allFinite() || (input_weights.array() < 0.0).any())
@@ -44,8 +26,7 @@ Status NmpcOptions::Validate() const {
     return Status::Error("max_roll_rad must be in (0, pi/2)");
   if (!(max_pitch_rad > 0.0 && max_pitch_rad < M_PI / 2))
     return Status::Error("max_pitch_rad must be in (0, pi/2)");
-  if (!(std::isfinite(min_thrust_N) && min_thrust_N >= 0.0))
-    return Status::Error("min_thrust_N must be finite and >= 0");
+  REEFMAP_RETURN_IF_ERROR(NonNegative(min_thrust_N, "min_thrust_N"));
   if (!(std::isfinite(max_thrust_N) && max_thrust_N > min_thrust_N))
     return Status::Error("max_thrust_N must be finite and > min_thrust_N");
   if (max_iterations < 1) return Status::Error("max_iterations must be >= 1");
@@ -172,10 +153,8 @@ NmpcSolution NmpcController::Solve(const MultirotorState& x0, const NmpcReferenc
 }
 
 Status TerrainFollowingReferenceOptions::Validate() const {
-  if (!(std::isfinite(forward_speed_mps) && forward_speed_mps >= 0.0))
-    return Status::Error("forward_speed_mps must be finite and >= 0");
-  if (!(std::isfinite(clearance_m) && clearance_m > 0.0))
-    return Status::Error("clearance_m must be > 0");
+  REEFMAP_RETURN_IF_ERROR(NonNegative(forward_speed_mps, "forward_speed_mps"));
+  REEFMAP_RETURN_IF_ERROR(Positive(clearance_m, "clearance_m"));
   if (!std::isfinite(lateral_offset_m)) return Status::Error("lateral_offset_m must be finite");
   return Status::Ok();
 }

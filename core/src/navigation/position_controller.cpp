@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "reefmap/core/option_checks.h"
+
 namespace reefmap {
 
 Status PositionControllerOptions::Validate() const {
@@ -12,23 +14,8 @@ Status PositionControllerOptions::Validate() const {
   if (!std::isfinite(roll_rad)) return Status::Error("roll_rad must be finite");
   if (!(max_pitch_rad > 0.0 && max_pitch_rad <= M_PI / 2))
     return Status::Error("max_pitch_rad must be in (0, pi/2]");
-  if (!(std::isfinite(min_force_N) && min_force_N > 0.0))
-    return Status::Error("min_force_N must be > 0");
+  REEFMAP_RETURN_IF_ERROR(Positive(min_force_N, "min_force_N"));
   return Status::Ok();
-}
-
-const char* ToString(ThrustSign sign) {
-  return sign == ThrustSign::kEquation36 ? "equation_3_6" : "horizontal_force";
-}
-
-Status ParseThrustSign(const std::string& name, ThrustSign* sign) {
-  for (ThrustSign s : {ThrustSign::kEquation36, ThrustSign::kHorizontalForce}) {
-    if (name == ToString(s)) {
-      *sign = s;
-      return Status::Ok();
-    }
-  }
-  return Status::Error("unknown thrust_sign '" + name + "' (equation_3_6, horizontal_force)");
 }
 
 Eigen::Matrix3d DesiredAttitude(const Eigen::Vector3d& force_W, double thrust_N,

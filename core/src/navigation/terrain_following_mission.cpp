@@ -5,6 +5,8 @@
 #include <limits>
 #include <sstream>
 
+#include "reefmap/core/option_checks.h"
+
 namespace reefmap {
 
 ElevationMapOptions TerrainFollowingMissionOptions::DefaultMap() {
@@ -15,19 +17,17 @@ ElevationMapOptions TerrainFollowingMissionOptions::DefaultMap() {
 }
 
 Status TerrainFollowingMissionOptions::Validate() const {
-  if (!(std::isfinite(duration_s) && duration_s > 0.0))
-    return Status::Error("duration_s must be > 0");
-  if (!(std::isfinite(control_period_s) && control_period_s > 0.0))
-    return Status::Error("control_period_s must be > 0");
+  REEFMAP_RETURN_IF_ERROR(Positive(duration_s, "duration_s"));
+  REEFMAP_RETURN_IF_ERROR(Positive(control_period_s, "control_period_s"));
   if (!(std::isfinite(metrics_start_s) && metrics_start_s >= 0.0 && metrics_start_s < duration_s))
     return Status::Error("metrics_start_s must be in [0, duration_s)");
   if (!start_W.allFinite()) return Status::Error("start_W must be finite");
-  if (Status s = nmpc.Validate(); !s) return s.WithContext("nmpc.");
+  REEFMAP_RETURN_IF_ERROR(nmpc.Validate().WithContext("nmpc."));
   if (std::abs(nmpc.step_s - control_period_s) > 1e-12)
     return Status::Error(
         "nmpc.step_s must equal control_period_s (the warm start shifts by one step)");
-  if (Status s = reference.Validate(); !s) return s.WithContext("reference.");
-  if (Status s = elevation_map.Validate(); !s) return s.WithContext("elevation_map.");
+  REEFMAP_RETURN_IF_ERROR(reference.Validate().WithContext("reference."));
+  REEFMAP_RETURN_IF_ERROR(elevation_map.Validate().WithContext("elevation_map."));
   return Status::Ok();
 }
 

@@ -3,15 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "reefmap/core/option_checks.h"
+
 namespace reefmap {
 
 Status TrajectoryGeneratorOptions::Validate() const {
-  if (!(std::isfinite(target_speed_mps) && target_speed_mps > 0.0))
-    return Status::Error("target_speed_mps must be > 0");
-  if (!(std::isfinite(lookahead_s) && lookahead_s > 0.0))
-    return Status::Error("lookahead_s must be > 0");
-  if (!(std::isfinite(follow_distance_m) && follow_distance_m >= 0.0))
-    return Status::Error("follow_distance_m must be finite and >= 0");
+  REEFMAP_RETURN_IF_ERROR(Positive(target_speed_mps, "target_speed_mps"));
+  REEFMAP_RETURN_IF_ERROR(Positive(lookahead_s, "lookahead_s"));
+  REEFMAP_RETURN_IF_ERROR(NonNegative(follow_distance_m, "follow_distance_m"));
   if (!(std::isfinite(terrain_distance_m) && terrain_distance_m > 0.0))
     return Status::Error("terrain_distance_m must be > 0 (got " +
                          std::to_string(terrain_distance_m) + ")");

@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-namespace reefmap {
-namespace {
-constexpr double kDegToRad = M_PI / 180.0;
-}  // namespace
+#include "reefmap/core/geometry/angles.h"
 
+namespace reefmap {
 Status LoopClosureOptions::Validate() const {
   if (!(max_distance_m > 0.0 && std::isfinite(max_distance_m))) {
     return Status::Error("max_distance_m must be > 0");

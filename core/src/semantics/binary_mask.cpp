@@ -18,8 +18,7 @@ Status BinaryMaskOptions::Validate() const {
 
 Status LabelsFromBinaryMask(const cv::Mat& mask, const BinaryMaskOptions& options,
                             std::size_t frame_index, cv::Mat* labels) {
-  Status s = options.Validate();
-  if (!s.ok()) return s.WithContext("binary_mask.");
+  REEFMAP_RETURN_IF_ERROR(options.Validate().WithContext("binary_mask."));
   if (mask.empty() || (mask.type() != CV_8UC1 && mask.type() != CV_8UC3)) {
     return Status::Error("frame " + std::to_string(frame_index) +
                          ": binary mask must be a non-empty CV_8UC1 or CV_8UC3 image (has " +

@@ -35,8 +35,7 @@ Status ColourThresholdOptions::Validate() const {
 
 Status SegmentByColourThreshold(const cv::Mat& rgb, const ColourThresholdOptions& options,
                                 std::size_t frame_index, cv::Mat* labels) {
-  Status s = options.Validate();
-  if (!s.ok()) return s.WithContext("colour_threshold.");
+  REEFMAP_RETURN_IF_ERROR(options.Validate().WithContext("colour_threshold."));
   if (rgb.empty() || rgb.type() != CV_8UC3) {
     return Status::Error("frame " + std::to_string(frame_index) +
                          ": colour threshold needs a non-empty CV_8UC3 RGB image (has OpenCV " +

@@ -2,10 +2,11 @@
 
 #include <cmath>
 
+#include "reefmap/core/geometry/angles.h"
+
 namespace reefmap {
 namespace {
 
-constexpr float kDegToRad = 3.14159265358979323846f / 180.0f;
 // Below this cosine between the viewing ray and the plane normal the plane is too oblique to
 // intersect reliably; the superpixel's robust mean depth is used instead.
 constexpr float kMinPlaneRayCos = 0.1f;
@@ -52,7 +53,7 @@ void AssociateSurfels(const SurfelMap& map, const SuperpixelImage& image,
   const float fx = static_cast<float>(camera.fx), fy = static_cast<float>(camera.fy);
   const float cx = static_cast<float>(camera.cx), cy = static_cast<float>(camera.cy);
   const float focal_px = std::abs(fx);
-  const float cos_gate = std::cos(options.max_normal_angle_deg * kDegToRad);
+  const float cos_gate = std::cos(options.max_normal_angle_deg * static_cast<float>(kDegToRad));
   const bool check_free_space = options.free_space != FreeSpacePolicy::kIgnore;
   const int w = image.width, h = image.height;
   const std::int32_t* assignment = image.assignment.data();

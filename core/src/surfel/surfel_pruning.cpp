@@ -4,16 +4,6 @@
 
 namespace reefmap {
 
-std::string ToString(PruningRule rule) {
-  return rule == PruningRule::kRarelySeen ? "rarely_seen" : "contradicted";
-}
-
-std::optional<PruningRule> ParsePruningRule(const std::string& name) {
-  if (name == "rarely_seen") return PruningRule::kRarelySeen;
-  if (name == "contradicted") return PruningRule::kContradicted;
-  return std::nullopt;
-}
-
 SurfelPruningOptions SurfelPruningOptions::Wang2019() {
   SurfelPruningOptions o;
   o.rule = PruningRule::kRarelySeen;

@@ -15,34 +15,6 @@
 namespace reefmap {
 namespace fs = std::filesystem;
 
-SequenceFormat ParseSequenceFormat(const std::string& name) {
-  if (name == "auto") return SequenceFormat::kAuto;
-  if (name == "reefmap") return SequenceFormat::kReefmap;
-  if (name == "tum") return SequenceFormat::kTum;
-  if (name == "icl") return SequenceFormat::kIcl;
-  throw InputError("unknown sequence format '" + name + "' (expected auto, reefmap, tum or icl)");
-}
-
-std::string ToString(SequenceFormat format) {
-  switch (format) {
-    case SequenceFormat::kAuto: return "auto";
-    case SequenceFormat::kReefmap: return "reefmap";
-    case SequenceFormat::kTum: return "tum";
-    case SequenceFormat::kIcl: return "icl";
-  }
-  return "?";
-}
-
-PoseSource ParsePoseSource(const std::string& name) {
-  if (name == "groundtruth") return PoseSource::kGroundTruth;
-  if (name == "odometry") return PoseSource::kOdometry;
-  throw InputError("unknown pose source '" + name + "' (expected groundtruth or odometry)");
-}
-
-std::string ToString(PoseSource source) {
-  return source == PoseSource::kGroundTruth ? "groundtruth" : "odometry";
-}
-
 Status SequenceReadOptions::Validate() const {
   if (!(max_association_dt_s > 0.0)) return Status::Error("max_association_dt_s must be positive");
   if (!(pose_interpolation.max_extrapolation_s >= 0.0)) {
@@ -335,7 +307,7 @@ std::unique_ptr<SequenceReader> OpenSequence(const fs::path& folder,
   if (format == SequenceFormat::kAuto) format = DetectSequenceFormat(folder);
   if (options.pose_source == PoseSource::kOdometry && format != SequenceFormat::kReefmap) {
     throw InputError(folder.string() + ": pose source 'odometry' needs a reefmap sequence (this is " +
-                     ToString(format) + ", which has only its ground-truth trajectory)");
+                     EnumName(format) + ", which has only its ground-truth trajectory)");
   }
   switch (format) {
     case SequenceFormat::kReefmap:

@@ -5,25 +5,12 @@
 #include <utility>
 
 #include "reefmap/core/frame.h"
+#include "reefmap/core/option_checks.h"
 
 namespace reefmap {
 namespace {
 
 constexpr double kHalfPi = 1.57079632679489661923;
-
-struct ModelName {
-  DepthNoiseModel model;
-  const char* name;
-};
-constexpr ModelName kModelNames[] = {{DepthNoiseModel::kNone, "none"},
-                                     {DepthNoiseModel::kKinect, "kinect"},
-                                     {DepthNoiseModel::kStereo, "stereo"},
-                                     {DepthNoiseModel::kIclNuim, "icl_nuim"}};
-
-Status NonNegative(double v, const char* field) {
-  if (std::isfinite(v) && v >= 0.0) return Status::Ok();
-  return Status::Error(std::string(field) + " must be finite and >= 0");
-}
 
 // Depth at (u, v) by bilinear interpolation; falls back to the nearest pixel next to a hole or
 // an edge of the image, where interpolating would invent surfaces.
@@ -43,22 +30,8 @@ float SampleBilinear(const cv::Mat& depth, double u, double v) {
 
 }  // namespace
 
-const char* DepthNoiseModelName(DepthNoiseModel model) {
-  for (const ModelName& m : kModelNames) {
-    if (m.model == model) return m.name;
-  }
-  return "unknown";
-}
-
-std::optional<DepthNoiseModel> ParseDepthNoiseModel(const std::string& name) {
-  for (const ModelName& m : kModelNames) {
-    if (name == m.name) return m.model;
-  }
-  return std::nullopt;
-}
-
 Status DepthNoiseOptions::Validate() const {
-  if (Status s = NonNegative(min_depth_m, "min_depth_m"); !s) return s;
+  REEFMAP_RETURN_IF_ERROR(NonNegative(min_depth_m, "min_depth_m"));
   if (!(max_depth_m > min_depth_m)) return Status::Error("max_depth_m must be greater than min_depth_m");
   if (!(max_incidence_deg > 0.0 && max_incidence_deg <= 90.0)) {
     return Status::Error("max_incidence_deg must lie in (0, 90]");
@@ -69,7 +42,7 @@ Status DepthNoiseOptions::Validate() const {
                           {lateral_angle_px, "lateral_angle_px"},
                           {disparity_sigma_px, "disparity_sigma_px"},
                           {jitter_sigma_px, "jitter_sigma_px"}, {focal_px, "focal_px"}}) {
-    if (Status s = NonNegative(v, field); !s) return s;
+    REEFMAP_RETURN_IF_ERROR(NonNegative(v, field));
   }
   if (!std::isfinite(axial_offset_m)) return Status::Error("axial_offset_m must be finite");
   if (!(baseline_m > 0.0) || !std::isfinite(baseline_m)) {

@@ -26,12 +26,11 @@ DepthNoiseOptions LoadDepthNoisePreset(const std::string& name_or_file) {
   yaml_util::CheckKeys(root, allowed, file, context);
   if (root["model"]) {
     const std::string name = yaml_util::Get<std::string>(root, "model", file, context);
-    const std::optional<DepthNoiseModel> model = ParseDepthNoiseModel(name);
-    if (!model) {
-      throw InputError(yaml_util::Where(file, root["model"]) + ": " + context + "unknown model '" +
-                       name + "' (none, kinect, stereo, icl_nuim)");
+    const Status parsed = ParseEnum(name, &o.model);
+    if (!parsed.ok()) {
+      throw InputError(yaml_util::Where(file, root["model"]) + ": " + context + "model: " +
+                       parsed.message());
     }
-    o.model = *model;
   }
   for (const auto& [key, field] : numbers) *field = yaml_util::GetOr(root, key, *field, file, context);
   o.subpixel_levels = yaml_util::GetOr(root, "subpixel_levels", o.subpixel_levels, file, context);

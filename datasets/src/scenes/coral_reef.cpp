@@ -5,13 +5,13 @@
 
 #include "reefmap/datasets/scenes/primitives.h"
 #include "reefmap/datasets/scenes/scene_classes.h"
+#include "reefmap/core/geometry/angles.h"
 #include "procedural_noise.h"
 #include "scene_validation.h"
 
 namespace reefmap {
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 class ReefTerrain {
  public:

@@ -1,13 +1,13 @@
 #include "reefmap/datasets/scenes/diver.h"
 
+#include "reefmap/core/option_checks.h"
 #include "reefmap/datasets/scenes/primitives.h"
 #include "reefmap/datasets/scenes/scene_classes.h"
-#include "scene_validation.h"
 
 namespace reefmap {
 
 Status DiverOptions::Validate() const {
-  REEFMAP_RETURN_IF_ERROR(scene_checks::Positive(height_m, "height_m"));
+  REEFMAP_RETURN_IF_ERROR(Positive(height_m, "height_m"));
   if (instance_id == kNoInstanceId) return Status::Error("instance_id must be non-zero");
   if (segments < 6) return Status::Error("segments must be >= 6");
   return Status::Ok();

@@ -7,13 +7,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "reefmap/eval/plot/canvas.h"
+#include "reefmap/core/geometry/angles.h"
 
 namespace reefmap {
 namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
 
 bool FiniteVector(const Eigen::Vector3f& v) { return v.allFinite(); }
 

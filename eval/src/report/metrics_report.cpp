@@ -157,7 +157,7 @@ json ToJson(const RuntimeResult& r) {
 json ToJson(const AteResult& r) {
   const std::array<double, 7> tum = ToTum(r.T_gt_est);
   return {{"num_pairs", r.num_pairs},
-          {"alignment", TrajectoryAlignmentName(r.alignment)},
+          {"alignment", EnumName(r.alignment)},
           {"scale", r.scale},
           {"T_gt_est_tum", tum},
           {"translation_error_m", ToJson(r.translation_error_m)}};

@@ -145,7 +145,7 @@ RpeResult ComputeRpe(const std::vector<StampedPose>& ground_truth,
   }
   if (index_pairs.empty()) {
     throw InputError("RPE: no pose pair " + std::to_string(options.delta) + " " +
-                     RpeDeltaUnitName(options.delta_unit) + " apart among " + std::to_string(n) +
+                     EnumName(options.delta_unit) + " apart among " + std::to_string(n) +
                      " associated poses (" + std::to_string(estimate.size()) + " estimated, " +
                      std::to_string(ground_truth.size()) + " ground truth)");
   }

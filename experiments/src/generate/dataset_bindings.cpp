@@ -153,13 +153,7 @@ void Bind(FieldBinder& b, CameraNoiseOptions& o) {
 }
 
 void Bind(FieldBinder& b, DepthNoiseOptions& o) {
-  b.Enum(
-      "model", o.model, [](DepthNoiseModel m) { return std::string(DepthNoiseModelName(m)); },
-      [](const std::string& name) {
-        const std::optional<DepthNoiseModel> m = ParseDepthNoiseModel(name);
-        if (!m) throw InputError("unknown model '" + name + "' (none, kinect, stereo, icl_nuim)");
-        return *m;
-      });
+  b.Enum("model", o.model);
   b.Field("min_depth_m", o.min_depth_m);
   b.Field("max_depth_m", o.max_depth_m);
   b.Field("max_incidence_deg", o.max_incidence_deg);

@@ -8,14 +8,6 @@
 
 namespace reefmap {
 
-FramePanel ParseFramePanel(const std::string& name) {
-  if (name == "rgb") return FramePanel::kRgb;
-  if (name == "superpixels") return FramePanel::kSuperpixels;
-  if (name == "mask") return FramePanel::kMask;
-  if (name == "segmented") return FramePanel::kSegmented;
-  throw InputError("panel '" + name + "': expected rgb, superpixels, mask or segmented");
-}
-
 cv::Mat SuperpixelBoundaries(const std::vector<std::int32_t>& assignment, int width, int height,
                              int scale) {
   cv::Mat out(height * scale, width * scale, CV_8UC1, cv::Scalar(0));
@@ -59,7 +51,7 @@ cv::Mat MakeFramePanel(const Frame& frame, const PinholeCamera& camera, const Cl
   segmented.labels = frame.labels.clone();
   ApplySegmentationSource(options.segmentation, &segmented).WithContext(where + ": ").ThrowIfError();
   if (segmented.labels.empty()) {
-    throw InputError(where + ": the segmentation source '" + ToString(options.segmentation.source) +
+    throw InputError(where + ": the segmentation source '" + EnumName(options.segmentation.source) +
                      "' gives no labels");
   }
   cv::Mat labels;

@@ -24,16 +24,6 @@ using yaml_where::ThrowIfInvalid;
 using yaml_where::Where;
 constexpr double kPi = 3.14159265358979323846;
 
-struct KindName {
-  TrajectoryKind kind;
-  const char* name;
-};
-constexpr KindName kKindNames[] = {{TrajectoryKind::kLawnmower, "lawnmower"},
-                                   {TrajectoryKind::kOrbit, "orbit"},
-                                   {TrajectoryKind::kLine, "line"},
-                                   {TrajectoryKind::kLoop, "loop"},
-                                   {TrajectoryKind::kTumFile, "tum_file"}};
-
 const std::vector<std::string> kTopLevelKeys = {
     "scene",  "scene_options", "seed",       "camera",      "camera_preset",      "trajectory",
     "render", "camera_noise",  "depth_noise", "pose_drift", "diver",  "segmentation_noise",
@@ -100,9 +90,7 @@ SegmentationNoiseOptions LoadSegmentationNoisePreset(const std::string& name, co
 }
 
 void BindTrajectory(FieldBinder& b, TrajectorySpec& t) {
-  b.Enum(
-      "type", t.kind, [](TrajectoryKind k) { return std::string(TrajectoryKindName(k)); },
-      ParseTrajectoryKind);
+  b.Enum("type", t.kind);
   b.Field("frames", t.frames);
   if (t.kind == TrajectoryKind::kTumFile) {
     std::string file = t.tum_file.string();
@@ -197,22 +185,6 @@ Trajectory MakeScriptedPath(const TrajectorySpec& spec) {
 
 }  // namespace
 
-const char* TrajectoryKindName(TrajectoryKind kind) {
-  for (const KindName& k : kKindNames) {
-    if (k.kind == kind) return k.name;
-  }
-  return "unknown";
-}
-
-TrajectoryKind ParseTrajectoryKind(const std::string& name) {
-  std::string known;
-  for (const KindName& k : kKindNames) {
-    if (name == k.name) return k.kind;
-    known += (known.empty() ? "" : ", ") + std::string(k.name);
-  }
-  throw InputError("unknown trajectory type '" + name + "' (known: " + known + ")");
-}
-
 Trajectory MakeTrajectory(const TrajectorySpec& spec) {
   const std::size_t max_frames = CurrentResourceLimits().max_generated_frames;
   const std::string hint = " (limit max_generated_frames = " + std::to_string(max_frames) +
@@ -224,7 +196,7 @@ Trajectory MakeTrajectory(const TrajectorySpec& spec) {
     // The path's own sampling: length / speed × rate poses, checked before they are made.
     const double poses = PathLength(spec) / spec.timing.speed_mps * spec.timing.frame_rate_hz + 1.0;
     if (!(poses <= static_cast<double>(max_frames))) {
-      throw InputError("trajectory: the " + std::string(TrajectoryKindName(spec.kind)) +
+      throw InputError("trajectory: the " + std::string(EnumName(spec.kind)) +
                        " path at speed_mps " + std::to_string(spec.timing.speed_mps) + " and rate_hz " +
                        std::to_string(spec.timing.frame_rate_hz) + " has about " +
                        std::to_string(poses) + " poses, above the limit" + hint);
@@ -246,7 +218,7 @@ Trajectory MakeTrajectory(const TrajectorySpec& spec) {
   if (spec.frames > 0) {
     if (path.size() < static_cast<std::size_t>(spec.frames)) {
       throw InputError("trajectory.frames is " + std::to_string(spec.frames) + " but the " +
-                       TrajectoryKindName(spec.kind) + " trajectory has only " +
+                       EnumName(spec.kind) + " trajectory has only " +
                        std::to_string(path.size()) + " poses");
     }
     path.resize(static_cast<std::size_t>(spec.frames));

@@ -13,17 +13,6 @@ void BindU32(FieldBinder& b, const char* name, std::uint32_t& value) {
   value = static_cast<std::uint32_t>(wide);
 }
 
-template <typename E, typename Parse>
-void BindOptionalEnum(FieldBinder& b, const char* field, E& value, Parse parse,
-                      const char* choices) {
-  b.Enum(field, value, [](E v) { return ToString(v); },
-         [&](const std::string& text) {
-           const auto parsed = parse(text);
-           if (!parsed) throw InputError("unknown value '" + text + "' (expected " + choices + ")");
-           return *parsed;
-         });
-}
-
 }  // namespace
 
 void Bind(FieldBinder& b, SlicOptions& o) {
@@ -52,9 +41,8 @@ void Bind(FieldBinder& b, SurfelFusionOptions& o) {
   b.Field("baseline_m", o.baseline_m);
   b.Field("min_depth_tolerance_m", o.min_depth_tolerance_m);
   b.Field("max_normal_angle_deg", o.max_normal_angle_deg);
-  BindOptionalEnum(b, "weight", o.weight, ParseFusionWeight, "inverse_square_depth or unit");
-  BindOptionalEnum(b, "free_space", o.free_space, ParseFreeSpacePolicy,
-                   "remove, down_weight or ignore");
+  b.Enum("weight", o.weight);
+  b.Enum("free_space", o.free_space);
   b.Field("free_space_tolerance_factor", o.free_space_tolerance_factor);
   b.Field("free_space_down_weight_factor", o.free_space_down_weight_factor);
 }
@@ -68,7 +56,7 @@ void Bind(FieldBinder& b, SurfelPruningOptions& o) {
   } else if (preset != "none") {
     b.Fail("preset", "unknown preset '" + preset + "' (expected none or wang2019)");
   }
-  BindOptionalEnum(b, "rule", o.rule, ParsePruningRule, "rarely_seen or contradicted");
+  b.Enum("rule", o.rule);
   BindU32(b, "min_observations", o.min_observations);
   BindU32(b, "window_keyframes", o.window_keyframes);
   BindU32(b, "min_contradictions", o.min_contradictions);
@@ -127,8 +115,7 @@ void Bind(FieldBinder& b, SurfelMapperOptions& o) {
 
 void Bind(FieldBinder& b, PixelSurfelMapperOptions& o) {
   b.Field("pixel_stride", o.pixel_stride);
-  BindOptionalEnum(b, "position", o.position, ParsePixelSurfelPosition,
-                   "centre_pixel or valid_mean");
+  b.Enum("position", o.position);
   b.Field("min_valid_fraction", o.min_valid_fraction);
   b.Field("max_depth_step_ratio", o.max_depth_step_ratio);
   b.Field("min_view_cos", o.min_view_cos);
@@ -137,19 +124,18 @@ void Bind(FieldBinder& b, PixelSurfelMapperOptions& o) {
 }
 
 void Bind(FieldBinder& b, SemanticOptions& o) {
-  BindEnum(b, "model", o.model, FusionModelName, ParseFusionModel);
+  b.Enum("model", o.model);
   b.Field("num_classes", o.num_classes);
   b.Field("binary_class_index", o.binary_class_index);
   b.Field("binary_rest_index", o.binary_rest_index);
-  BindEnum(b, "histogram_policy", o.histogram_policy, HistogramPolicyName, ParseHistogramPolicy);
+  b.Enum("histogram_policy", o.histogram_policy);
   b.Field("p_hit", o.p_hit);
   b.Field("p_miss", o.p_miss);
-  BindEnum(b, "ism_log_odds", o.ism_log_odds, IsmLogOddsName, ParseIsmLogOdds);
+  b.Enum("ism_log_odds", o.ism_log_odds);
   b.Field("prior_log_odds", o.prior_log_odds);
   b.Field("min_log_odds", o.min_log_odds);
   b.Field("max_log_odds", o.max_log_odds);
-  BindEnum(b, "bayesian_likelihood", o.bayesian_likelihood, BayesianLikelihoodName,
-           ParseBayesianLikelihood);
+  b.Enum("bayesian_likelihood", o.bayesian_likelihood);
   b.Field("min_likelihood", o.min_likelihood);
 }
 
@@ -170,7 +156,7 @@ void Bind(FieldBinder& b, VoxelMapperOptions& o) {
   b.Field("voxel_size_m", o.voxel_size_m);
   b.Field("truncation_distance_m", o.truncation_distance_m);
   b.Field("max_weight", o.max_weight);
-  BindEnum(b, "weighting", o.weighting, TsdfWeightingName, ParseTsdfWeighting);
+  b.Enum("weighting", o.weighting);
   b.Field("min_depth_m", o.min_depth_m);
   b.Field("max_depth_m", o.max_depth_m);
   b.Field("allocation_pixel_stride", o.allocation_pixel_stride);

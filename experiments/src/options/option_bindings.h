@@ -30,15 +30,4 @@ void Bind(FieldBinder& b, VoxelMapperOptions& o);
 void Bind(FieldBinder& b, Open3DTsdfMapperOptions& o);
 #endif
 
-// Enums whose parser returns a Status (name → value) and whose names come from `name_of`.
-template <typename E, typename NameOf, typename Parse>
-void BindEnum(FieldBinder& b, const char* field, E& value, NameOf name_of, Parse parse) {
-  b.Enum(field, value, [&](E v) { return std::string(name_of(v)); },
-         [&](const std::string& text) {
-           E parsed = value;
-           parse(text, &parsed).ThrowIfError();
-           return parsed;
-         });
-}
-
 }  // namespace reefmap

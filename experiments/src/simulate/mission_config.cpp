@@ -57,12 +57,10 @@ T Scalar(const YAML::Node& node, const std::string& key, const fs::path& file) {
 
 MissionKind ParseKind(const YAML::Node& node, const fs::path& file) {
   if (!node) throw InputError(file.string() + ": mission is required (diver_following or terrain_following)");
-  const std::string name = Scalar<std::string>(node, "mission", file);
-  for (MissionKind k : {MissionKind::kDiverFollowing, MissionKind::kTerrainFollowing}) {
-    if (name == ToString(k)) return k;
-  }
-  throw InputError(Where(file, node) + ": unknown mission '" + name +
-                   "' (expected diver_following or terrain_following)");
+  MissionKind kind = MissionKind::kDiverFollowing;
+  const Status parsed = ParseEnum(Scalar<std::string>(node, "mission", file), &kind);
+  if (!parsed.ok()) throw InputError(Where(file, node) + ": " + parsed.message());
+  return kind;
 }
 
 // The scene through the generator-spec parser, so scene names and options are checked (and
@@ -87,12 +85,11 @@ MissionSequenceSpec ReadSequence(const YAML::Node& block, const MissionConfig& c
     if (key == "rate_hz") {
       s.rate_hz = Scalar<double>(kv.second, "sequence.rate_hz", c.file);
     } else if (key == "view") {
-      const std::string view = Scalar<std::string>(kv.second, "sequence.view", c.file);
-      if (view != "downward" && view != "forward") {
-        throw InputError(Where(c.file, kv.second) + ": sequence.view '" + view +
-                         "' must be downward or forward");
+      const Status parsed =
+          ParseEnum(Scalar<std::string>(kv.second, "sequence.view", c.file), &s.view);
+      if (!parsed.ok()) {
+        throw InputError(Where(c.file, kv.second) + ": sequence.view: " + parsed.message());
       }
-      s.view = view == "forward" ? SequenceView::kForward : SequenceView::kDownward;
       if (s.view == SequenceView::kForward && c.kind != MissionKind::kDiverFollowing) {
         throw InputError(Where(c.file, kv.second) +
                          ": sequence.view: forward needs a diver_following mission (terrain "
@@ -116,10 +113,6 @@ MissionSequenceSpec ReadSequence(const YAML::Node& block, const MissionConfig& c
 
 }  // namespace
 
-const char* ToString(MissionKind kind) {
-  return kind == MissionKind::kDiverFollowing ? "diver_following" : "terrain_following";
-}
-
 MissionConfig LoadMissionConfig(const fs::path& file, std::optional<std::uint64_t> seed) {
   if (!fs::is_regular_file(file)) throw InputError(file.string() + ": mission file not found");
   YAML::Node root = LoadYamlFileStrict(file);
@@ -134,7 +127,7 @@ MissionConfig LoadMissionConfig(const fs::path& file, std::optional<std::uint64_
   c.seed = root["seed"] ? Scalar<std::uint64_t>(root["seed"], "seed", c.file) : 1;
   if (seed) c.seed = *seed;
   YAML::Node& r = c.resolved;
-  r["mission"] = ToString(c.kind);
+  r["mission"] = EnumName(c.kind);
   r["seed"] = c.seed;
   ReadScene(root, &c);
   r["scene"] = c.scene_name;
@@ -164,9 +157,9 @@ MissionConfig LoadMissionConfig(const fs::path& file, std::optional<std::uint64_
     TrackerPreset preset = TrackerPreset::kTuned;
     if (root["tracker_preset"]) {
       const std::string name = Scalar<std::string>(root["tracker_preset"], "tracker_preset", c.file);
-      ThrowIfInvalid(ParseTrackerPreset(name, &preset), c.file, root["tracker_preset"], "tracker_preset: ");
+      ThrowIfInvalid(ParseEnum(name, &preset), c.file, root["tracker_preset"], "tracker_preset: ");
     }
-    r["tracker_preset"] = ToString(preset);
+    r["tracker_preset"] = EnumName(preset);
     DiverMissionOptions& o = c.diver_mission;
     o.tracker = DiverTrackerOptions::ForPreset(preset);
     // Scene coordinates: the seabed near z = 0, so start 3 m above it (the thesis starts 3 m
@@ -207,7 +200,7 @@ MissionConfig LoadMissionConfig(const fs::path& file, std::optional<std::uint64_
     }
     YAML::Node seq = YAML::Clone(c.sequence->generator);
     seq["rate_hz"] = c.sequence->rate_hz;
-    seq["view"] = c.sequence->view == SequenceView::kForward ? "forward" : "downward";
+    seq["view"] = EnumName(c.sequence->view);
     r["sequence"] = seq;
   }
   return c;

@@ -2,8 +2,10 @@
 
 #include <cmath>
 
-#include "options/option_bindings.h"  // BindEnum
+#include "options/option_bindings.h"
 #include "reefmap/experiments/generate/dataset_bindings.h"
+
+#include "reefmap/core/geometry/angles.h"
 
 namespace reefmap {
 namespace {
@@ -18,13 +20,11 @@ void BindVector(FieldBinder& b, const char* name, Eigen::Matrix<double, N, 1>& v
   for (int i = 0; i < N; ++i) value[i] = v[i];
 }
 
-constexpr double kDegToRad = M_PI / 180.0;
 
 }  // namespace
 
 void Bind(FieldBinder& b, PointNoiseOptions& o) {
-  BindEnum(b, "model", o.model, [](PointNoiseModel m) { return ToString(m); },
-           ParsePointNoiseModel);
+  b.Enum("model", o.model);
   b.Field("kinect_a_m", o.kinect_a_m);
   b.Field("kinect_b_per_m", o.kinect_b_per_m);
   b.Field("kinect_c_m", o.kinect_c_m);
@@ -46,7 +46,7 @@ void Bind(FieldBinder& b, ElevationMapOptions& o) {
 }
 
 void Bind(FieldBinder& b, DiverPathOptions& o) {
-  BindEnum(b, "kind", o.kind, [](DiverPathKind k) { return ToString(k); }, ParseDiverPathKind);
+  b.Enum("kind", o.kind);
   b.Field("amplitude_m", o.amplitude_m);
   b.Field("angular_frequency_radpm", o.angular_frequency_radpm);
   BindVector<2>(b, "start_xy_m", o.start_xy_m);
@@ -71,14 +71,12 @@ void Bind(FieldBinder& b, DiverDetectorOptions& o) {
   b.Field("false_positive_max_size_px", o.false_positive_max_size_px);
   b.Field("max_depth_m", o.max_depth_m);
   b.Field("surface_to_centre_m", o.surface_to_centre_m);
-  BindEnum(b, "centre_line_pixels", o.centre_line_pixels,
-           [](CentreLinePixels p) { return ToString(p); }, ParseCentreLinePixels);
+  b.Enum("centre_line_pixels", o.centre_line_pixels);
 }
 
 void Bind(FieldBinder& b, DiverTrackerOptions& o) {
   b.Field("dt_s", o.dt_s);
-  BindEnum(b, "process_noise", o.process_noise, [](ProcessNoiseModel m) { return ToString(m); },
-           ParseProcessNoiseModel);
+  b.Enum("process_noise", o.process_noise);
   b.Field("process_noise_diagonal", o.process_noise_diagonal);
   b.Field("accel_spectral_density_m2ps3", o.accel_spectral_density_m2ps3);
   b.Field("measurement_variance_m2", o.measurement_variance_m2);
@@ -100,8 +98,7 @@ void Bind(FieldBinder& b, PositionControllerOptions& o) {
   b.Field("max_pitch_rad", o.max_pitch_rad);
   b.Field("heading_aligned_roll_reference", o.heading_aligned_roll_reference);
   b.Field("min_force_N", o.min_force_N);
-  BindEnum(b, "thrust_sign", o.thrust_sign, [](ThrustSign t) { return ToString(t); },
-           ParseThrustSign);
+  b.Enum("thrust_sign", o.thrust_sign);
 }
 
 void Bind(FieldBinder& b, AuvModelOptions& o) {
@@ -153,8 +150,7 @@ void Bind(FieldBinder& b, NmpcOptions& o) {
   b.Field("min_thrust_N", o.min_thrust_N);
   b.Field("max_thrust_N", o.max_thrust_N);
   b.Field("max_iterations", o.max_iterations);
-  BindEnum(b, "jacobian", o.jacobian, [](NmpcJacobian j) { return ToString(j); },
-           ParseNmpcJacobian);
+  b.Enum("jacobian", o.jacobian);
 }
 
 void Bind(FieldBinder& b, TerrainFollowingReferenceOptions& o) {

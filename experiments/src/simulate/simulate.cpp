@@ -350,7 +350,7 @@ void RunTerrain(const MissionConfig& c, const fs::path& dir, SimulateSummary* su
 
 void WriteMetrics(const MissionConfig& c, const SimulateSummary& s, const fs::path& file) {
   nlohmann::json j;
-  j["mission"] = ToString(c.kind);
+  j["mission"] = EnumName(c.kind);
   j["config"] = c.name;
   j["seed"] = c.seed;
   for (const auto& [name, value] : s.metrics) {

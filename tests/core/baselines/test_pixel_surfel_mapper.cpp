@@ -98,7 +98,7 @@ TEST(PixelSurfelMapper, FrontoParallelPlaneGivesSurfelsOnThePlaneWithNormalsWith
   const PinholeCamera camera = PlaneCamera();
   for (int stride : {1, 2, 3, 4, 5, 8}) {
     for (auto position : {PixelSurfelPosition::kCentrePixel, PixelSurfelPosition::kValidMean}) {
-      SCOPED_TRACE("stride " + std::to_string(stride) + " " + ToString(position));
+      SCOPED_TRACE("stride " + std::to_string(stride) + " " + EnumName(position));
       PixelSurfelMapper mapper(camera, TwoClasses(), WithStride(stride, position));
       for (int i = 0; i < 3; ++i) {
         const IntegrateResult r = mapper.Integrate(FrontoPlane(camera, 1.25, std::size_t(i)));
@@ -252,7 +252,7 @@ TEST(PixelSurfelMapper, DepthStepInsideABlockRejectsItAndBlocksBesideItStayFlat)
 TEST(PixelSurfelMapper, SameViewFusedNTimesKeepsTheCountAndCountsN) {
   const PinholeCamera camera = PlaneCamera();
   for (auto position : {PixelSurfelPosition::kCentrePixel, PixelSurfelPosition::kValidMean}) {
-    SCOPED_TRACE(ToString(position));
+    SCOPED_TRACE(EnumName(position));
     PixelSurfelMapper mapper(camera, TwoClasses(), WithStride(4, position));
     const Frame frame = PlaneFrame(camera, 1);  // a posed frame of the shared plane scene
     const int n = 8;
@@ -322,10 +322,12 @@ TEST(PixelSurfelMapper, InvalidOptionsNameTheField) {
   o = {};
   o.surfel.fusion.max_depth_m = -1.0f;
   ExpectInputError([&] { make(o); }, {"fusion."});
-  EXPECT_EQ(ParsePixelSurfelPosition("valid_mean"), PixelSurfelPosition::kValidMean);
-  EXPECT_EQ(ParsePixelSurfelPosition(ToString(PixelSurfelPosition::kCentrePixel)),
-            PixelSurfelPosition::kCentrePixel);
-  EXPECT_FALSE(ParsePixelSurfelPosition("centre").has_value());
+  PixelSurfelPosition position = PixelSurfelPosition::kCentrePixel;
+  EXPECT_TRUE(ParseEnum("valid_mean", &position).ok());
+  EXPECT_EQ(position, PixelSurfelPosition::kValidMean);
+  EXPECT_TRUE(ParseEnum(EnumName(PixelSurfelPosition::kCentrePixel), &position).ok());
+  EXPECT_EQ(position, PixelSurfelPosition::kCentrePixel);
+  EXPECT_FALSE(ParseEnum("centre", &position).ok());
 }
 
 }  // namespace

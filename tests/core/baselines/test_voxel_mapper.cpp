@@ -71,7 +71,7 @@ TEST(VoxelMapper, MatchesDenseReferenceTsdfForBothWeightings) {
   std::vector<Frame> frames;
   for (int i = 0; i < 3; ++i) frames.push_back(PlaneFrame(camera, i));
   for (TsdfWeighting weighting : {TsdfWeighting::kConstant, TsdfWeighting::kInverseSquareDepth}) {
-    SCOPED_TRACE(TsdfWeightingName(weighting));
+    SCOPED_TRACE(EnumName(weighting));
     VoxelMapperOptions o = PlaneOptions();
     o.weighting = weighting;
     o.max_weight = 2.5f;  // reached after three constant-weight frames: saturation is tested too
@@ -168,7 +168,7 @@ TEST(VoxelMapper, EveryFusionModelLabelsTheHalvesOfThePlane) {
   const PinholeCamera camera = PlaneCamera();
   for (FusionModel model : {FusionModel::kBinaryLogOdds, FusionModel::kMulticlassLogOdds,
                             FusionModel::kBayesian, FusionModel::kMajority}) {
-    SCOPED_TRACE(FusionModelName(model));
+    SCOPED_TRACE(EnumName(model));
     VoxelMapperOptions o = PlaneOptions();
     o.semantics.model = model;
     VoxelMapper mapper(camera, TwoClasses(), o);
@@ -231,11 +231,11 @@ TEST(VoxelMapper, LabelOutsideTheClassListIsRejectedNamingFrameAndPixel) {
 TEST(TsdfWeighting, NamesRoundTripAndUnknownNamesAreErrors) {
   for (TsdfWeighting w : {TsdfWeighting::kConstant, TsdfWeighting::kInverseSquareDepth}) {
     TsdfWeighting parsed = TsdfWeighting::kConstant;
-    ASSERT_TRUE(ParseTsdfWeighting(TsdfWeightingName(w), &parsed).ok());
+    ASSERT_TRUE(ParseEnum(EnumName(w), &parsed).ok());
     EXPECT_EQ(parsed, w);
   }
   TsdfWeighting parsed;
-  const Status s = ParseTsdfWeighting("linear", &parsed);
+  const Status s = ParseEnum("linear", &parsed);
   ASSERT_FALSE(s.ok());
   ExpectContains(s.message(), "linear");
   ExpectContains(s.message(), "inverse_square_depth");

@@ -144,9 +144,9 @@ TEST(PositionController, HorizontalForceSignBacksOffWithoutTurningRound) {
                 .norm(),
             1e-12);
   ThrustSign parsed;
-  EXPECT_TRUE(ParseThrustSign("equation_3_6", &parsed).ok());
+  EXPECT_TRUE(ParseEnum("equation_3_6", &parsed).ok());
   EXPECT_EQ(parsed, ThrustSign::kEquation36);
-  EXPECT_FALSE(ParseThrustSign("up", &parsed).ok());
+  EXPECT_FALSE(ParseEnum("up", &parsed).ok());
 }
 
 TEST(PositionController, LiteralEq37AndNegativeThrustFlipB1) {

@@ -87,9 +87,9 @@ TEST(DiverDetector, DiverMaskDropsBackgroundOnTheCentreLinesTheThesisKeepsIt) {
   EXPECT_NEAR(mask.p_W.z(), 3.0, 1e-6);      // only diver depths
   EXPECT_GT(all.p_W.z(), 3.0 + 0.5 * 5.0);   // mostly background: pulled towards 8 m
   CentreLinePixels parsed;
-  EXPECT_TRUE(ParseCentreLinePixels("all", &parsed).ok());
+  EXPECT_TRUE(ParseEnum("all", &parsed).ok());
   EXPECT_EQ(parsed, CentreLinePixels::kAll);
-  EXPECT_FALSE(ParseCentreLinePixels("median", &parsed).ok());
+  EXPECT_FALSE(ParseEnum("median", &parsed).ok());
 }
 
 TEST(DiverDetector, TooFewPixelsIsNoDetection) {

@@ -61,9 +61,9 @@ TEST(DiverPath, OptionsRejectImpossibleValues) {
   o.waypoints_xy_m = {Eigen::Vector2d(0, 0)};
   EXPECT_NE(o.Validate().message().find("waypoints_xy_m"), std::string::npos);
   DiverPathKind k;
-  EXPECT_TRUE(ParseDiverPathKind("waypoints", &k).ok());
+  EXPECT_TRUE(ParseEnum("waypoints", &k).ok());
   EXPECT_EQ(k, DiverPathKind::kWaypoints);
-  EXPECT_FALSE(ParseDiverPathKind("spiral", &k).ok());
+  EXPECT_FALSE(ParseEnum("spiral", &k).ok());
 }
 
 }  // namespace

@@ -183,11 +183,11 @@ TEST(DiverTracker, TunedDefaultTracksMovingDiverThroughBlindPeriods) {
 
 TEST(DiverTracker, PresetNamesRoundTripAndOptionsValidate) {
   TrackerPreset p;
-  ASSERT_TRUE(ParseTrackerPreset("thesis", &p).ok());
+  ASSERT_TRUE(ParseEnum("thesis", &p).ok());
   EXPECT_EQ(p, TrackerPreset::kThesis);
-  ASSERT_TRUE(ParseTrackerPreset(ToString(TrackerPreset::kTuned), &p).ok());
+  ASSERT_TRUE(ParseEnum(EnumName(TrackerPreset::kTuned), &p).ok());
   EXPECT_EQ(p, TrackerPreset::kTuned);
-  EXPECT_FALSE(ParseTrackerPreset("kalman", &p).ok());
+  EXPECT_FALSE(ParseEnum("kalman", &p).ok());
   const DiverTrackerOptions thesis = DiverTrackerOptions::ForPreset(TrackerPreset::kThesis);
   EXPECT_EQ(thesis.measurement_variance_m2, 1.0);
   EXPECT_EQ(thesis.process_noise_diagonal, 1e-13);

@@ -189,11 +189,11 @@ TEST(ElevationMap, OptionsValidateNameTheField) {
   o.max_variance_m2 = o.min_variance_m2 / 2;
   EXPECT_NE(o.Validate().message().find("max_variance_m2"), std::string::npos);
   PointNoiseModel m;
-  EXPECT_TRUE(ParsePointNoiseModel("kinect", &m).ok());
+  EXPECT_TRUE(ParseEnum("kinect", &m).ok());
   EXPECT_EQ(m, PointNoiseModel::kKinect);
-  EXPECT_TRUE(ParsePointNoiseModel(ToString(PointNoiseModel::kStereo), &m).ok());
+  EXPECT_TRUE(ParseEnum(EnumName(PointNoiseModel::kStereo), &m).ok());
   EXPECT_EQ(m, PointNoiseModel::kStereo);
-  EXPECT_FALSE(ParsePointNoiseModel("lidar", &m).ok());
+  EXPECT_FALSE(ParseEnum("lidar", &m).ok());
 }
 
 TEST(ElevationMap, StereoNoiseGrowsQuadraticallyWithDepth) {

@@ -162,9 +162,9 @@ TEST(Nmpc, BadOptionsAndReferencesAreReported) {
   short_ref.states.pop_back();
   EXPECT_THROW(nmpc.Solve(MultirotorState::Zero(), short_ref), InputError);
   NmpcJacobian j;
-  EXPECT_TRUE(ParseNmpcJacobian("numeric", &j).ok());
+  EXPECT_TRUE(ParseEnum("numeric", &j).ok());
   EXPECT_EQ(j, NmpcJacobian::kNumericDiff);
-  EXPECT_FALSE(ParseNmpcJacobian("finite", &j).ok());
+  EXPECT_FALSE(ParseEnum("finite", &j).ok());
   TerrainFollowingMissionOptions m;
   m.control_period_s = 0.05;
   EXPECT_NE(m.Validate().message().find("nmpc.step_s"), std::string::npos);

@@ -66,7 +66,7 @@ double FusedAccuracy(SemanticLayer& layer, const Scenario& s) {
                       : label == s.truth[e];
   }
   const double accuracy = double(correct) / kElements;
-  std::printf("%s: %.4f of %d elements correct\n", FusionModelName(layer.options().model),
+  std::printf("%s: %.4f of %d elements correct\n", EnumName(layer.options().model),
               accuracy, kElements);
   return accuracy;
 }
@@ -207,7 +207,7 @@ TEST(FusionAccuracy, CalibratedModelsReach99Percent) {
   const SensorModel calibrated = CalibratedFromHeldOutFrames(117);
   for (FusionModel model : {FusionModel::kMulticlassLogOdds, FusionModel::kBayesian}) {
     SemanticLayer layer(OptionsFor(model, kClasses), calibrated);
-    EXPECT_GE(FusedAccuracy(layer, s), 0.99) << FusionModelName(model);
+    EXPECT_GE(FusedAccuracy(layer, s), 0.99) << EnumName(model);
     ExpectMatchesReference(layer, s);
   }
 }

@@ -17,13 +17,13 @@ TEST(FusionModelNames, RoundTripAndRejectUnknownNames) {
   for (FusionModel m : {FusionModel::kBinaryLogOdds, FusionModel::kMulticlassLogOdds,
                         FusionModel::kBayesian, FusionModel::kMajority}) {
     FusionModel parsed = FusionModel::kMajority == m ? FusionModel::kBayesian : FusionModel::kMajority;
-    ASSERT_TRUE(ParseFusionModel(FusionModelName(m), &parsed).ok());
+    ASSERT_TRUE(ParseEnum(EnumName(m), &parsed).ok());
     EXPECT_EQ(parsed, m);
   }
-  EXPECT_STREQ(FusionModelName(FusionModel::kBinaryLogOdds), "binary_logodds");
-  EXPECT_STREQ(FusionModelName(FusionModel::kMulticlassLogOdds), "multiclass_logodds");
+  EXPECT_STREQ(EnumName(FusionModel::kBinaryLogOdds), "binary_logodds");
+  EXPECT_STREQ(EnumName(FusionModel::kMulticlassLogOdds), "multiclass_logodds");
   FusionModel m = FusionModel::kBayesian;
-  const Status s = ParseFusionModel("binary_log_odds", &m);
+  const Status s = ParseEnum("binary_log_odds", &m);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("'binary_log_odds'"), std::string::npos);
   EXPECT_NE(s.message().find("binary_logodds, multiclass_logodds, bayesian, majority"),
@@ -33,20 +33,22 @@ TEST(FusionModelNames, RoundTripAndRejectUnknownNames) {
 
   for (HistogramPolicy p : {HistogramPolicy::kMajorityLabel, HistogramPolicy::kLabelFraction}) {
     HistogramPolicy parsed{};
-    ASSERT_TRUE(ParseHistogramPolicy(HistogramPolicyName(p), &parsed).ok());
+    ASSERT_TRUE(ParseEnum(EnumName(p), &parsed).ok());
     EXPECT_EQ(parsed, p);
   }
   for (BayesianLikelihood l : {BayesianLikelihood::kMeasurement, BayesianLikelihood::kConfusion}) {
     BayesianLikelihood parsed{};
-    ASSERT_TRUE(ParseBayesianLikelihood(BayesianLikelihoodName(l), &parsed).ok());
+    ASSERT_TRUE(ParseEnum(EnumName(l), &parsed).ok());
     EXPECT_EQ(parsed, l);
   }
   IsmLogOdds preset{};
-  ASSERT_TRUE(ParseIsmLogOdds("thesis_printed", &preset).ok());
+  ASSERT_TRUE(ParseEnum("thesis_printed", &preset).ok());
   EXPECT_EQ(preset, IsmLogOdds::kThesisPrinted);
-  EXPECT_FALSE(ParseHistogramPolicy("mode", nullptr).ok());
-  EXPECT_FALSE(ParseBayesianLikelihood("", nullptr).ok());
-  EXPECT_FALSE(ParseIsmLogOdds("2.994", nullptr).ok());
+  HistogramPolicy policy{};
+  EXPECT_FALSE(ParseEnum("mode", &policy).ok());
+  BayesianLikelihood likelihood{};
+  EXPECT_FALSE(ParseEnum("", &likelihood).ok());
+  EXPECT_FALSE(ParseEnum("2.994", &preset).ok());
 }
 
 TEST(SemanticOptions, ValidateNamesTheOffendingField) {

@@ -286,8 +286,8 @@ TEST(SemanticLayer, MulticlassAndBayesianAgreeOnTheArgmax) {
       if (sorted[0] - sorted[1] < 1e-3) continue;  // tied votes: either label is right
       ++compared;
       const int expected = int(std::max_element(votes.begin(), votes.end()) - votes.begin());
-      ASSERT_EQ(multi_layer.Label(s), expected) << HistogramPolicyName(policy) << " slot " << s;
-      ASSERT_EQ(bayes_layer.Label(s), expected) << HistogramPolicyName(policy) << " slot " << s;
+      ASSERT_EQ(multi_layer.Label(s), expected) << EnumName(policy) << " slot " << s;
+      ASSERT_EQ(bayes_layer.Label(s), expected) << EnumName(policy) << " slot " << s;
     }
     EXPECT_GT(compared, slots / 2);
   }
@@ -329,16 +329,16 @@ TEST(SemanticLayer, ResizeResetAndCopySlots) {
     layer.Resize(4);
     EXPECT_EQ(layer.num_slots(), 4u);
     for (std::size_t i = 0; i < layer.stride(); ++i) {
-      EXPECT_EQ(layer.SlotState(3)[i], prior[i]) << FusionModelName(model);
+      EXPECT_EQ(layer.SlotState(3)[i], prior[i]) << EnumName(model);
     }
-    EXPECT_EQ(layer.Label(0), 1) << FusionModelName(model);
+    EXPECT_EQ(layer.Label(0), 1) << EnumName(model);
     layer.CopySlot(0, 2);
     EXPECT_EQ(layer.NumUpdates(2), 3u);
-    EXPECT_EQ(layer.Probabilities(2), layer.Probabilities(0)) << FusionModelName(model);
+    EXPECT_EQ(layer.Probabilities(2), layer.Probabilities(0)) << EnumName(model);
     layer.ResetSlot(0);
     EXPECT_EQ(layer.NumUpdates(0), 0u);
     for (std::size_t i = 0; i < layer.stride(); ++i) {
-      EXPECT_EQ(layer.SlotState(0)[i], prior[i]) << FusionModelName(model);
+      EXPECT_EQ(layer.SlotState(0)[i], prior[i]) << EnumName(model);
     }
     layer.Resize(1);
     EXPECT_EQ(layer.num_slots(), 1u);

@@ -242,15 +242,21 @@ TEST(SurfelFusion, FusionWeightIsInverseSquareDepthCappedAtOne) {
 
 TEST(SurfelFusion, EnumNamesRoundTripAndUnknownNamesFail) {
   for (FusionWeight w : {FusionWeight::kInverseSquareDepth, FusionWeight::kUnit}) {
-    EXPECT_EQ(ParseFusionWeight(ToString(w)), w);
+    FusionWeight parsed = w == FusionWeight::kUnit ? FusionWeight::kInverseSquareDepth : FusionWeight::kUnit;
+    EXPECT_TRUE(ParseEnum(EnumName(w), &parsed).ok());
+    EXPECT_EQ(parsed, w);
   }
   for (FreeSpacePolicy p :
        {FreeSpacePolicy::kRemove, FreeSpacePolicy::kDownWeight, FreeSpacePolicy::kIgnore}) {
-    EXPECT_EQ(ParseFreeSpacePolicy(ToString(p)), p);
+    FreeSpacePolicy parsed = p == FreeSpacePolicy::kIgnore ? FreeSpacePolicy::kRemove : FreeSpacePolicy::kIgnore;
+    EXPECT_TRUE(ParseEnum(EnumName(p), &parsed).ok());
+    EXPECT_EQ(parsed, p);
   }
-  EXPECT_EQ(ToString(FusionWeight::kInverseSquareDepth), "inverse_square_depth");
-  EXPECT_FALSE(ParseFusionWeight("inverse_depth").has_value());
-  EXPECT_FALSE(ParseFreeSpacePolicy("delete").has_value());
+  EXPECT_STREQ(EnumName(FusionWeight::kInverseSquareDepth), "inverse_square_depth");
+  FusionWeight weight{};
+  EXPECT_FALSE(ParseEnum("inverse_depth", &weight).ok());
+  FreeSpacePolicy policy{};
+  EXPECT_FALSE(ParseEnum("delete", &policy).ok());
 }
 
 TEST(SurfelFusion, ValidateNamesTheField) {
@@ -336,10 +342,13 @@ TEST(SurfelFusion, ContradictionCountSaturates) {
 
 TEST(SurfelPruning, RuleNamesRoundTripAndWangPresetIsThreeInFive) {
   for (PruningRule r : {PruningRule::kRarelySeen, PruningRule::kContradicted}) {
-    EXPECT_EQ(ParsePruningRule(ToString(r)), r);
+    PruningRule parsed = r == PruningRule::kRarelySeen ? PruningRule::kContradicted : PruningRule::kRarelySeen;
+    EXPECT_TRUE(ParseEnum(EnumName(r), &parsed).ok());
+    EXPECT_EQ(parsed, r);
   }
-  EXPECT_EQ(ToString(PruningRule::kRarelySeen), "rarely_seen");
-  EXPECT_FALSE(ParsePruningRule("seldom").has_value());
+  EXPECT_STREQ(EnumName(PruningRule::kRarelySeen), "rarely_seen");
+  PruningRule rule{};
+  EXPECT_FALSE(ParseEnum("seldom", &rule).ok());
   const SurfelPruningOptions wang = SurfelPruningOptions::Wang2019();
   EXPECT_EQ(wang.rule, PruningRule::kRarelySeen);
   EXPECT_EQ(wang.min_observations, 3u);

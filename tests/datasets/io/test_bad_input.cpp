@@ -195,8 +195,11 @@ TEST(BadInput, IclRawDepthWithTooFewValuesAndPoseWithoutDirection) {
 }
 
 TEST(BadInput, UnknownFormatAndPresetNames) {
-  ExpectInputError([] { ParseSequenceFormat("kitti"); }, {"kitti", "expected auto"});
-  ExpectInputError([] { ParsePoseSource("vio"); }, {"vio"});
+  SequenceFormat format = SequenceFormat::kAuto;
+  ExpectInputError([&] { ParseEnum("kitti", &format).ThrowIfError(); },
+                   {"unknown sequence format 'kitti'", "valid: auto, reefmap, tum, icl"});
+  PoseSource source = PoseSource::kGroundTruth;
+  ExpectInputError([&] { ParseEnum("vio", &source).ThrowIfError(); }, {"vio", "groundtruth, odometry"});
   TempDir dir;
   testing::WriteTumFixture(dir / "tum");
   SequenceReadOptions o;

@@ -176,9 +176,10 @@ TEST(NoisePresets, ShippedPresetsLoadAndBadKeysAreNamed) {
   testing::ExpectInputError([&] { LoadDepthNoisePreset((dir / "range.yaml").string()); },
                             {"range.yaml", "max_depth_m"});
   testing::ExpectInputError([] { LoadDepthNoisePreset("kinect_v9"); }, {"kinect_v9"});
-  EXPECT_EQ(ParseDepthNoiseModel(DepthNoiseModelName(DepthNoiseModel::kIclNuim)),
-            DepthNoiseModel::kIclNuim);
-  EXPECT_FALSE(ParseDepthNoiseModel("Kinect").has_value());
+  DepthNoiseModel model = DepthNoiseModel::kNone;
+  EXPECT_TRUE(ParseEnum(EnumName(DepthNoiseModel::kIclNuim), &model).ok());
+  EXPECT_EQ(model, DepthNoiseModel::kIclNuim);
+  EXPECT_FALSE(ParseEnum("Kinect", &model).ok());
 }
 
 }  // namespace

@@ -110,7 +110,9 @@ TEST(FrameFigures, BadRequestsNameTheProblem) {
   testing::ExpectInputError(
       [&] { MakeFramePanel(no_depth, Camera(), Classes(), FramePanel::kSuperpixels, FramePanelOptions{}); },
       {"frame 3", "depth"});
-  testing::ExpectInputError([] { ParseFramePanel("edges"); }, {"edges", "superpixels"});
+  FramePanel panel = FramePanel::kRgb;
+  testing::ExpectInputError([&] { ParseEnum("edges", &panel).ThrowIfError(); },
+                            {"unknown panel 'edges'", "rgb, superpixels, mask, segmented"});
 }
 
 }  // namespace

@@ -213,7 +213,7 @@ TEST(Trajectory, FramesGiveExactlyThatManyPosesAlongTheSamePath) {
       t.kind = kind;
       t.frames = frames;
       const Trajectory path = MakeTrajectory(t);
-      ASSERT_EQ(path.size(), static_cast<std::size_t>(frames)) << TrajectoryKindName(kind);
+      ASSERT_EQ(path.size(), static_cast<std::size_t>(frames)) << EnumName(kind);
       EXPECT_NEAR(path[1].stamp - path[0].stamp, 1.0 / t.timing.frame_rate_hz, 1e-12);
       // The path is the same one its own speed gives: same first pose.
       TrajectorySpec own_speed;

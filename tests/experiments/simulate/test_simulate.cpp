@@ -218,7 +218,7 @@ TEST(Simulate, ForwardSequenceShowsTheDiverWhereTheMissionSawIt) {
         LoadMissionConfig(WriteMission(dir, "bad.yaml", std::string(kShortFlat) +
                                                             "sequence: {view: sideways}\n"));
       },
-      {"bad.yaml:12", "sequence.view 'sideways' must be downward or forward"});
+      {"bad.yaml:12", "sequence.view: unknown view 'sideways' (valid: downward, forward)"});
 }
 
 TEST(Simulate, StartBelowTheTerrainOrOffTheMapLeavesNothingBehind) {

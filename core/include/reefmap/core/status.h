@@ -44,3 +44,10 @@ class Status {
 };
 
 }  // namespace reefmap
+
+// Returns the Status of `expr` from the enclosing function when it is an error.
+#define REEFMAP_RETURN_IF_ERROR(expr)           \
+  do {                                          \
+    const ::reefmap::Status _status = (expr);   \
+    if (!_status.ok()) return _status;          \
+  } while (0)

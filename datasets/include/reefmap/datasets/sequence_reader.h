@@ -14,18 +14,32 @@
 #include "reefmap/core/frame.h"
 #include "reefmap/core/geometry/pinhole_camera.h"
 #include "reefmap/datasets/io/association.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
 enum class SequenceFormat { kAuto, kReefmap, kTum, kIcl };
-// "auto" | "reefmap" | "tum" | "icl"; throws InputError for other names.
-SequenceFormat ParseSequenceFormat(const std::string& name);
-std::string ToString(SequenceFormat format);
+template <>
+struct EnumNames<SequenceFormat> {
+  static constexpr const char* kWhat = "sequence format";
+  static constexpr EnumNameEntry<SequenceFormat> kTable[] = {
+      {SequenceFormat::kAuto, "auto"},
+      {SequenceFormat::kReefmap, "reefmap"},
+      {SequenceFormat::kTum, "tum"},
+      {SequenceFormat::kIcl, "icl"},
+  };
+};
 
 // Which trajectory provides Frame::T_W_C.
 enum class PoseSource { kGroundTruth, kOdometry };
-PoseSource ParsePoseSource(const std::string& name);  // "groundtruth" | "odometry"
-std::string ToString(PoseSource source);
+template <>
+struct EnumNames<PoseSource> {
+  static constexpr const char* kWhat = "pose source";
+  static constexpr EnumNameEntry<PoseSource> kTable[] = {
+      {PoseSource::kGroundTruth, "groundtruth"},
+      {PoseSource::kOdometry, "odometry"},
+  };
+};
 
 struct SequenceReadOptions {
   SequenceFormat format = SequenceFormat::kAuto;

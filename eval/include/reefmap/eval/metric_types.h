@@ -1,15 +1,13 @@
 #pragma once
 // The run-time choices of the evaluation, each an enum with its string name.
 //
-// Every enum ↔ string pair of eval/ lives here and only here, so configs never hand-parse names:
+// Each enum's name table follows it (EnumName / ParseEnum in reefmap/core/enum_names.h):
 //   TrajectoryAlignment  none | se3 | sim3
 //   RpeDeltaUnit         frames | seconds
 //   MetricDirection      lower_is_better | higher_is_better
 //   TableFormat          md | tex | csv
 
-#include <string>
-
-#include "reefmap/core/status.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
@@ -19,17 +17,42 @@ enum class TrajectoryAlignment {
   kSE3,   // "se3": rotation + translation (Horn / Umeyama without scale), as evaluate_ate.py
   kSim3,  // "sim3": rotation + translation + scale (Umeyama), for monocular estimates
 };
+template <>
+struct EnumNames<TrajectoryAlignment> {
+  static constexpr const char* kWhat = "trajectory alignment";
+  static constexpr EnumNameEntry<TrajectoryAlignment> kTable[] = {
+      {TrajectoryAlignment::kNone, "none"},
+      {TrajectoryAlignment::kSE3, "se3"},
+      {TrajectoryAlignment::kSim3, "sim3"},
+  };
+};
 
 // What the RPE's delta counts.
 enum class RpeDeltaUnit {
   kFrames,   // "frames": pairs (i, i + delta) of associated poses
   kSeconds,  // "seconds": pairs whose stamps are delta seconds apart (evaluate_rpe.py's "s")
 };
+template <>
+struct EnumNames<RpeDeltaUnit> {
+  static constexpr const char* kWhat = "RPE delta unit";
+  static constexpr EnumNameEntry<RpeDeltaUnit> kTable[] = {
+      {RpeDeltaUnit::kFrames, "frames"},
+      {RpeDeltaUnit::kSeconds, "seconds"},
+  };
+};
 
 // Which way a table column improves; the best value per column is printed in bold.
 enum class MetricDirection {
   kLowerIsBetter,   // "lower_is_better": errors, times, memory
   kHigherIsBetter,  // "higher_is_better": completeness, IoU, F-score
+};
+template <>
+struct EnumNames<MetricDirection> {
+  static constexpr const char* kWhat = "metric direction";
+  static constexpr EnumNameEntry<MetricDirection> kTable[] = {
+      {MetricDirection::kLowerIsBetter, "lower_is_better"},
+      {MetricDirection::kHigherIsBetter, "higher_is_better"},
+  };
 };
 
 // Output format of a results table.
@@ -38,16 +61,14 @@ enum class TableFormat {
   kLatex,     // "tex": booktabs
   kCsv,       // "csv": mean and std in separate columns, no markup
 };
-
-const char* TrajectoryAlignmentName(TrajectoryAlignment alignment);
-const char* RpeDeltaUnitName(RpeDeltaUnit unit);
-const char* MetricDirectionName(MetricDirection direction);
-const char* TableFormatName(TableFormat format);
-
-// Parse a name; unknown names return an error listing the valid ones.
-Status ParseTrajectoryAlignment(const std::string& name, TrajectoryAlignment* alignment);
-Status ParseRpeDeltaUnit(const std::string& name, RpeDeltaUnit* unit);
-Status ParseMetricDirection(const std::string& name, MetricDirection* direction);
-Status ParseTableFormat(const std::string& name, TableFormat* format);
+template <>
+struct EnumNames<TableFormat> {
+  static constexpr const char* kWhat = "table format";
+  static constexpr EnumNameEntry<TableFormat> kTable[] = {
+      {TableFormat::kMarkdown, "md"},
+      {TableFormat::kLatex, "tex"},
+      {TableFormat::kCsv, "csv"},
+  };
+};
 
 }  // namespace reefmap

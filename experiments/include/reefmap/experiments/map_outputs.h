@@ -16,13 +16,22 @@
 
 #include "reefmap/core/class_list.h"
 #include "reefmap/core/mapping/mapper.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
 // What the red/green/blue of exported elements show.
 enum class ColourBy { kRgb, kLabel, kConfidence, kEntropy };
-ColourBy ParseColourBy(const std::string& name);  // "rgb" | "label" | "confidence" | "entropy"
-std::string ToString(ColourBy colour_by);
+template <>
+struct EnumNames<ColourBy> {
+  static constexpr const char* kWhat = "colouring";
+  static constexpr EnumNameEntry<ColourBy> kTable[] = {
+      {ColourBy::kRgb, "rgb"},
+      {ColourBy::kLabel, "label"},
+      {ColourBy::kConfidence, "confidence"},
+      {ColourBy::kEntropy, "entropy"},
+  };
+};
 
 struct MapOutputOptions {
   ColourBy colour_by = ColourBy::kRgb;

@@ -16,6 +16,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "reefmap/core/enum_names.h"
+
 namespace reefmap {
 
 class FieldBinder {
@@ -33,17 +35,14 @@ class FieldBinder {
   // A nested Options block.
   virtual void Nested(const char* name, const std::function<void(FieldBinder&)>& bind) = 0;
 
-  // An enum through its string names: `to_string` and `parse` are the enum's pair of functions
-  // (parse throws InputError for an unknown name).
-  template <typename E, typename ToString, typename Parse>
-  void Enum(const char* name, E& value, ToString to_string, Parse parse) {
-    std::string text = to_string(value);
+  // An enum through its name table (reefmap/core/enum_names.h): written as its name, read back
+  // through ParseEnum, so an unknown name fails naming the field and listing every valid name.
+  template <typename E>
+  void Enum(const char* name, E& value) {
+    std::string text = EnumName(value);
     Field(name, text);
-    try {
-      value = parse(text);
-    } catch (const std::exception& e) {
-      Fail(name, e.what());
-    }
+    const Status parsed = ParseEnum(text, &value);
+    if (!parsed.ok()) Fail(name, parsed.message());
   }
 
   // Reports a bad value of field `name` (with file, line and key path where known).

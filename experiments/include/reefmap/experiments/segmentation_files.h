@@ -31,17 +31,30 @@
 #include "reefmap/core/class_list.h"
 #include "reefmap/core/frame.h"
 #include "reefmap/core/semantics/binary_mask.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
 enum class SegmentationFileKind { kLabels, kProbabilities, kBinaryMask };
-std::string ToString(SegmentationFileKind kind);
-// Throws InputError for an unknown name, listing the valid ones.
-SegmentationFileKind ParseSegmentationFileKind(const std::string& name);
+template <>
+struct EnumNames<SegmentationFileKind> {
+  static constexpr const char* kWhat = "segmentation file kind";
+  static constexpr EnumNameEntry<SegmentationFileKind> kTable[] = {
+      {SegmentationFileKind::kLabels, "labels"},
+      {SegmentationFileKind::kProbabilities, "probabilities"},
+      {SegmentationFileKind::kBinaryMask, "binary_mask"},
+  };
+};
 
 enum class SegmentationFileNaming { kStem, kIndex };
-std::string ToString(SegmentationFileNaming naming);
-SegmentationFileNaming ParseSegmentationFileNaming(const std::string& name);
+template <>
+struct EnumNames<SegmentationFileNaming> {
+  static constexpr const char* kWhat = "file naming";
+  static constexpr EnumNameEntry<SegmentationFileNaming> kTable[] = {
+      {SegmentationFileNaming::kStem, "stem"},
+      {SegmentationFileNaming::kIndex, "index"},
+  };
+};
 
 struct SegmentationFilesOptions {
   std::string folder;     // the segmenter's output folder (absolute once read from a config)

@@ -28,12 +28,22 @@
 #include "reefmap/core/semantics/colour_threshold.h"
 #include "reefmap/experiments/mapper_registry.h"
 #include "reefmap/experiments/segmentation_files.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
 enum class SegmentationSource { kSequence, kGroundTruth, kColourThreshold, kFiles, kNone };
-SegmentationSource ParseSegmentationSource(const std::string& name);
-std::string ToString(SegmentationSource source);
+template <>
+struct EnumNames<SegmentationSource> {
+  static constexpr const char* kWhat = "segmentation source";
+  static constexpr EnumNameEntry<SegmentationSource> kTable[] = {
+      {SegmentationSource::kSequence, "sequence"},
+      {SegmentationSource::kGroundTruth, "ground_truth"},
+      {SegmentationSource::kColourThreshold, "colour_threshold"},
+      {SegmentationSource::kFiles, "files"},
+      {SegmentationSource::kNone, "none"},
+  };
+};
 
 struct SegmentationSourceOptions {
   SegmentationSource source = SegmentationSource::kSequence;

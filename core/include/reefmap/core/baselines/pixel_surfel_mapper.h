@@ -28,6 +28,7 @@
 #include "reefmap/core/mapping/mapper.h"
 #include "reefmap/core/mapping/surfel_mapper.h"
 #include "reefmap/core/superpixel/superpixel.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
@@ -36,8 +37,14 @@ enum class PixelSurfelPosition {
   kCentrePixel,  // "centre_pixel": the centre pixel back-projected with its own depth
   kValidMean,    // "valid_mean": the mean of the block's back-projected valid pixels
 };
-std::string ToString(PixelSurfelPosition position);
-std::optional<PixelSurfelPosition> ParsePixelSurfelPosition(const std::string& name);
+template <>
+struct EnumNames<PixelSurfelPosition> {
+  static constexpr const char* kWhat = "pixel surfel position";
+  static constexpr EnumNameEntry<PixelSurfelPosition> kTable[] = {
+      {PixelSurfelPosition::kCentrePixel, "centre_pixel"},
+      {PixelSurfelPosition::kValidMean, "valid_mean"},
+  };
+};
 
 struct PixelSurfelMapperOptions {
   // Block edge in pixels: one surfel candidate per stride×stride block; 1 = one per pixel.

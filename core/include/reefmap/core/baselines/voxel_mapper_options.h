@@ -6,6 +6,7 @@
 
 #include "reefmap/core/semantics/semantic_options.h"
 #include "reefmap/core/status.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
@@ -14,10 +15,15 @@ enum class TsdfWeighting {
   kConstant,            // "constant": every measurement weighs 1 (KinectFusion, Open3D)
   kInverseSquareDepth,  // "inverse_square_depth": 1/z², the quadratic growth of depth noise
 };
+template <>
+struct EnumNames<TsdfWeighting> {
+  static constexpr const char* kWhat = "TSDF weighting";
+  static constexpr EnumNameEntry<TsdfWeighting> kTable[] = {
+      {TsdfWeighting::kConstant, "constant"},
+      {TsdfWeighting::kInverseSquareDepth, "inverse_square_depth"},
+  };
+};
 
-const char* TsdfWeightingName(TsdfWeighting weighting);
-// Unknown names return an error listing the valid ones.
-Status ParseTsdfWeighting(const std::string& name, TsdfWeighting* weighting);
 
 struct VoxelMapperOptions {
   float voxel_size_m = 0.05f;           // edge of one voxel; a block is 8 voxels on a side

@@ -25,6 +25,7 @@
 #include "reefmap/core/geometry/pinhole_camera.h"
 #include "reefmap/core/geometry/se3.h"
 #include "reefmap/core/status.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
@@ -33,8 +34,14 @@ enum class CentreLinePixels {
   kAll,        // every valid depth pixel on the centre lines (thesis)
   kDiverMask,  // only those labelled diver_class_id (default)
 };
-const char* ToString(CentreLinePixels pixels);  // "all" | "diver_mask"
-Status ParseCentreLinePixels(const std::string& name, CentreLinePixels* pixels);
+template <>
+struct EnumNames<CentreLinePixels> {
+  static constexpr const char* kWhat = "centre_line_pixels";
+  static constexpr EnumNameEntry<CentreLinePixels> kTable[] = {
+      {CentreLinePixels::kAll, "all"},
+      {CentreLinePixels::kDiverMask, "diver_mask"},
+  };
+};
 
 struct DiverDetectorOptions {
   std::uint16_t diver_class_id = 1;         // label id of diver pixels in the label image

@@ -13,6 +13,7 @@
 #include "reefmap/core/geometry/se3.h"
 #include "reefmap/core/navigation/terrain.h"
 #include "reefmap/core/status.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
@@ -20,8 +21,14 @@ enum class DiverPathKind {
   kSinusoid,   // y = y0 + A·sin(ω·(x − x0)), moving towards +x
   kWaypoints,  // polyline through the waypoints; the diver stops at the last one
 };
-const char* ToString(DiverPathKind kind);  // "sinusoid" | "waypoints"
-Status ParseDiverPathKind(const std::string& name, DiverPathKind* kind);
+template <>
+struct EnumNames<DiverPathKind> {
+  static constexpr const char* kWhat = "diver path kind";
+  static constexpr EnumNameEntry<DiverPathKind> kTable[] = {
+      {DiverPathKind::kSinusoid, "sinusoid"},
+      {DiverPathKind::kWaypoints, "waypoints"},
+  };
+};
 
 struct DiverPathOptions {
   DiverPathKind kind = DiverPathKind::kSinusoid;  // path shape

@@ -32,6 +32,7 @@
 #include <string>
 
 #include "reefmap/core/status.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
@@ -39,15 +40,27 @@ enum class TrackerPreset {
   kThesis,  // P0 = 0, Q = 1e-13·I, R = I, dt = 0.05 (as published)
   kTuned,   // white-noise-acceleration Q, P0 from the first measurement (default)
 };
-const char* ToString(TrackerPreset preset);  // "thesis" | "tuned"
-Status ParseTrackerPreset(const std::string& name, TrackerPreset* preset);
+template <>
+struct EnumNames<TrackerPreset> {
+  static constexpr const char* kWhat = "tracker preset";
+  static constexpr EnumNameEntry<TrackerPreset> kTable[] = {
+      {TrackerPreset::kThesis, "thesis"},
+      {TrackerPreset::kTuned, "tuned"},
+  };
+};
 
 enum class ProcessNoiseModel {
   kDiagonal,                // Q = process_noise_diagonal · I₆ (thesis)
   kWhiteNoiseAcceleration,  // Q = q·[dt³/3 I, dt²/2 I; dt²/2 I, dt I]
 };
-const char* ToString(ProcessNoiseModel model);  // "diagonal" | "white_noise_acceleration"
-Status ParseProcessNoiseModel(const std::string& name, ProcessNoiseModel* model);
+template <>
+struct EnumNames<ProcessNoiseModel> {
+  static constexpr const char* kWhat = "process_noise";
+  static constexpr EnumNameEntry<ProcessNoiseModel> kTable[] = {
+      {ProcessNoiseModel::kDiagonal, "diagonal"},
+      {ProcessNoiseModel::kWhiteNoiseAcceleration, "white_noise_acceleration"},
+  };
+};
 
 struct DiverTrackerOptions {
   double dt_s = 0.05;  // filter period δt of A in eq. 3.2, seconds (thesis: 0.05)

@@ -22,6 +22,7 @@
 
 #include "reefmap/core/geometry/se3.h"
 #include "reefmap/core/status.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
@@ -32,8 +33,15 @@ enum class PointNoiseModel {
   kStereo,    // σz = z²·σd / (f·B): disparity noise σd px, focal length f px, baseline B m
   kConstant,  // σz = constant_sigma_m, no lateral noise
 };
-const char* ToString(PointNoiseModel model);  // "kinect" | "stereo" | "constant"
-Status ParsePointNoiseModel(const std::string& name, PointNoiseModel* model);
+template <>
+struct EnumNames<PointNoiseModel> {
+  static constexpr const char* kWhat = "depth noise model";
+  static constexpr EnumNameEntry<PointNoiseModel> kTable[] = {
+      {PointNoiseModel::kKinect, "kinect"},
+      {PointNoiseModel::kStereo, "stereo"},
+      {PointNoiseModel::kConstant, "constant"},
+  };
+};
 
 struct PointNoiseOptions {
   PointNoiseModel model = PointNoiseModel::kStereo;  // which σ(z) model to use

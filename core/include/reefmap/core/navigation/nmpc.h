@@ -19,6 +19,7 @@
 
 #include "reefmap/core/navigation/multirotor_model.h"
 #include "reefmap/core/status.h"
+#include "reefmap/core/enum_names.h"
 
 namespace ceres {
 class CostFunction;
@@ -30,8 +31,14 @@ enum class NmpcJacobian {
   kAutoDiff,     // ceres::DynamicAutoDiffCostFunction (exact derivatives)
   kNumericDiff,  // ceres::DynamicNumericDiffCostFunction, central differences
 };
-const char* ToString(NmpcJacobian jacobian);  // "autodiff" | "numeric"
-Status ParseNmpcJacobian(const std::string& name, NmpcJacobian* jacobian);
+template <>
+struct EnumNames<NmpcJacobian> {
+  static constexpr const char* kWhat = "NMPC jacobian";
+  static constexpr EnumNameEntry<NmpcJacobian> kTable[] = {
+      {NmpcJacobian::kAutoDiff, "autodiff"},
+      {NmpcJacobian::kNumericDiff, "numeric"},
+  };
+};
 
 using MultirotorWeights = Eigen::Matrix<double, 9, 1>;
 

@@ -29,6 +29,7 @@
 
 #include "reefmap/core/navigation/auv_model.h"
 #include "reefmap/core/status.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
@@ -36,8 +37,14 @@ enum class ThrustSign {
   kEquation36,      // sgn(f · b₁,current) (thesis)
   kHorizontalForce, // sgn(f_h · b₁,current,h); eq. 3.6 when f is nearly vertical (default)
 };
-const char* ToString(ThrustSign sign);  // "equation_3_6" | "horizontal_force"
-Status ParseThrustSign(const std::string& name, ThrustSign* sign);
+template <>
+struct EnumNames<ThrustSign> {
+  static constexpr const char* kWhat = "thrust_sign";
+  static constexpr EnumNameEntry<ThrustSign> kTable[] = {
+      {ThrustSign::kEquation36, "equation_3_6"},
+      {ThrustSign::kHorizontalForce, "horizontal_force"},
+  };
+};
 
 struct PositionControllerOptions {
   Eigen::Vector3d kp_Npm{2.0, 2.0, 4.0};       // Kp of eq. 3.4 per world axis, N/m

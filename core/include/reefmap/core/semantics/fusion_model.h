@@ -1,15 +1,13 @@
 #pragma once
 // The run-time choices of the semantic fusion (thesis §4.4), each an enum with its string name.
 //
-// Every enum ↔ string pair lives here and only here, so configs never hand-parse names:
+// Each enum's name table follows it (EnumName / ParseEnum in reefmap/core/enum_names.h):
 //   FusionModel         binary_logodds | multiclass_logodds | bayesian | majority
 //   HistogramPolicy     majority_label | label_fraction
 //   BayesianLikelihood  measurement | confusion
 //   IsmLogOdds          from_probabilities | thesis_printed
 
-#include <string>
-
-#include "reefmap/core/status.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
@@ -19,6 +17,16 @@ enum class FusionModel {
   kMulticlassLogOdds,  // "multiclass_logodds": one one-vs-rest log-odds per class (thesis §5.1 future work)
   kBayesian,           // "bayesian": normalised categorical update of SemanticFusion (eq. 4.1), log space
   kMajority,           // "majority": vote counting, a naive baseline
+};
+template <>
+struct EnumNames<FusionModel> {
+  static constexpr const char* kWhat = "fusion model";
+  static constexpr EnumNameEntry<FusionModel> kTable[] = {
+      {FusionModel::kBinaryLogOdds, "binary_logodds"},
+      {FusionModel::kMulticlassLogOdds, "multiclass_logodds"},
+      {FusionModel::kBayesian, "bayesian"},
+      {FusionModel::kMajority, "majority"},
+  };
 };
 
 // How a superpixel's label histogram becomes the measurement that enters a model.
@@ -35,11 +43,27 @@ enum class HistogramPolicy {
   // always enter this way with q = the mean probability vector.
   kLabelFraction,
 };
+template <>
+struct EnumNames<HistogramPolicy> {
+  static constexpr const char* kWhat = "histogram policy";
+  static constexpr EnumNameEntry<HistogramPolicy> kTable[] = {
+      {HistogramPolicy::kMajorityLabel, "majority_label"},
+      {HistogramPolicy::kLabelFraction, "label_fraction"},
+  };
+};
 
 // Where the bayesian model's likelihood p(measurement | true class) comes from.
 enum class BayesianLikelihood {
   kMeasurement,  // "measurement": the measurement's own probability of each class, as SemanticFusion does
   kConfusion,    // "confusion": a confusion matrix p(measured j | true i) (fixed or calibrated)
+};
+template <>
+struct EnumNames<BayesianLikelihood> {
+  static constexpr const char* kWhat = "bayesian likelihood";
+  static constexpr EnumNameEntry<BayesianLikelihood> kTable[] = {
+      {BayesianLikelihood::kMeasurement, "measurement"},
+      {BayesianLikelihood::kConfusion, "confusion"},
+  };
 };
 
 // Which hit/miss log-odds the fixed inverse sensor model uses.
@@ -49,16 +73,13 @@ enum class IsmLogOdds {
   kThesisPrinted,      // "thesis_printed": ±2.994 exactly as printed in thesis §4.4, a typo for
                        // ln(0.95 / 0.05) = 2.944; kept so the published numbers can be reproduced
 };
-
-const char* FusionModelName(FusionModel model);
-const char* HistogramPolicyName(HistogramPolicy policy);
-const char* BayesianLikelihoodName(BayesianLikelihood likelihood);
-const char* IsmLogOddsName(IsmLogOdds values);
-
-// Parse a name; unknown names return an error listing the valid ones.
-Status ParseFusionModel(const std::string& name, FusionModel* model);
-Status ParseHistogramPolicy(const std::string& name, HistogramPolicy* policy);
-Status ParseBayesianLikelihood(const std::string& name, BayesianLikelihood* likelihood);
-Status ParseIsmLogOdds(const std::string& name, IsmLogOdds* values);
+template <>
+struct EnumNames<IsmLogOdds> {
+  static constexpr const char* kWhat = "ism log-odds preset";
+  static constexpr EnumNameEntry<IsmLogOdds> kTable[] = {
+      {IsmLogOdds::kFromProbabilities, "from_probabilities"},
+      {IsmLogOdds::kThesisPrinted, "thesis_printed"},
+  };
+};
 
 }  // namespace reefmap

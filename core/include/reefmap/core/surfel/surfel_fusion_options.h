@@ -5,6 +5,7 @@
 #include <string>
 
 #include "reefmap/core/status.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
@@ -13,8 +14,14 @@ enum class FusionWeight {
   kInverseSquareDepth,  // "inverse_square_depth": min(1/z², 1), Wang et al. 2019
   kUnit,                // "unit": 1, a plain running mean
 };
-std::string ToString(FusionWeight weight);
-std::optional<FusionWeight> ParseFusionWeight(const std::string& name);
+template <>
+struct EnumNames<FusionWeight> {
+  static constexpr const char* kWhat = "fusion weight";
+  static constexpr EnumNameEntry<FusionWeight> kTable[] = {
+      {FusionWeight::kInverseSquareDepth, "inverse_square_depth"},
+      {FusionWeight::kUnit, "unit"},
+  };
+};
 
 // What happens to a surfel seen far in front of the measured surface (the camera sees through it).
 enum class FreeSpacePolicy {
@@ -22,8 +29,15 @@ enum class FreeSpacePolicy {
   kDownWeight,  // "down_weight": its weight is multiplied by free_space_down_weight_factor
   kIgnore,      // "ignore": no free-space reasoning
 };
-std::string ToString(FreeSpacePolicy policy);
-std::optional<FreeSpacePolicy> ParseFreeSpacePolicy(const std::string& name);
+template <>
+struct EnumNames<FreeSpacePolicy> {
+  static constexpr const char* kWhat = "free-space policy";
+  static constexpr EnumNameEntry<FreeSpacePolicy> kTable[] = {
+      {FreeSpacePolicy::kRemove, "remove"},
+      {FreeSpacePolicy::kDownWeight, "down_weight"},
+      {FreeSpacePolicy::kIgnore, "ignore"},
+  };
+};
 
 struct SurfelFusionOptions {
   float min_depth_m = 0.1f;   // superpixels and surfels nearer than this are ignored

@@ -19,6 +19,7 @@
 
 #include "reefmap/core/status.h"
 #include "reefmap/core/surfel/surfel_map.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
@@ -26,8 +27,14 @@ enum class PruningRule {
   kRarelySeen,    // "rarely_seen"
   kContradicted,  // "contradicted"
 };
-std::string ToString(PruningRule rule);
-std::optional<PruningRule> ParsePruningRule(const std::string& name);
+template <>
+struct EnumNames<PruningRule> {
+  static constexpr const char* kWhat = "pruning rule";
+  static constexpr EnumNameEntry<PruningRule> kTable[] = {
+      {PruningRule::kRarelySeen, "rarely_seen"},
+      {PruningRule::kContradicted, "contradicted"},
+  };
+};
 
 struct SurfelPruningOptions {
   PruningRule rule = PruningRule::kContradicted;

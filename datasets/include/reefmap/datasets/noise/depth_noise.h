@@ -20,14 +20,22 @@
 
 #include "reefmap/core/geometry/pinhole_camera.h"
 #include "reefmap/core/status.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
 enum class DepthNoiseModel { kNone, kKinect, kStereo, kIclNuim };
+template <>
+struct EnumNames<DepthNoiseModel> {
+  static constexpr const char* kWhat = "depth noise model";
+  static constexpr EnumNameEntry<DepthNoiseModel> kTable[] = {
+      {DepthNoiseModel::kNone, "none"},
+      {DepthNoiseModel::kKinect, "kinect"},
+      {DepthNoiseModel::kStereo, "stereo"},
+      {DepthNoiseModel::kIclNuim, "icl_nuim"},
+  };
+};
 
-// "none", "kinect", "stereo", "icl_nuim".
-const char* DepthNoiseModelName(DepthNoiseModel model);
-std::optional<DepthNoiseModel> ParseDepthNoiseModel(const std::string& name);
 
 struct DepthNoiseOptions {
   DepthNoiseModel model = DepthNoiseModel::kKinect;  // which model to apply

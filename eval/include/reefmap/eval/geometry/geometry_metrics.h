@@ -36,6 +36,7 @@
 #include "reefmap/eval/geometry/ground_truth_surface.h"
 #include "reefmap/eval/geometry/surface_sampling.h"
 #include "reefmap/eval/stats/distribution_stats.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
@@ -43,10 +44,26 @@ enum class CompletenessElements {
   kCentres,  // distance from a sample to the nearest element centre
   kDiscs,    // distance to the nearest element disc (default)
 };
+template <>
+struct EnumNames<CompletenessElements> {
+  static constexpr const char* kWhat = "completeness_elements";
+  static constexpr EnumNameEntry<CompletenessElements> kTable[] = {
+      {CompletenessElements::kDiscs, "extent"},
+      {CompletenessElements::kCentres, "centres"},
+  };
+};
 
 enum class PrecisionElements {
   kExtent,   // samples of each element's disc or ball (default)
   kCentres,  // the element centre
+};
+template <>
+struct EnumNames<PrecisionElements> {
+  static constexpr const char* kWhat = "precision_elements";
+  static constexpr EnumNameEntry<PrecisionElements> kTable[] = {
+      {PrecisionElements::kExtent, "extent"},
+      {PrecisionElements::kCentres, "centres"},
+  };
 };
 
 struct GeometryOptions {

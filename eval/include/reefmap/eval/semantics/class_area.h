@@ -18,12 +18,21 @@
 
 #include "reefmap/eval/geometry/ground_truth_surface.h"
 #include "reefmap/eval/geometry/surface_sampling.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
 enum class ClassAreaMethod {
   kCoverage,    // labelled coverage of the observed surface (default)
   kElementSum,  // Σ MapElement::area_m2 per label
+};
+template <>
+struct EnumNames<ClassAreaMethod> {
+  static constexpr const char* kWhat = "class area method";
+  static constexpr EnumNameEntry<ClassAreaMethod> kTable[] = {
+      {ClassAreaMethod::kCoverage, "coverage"},
+      {ClassAreaMethod::kElementSum, "element_sum"},
+  };
 };
 
 struct ClassAreaOptions {

@@ -18,12 +18,21 @@
 #include "reefmap/core/geometry/pinhole_camera.h"
 #include "reefmap/core/superpixel/slic_options.h"
 #include "reefmap/experiments/segmentation_source.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
 enum class FramePanel { kRgb, kSuperpixels, kMask, kSegmented };
-// "rgb" | "superpixels" | "mask" | "segmented"; throws InputError naming the choices otherwise.
-FramePanel ParseFramePanel(const std::string& name);
+template <>
+struct EnumNames<FramePanel> {
+  static constexpr const char* kWhat = "panel";
+  static constexpr EnumNameEntry<FramePanel> kTable[] = {
+      {FramePanel::kRgb, "rgb"},
+      {FramePanel::kSuperpixels, "superpixels"},
+      {FramePanel::kMask, "mask"},
+      {FramePanel::kSegmented, "segmented"},
+  };
+};
 
 struct FramePanelOptions {
   SlicOptions slic;              // superpixels: the surfel mapper's defaults unless changed

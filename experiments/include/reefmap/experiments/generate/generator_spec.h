@@ -40,14 +40,22 @@
 #include "reefmap/datasets/render/render_options.h"
 #include "reefmap/datasets/scenes/scene_registry.h"
 #include "reefmap/datasets/trajectory/scripted_paths.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
 enum class TrajectoryKind { kLawnmower, kOrbit, kLine, kLoop, kTumFile };
-// "lawnmower", "orbit", "line", "loop", "tum_file".
-const char* TrajectoryKindName(TrajectoryKind kind);
-// Throws InputError listing the known names.
-TrajectoryKind ParseTrajectoryKind(const std::string& name);
+template <>
+struct EnumNames<TrajectoryKind> {
+  static constexpr const char* kWhat = "trajectory type";
+  static constexpr EnumNameEntry<TrajectoryKind> kTable[] = {
+      {TrajectoryKind::kLawnmower, "lawnmower"},
+      {TrajectoryKind::kOrbit, "orbit"},
+      {TrajectoryKind::kLine, "line"},
+      {TrajectoryKind::kLoop, "loop"},
+      {TrajectoryKind::kTumFile, "tum_file"},
+  };
+};
 
 struct TrajectorySpec {
   TrajectoryKind kind = TrajectoryKind::kOrbit;  // which path

@@ -32,13 +32,29 @@
 #include "reefmap/core/navigation/terrain_following_mission.h"
 #include "reefmap/datasets/render/rendered_mission_sensors.h"
 #include "reefmap/datasets/scenes/scene_registry.h"
+#include "reefmap/core/enum_names.h"
 
 namespace reefmap {
 
 enum class MissionKind { kDiverFollowing, kTerrainFollowing };
-const char* ToString(MissionKind kind);  // "diver_following" | "terrain_following"
+template <>
+struct EnumNames<MissionKind> {
+  static constexpr const char* kWhat = "mission";
+  static constexpr EnumNameEntry<MissionKind> kTable[] = {
+      {MissionKind::kDiverFollowing, "diver_following"},
+      {MissionKind::kTerrainFollowing, "terrain_following"},
+  };
+};
 
 enum class SequenceView { kDownward, kForward };
+template <>
+struct EnumNames<SequenceView> {
+  static constexpr const char* kWhat = "view";
+  static constexpr EnumNameEntry<SequenceView> kTable[] = {
+      {SequenceView::kDownward, "downward"},
+      {SequenceView::kForward, "forward"},
+  };
+};
 
 struct MissionSequenceSpec {
   double rate_hz = 10.0;  // frames per second of flight (≤ the control rate)
