@@ -114,7 +114,7 @@ struct Stages {
     grid = MakeSlicGrid(planes.width, planes.height, options.grid_size_px);
     seeds = InitSlicSeeds(planes, grid, options);
     AssignSlicPixels(planes, grid, seeds, options, &assignment);
-    GroupSlicMembers(planes, grid, assignment, &members);
+    GroupSlicMembers(planes, grid, assignment, options, &members);
   }
 };
 
@@ -147,7 +147,7 @@ void BM_SlicUpdateSeedsOneRound(benchmark::State& state) {
 void BM_SlicGroupMembers(benchmark::State& state) {
   Stages s(OptionsFor(state));
   for (auto _ : state) {
-    GroupSlicMembers(s.planes, s.grid, s.assignment, &s.members);
+    GroupSlicMembers(s.planes, s.grid, s.assignment, s.options, &s.members);
     benchmark::DoNotOptimize(s.members.xy.data());
   }
 }

@@ -1,8 +1,10 @@
-// Surfel mapping speed (issue 4): per-stage medians at 640×480 on one thread, and per-frame time
-// over a long loop while the map grows. Frames are rendered analytically (a camera flying over a
+// Surfel mapping speed: per-stage medians at 640×480 (geometry only on one thread, and the full
+// pipeline with 20-class semantics on 1 and 2 threads), and per-frame time over a long loop while
+// the map grows. Frames are rendered analytically (a camera flying over a
 // sinusoidal heightfield with a checker texture), outside the timed region.
 //
 //   ./build/bench/bench_surfel --benchmark_counters_tabular=true
+//   ./build/bench/bench_surfel --benchmark_filter=Pipeline   (the full pipeline only)
 
 #include <algorithm>
 #include <chrono>
@@ -16,6 +18,7 @@
 #include <benchmark/benchmark.h>
 
 #include "reefmap/core/mapping/surfel_mapper.h"
+#include "reefmap/core/parallelism.h"
 
 namespace reefmap {
 namespace {
@@ -46,8 +49,22 @@ SE3d CirclePose(double radius_m, double a) {
   return MakeSE3(R, Eigen::Vector3d(radius_m * std::cos(a), radius_m * std::sin(a), kHeightM));
 }
 
-// Ray-casts the heightfield by Newton iterations from the z = 0 plane intercept.
-Frame Render(const PinholeCamera& cam, const SE3d& T_W_C, std::size_t index) {
+constexpr int kNumClasses = 20;
+
+// 20 classes with ids 10 … 29; a checker cell of the heightfield has class (3·i + 7·j) mod 20.
+ClassList TwentyClasses() {
+  ClassList classes;
+  for (int c = 0; c < kNumClasses; ++c) {
+    classes.Add({static_cast<std::uint16_t>(10 + c), "class" + std::to_string(c), 0, 0, 0});
+  }
+  return classes;
+}
+
+// Ray-casts the heightfield by Newton iterations from the z = 0 plane intercept. With
+// `with_labels`, frame.labels holds the class of the checker cell each pixel sees (unknown where
+// no surface is seen).
+Frame Render(const PinholeCamera& cam, const SE3d& T_W_C, std::size_t index,
+             bool with_labels = false) {
   Frame f;
   f.index = index;
   f.stamp = index / 30.0;
@@ -55,6 +72,7 @@ Frame Render(const PinholeCamera& cam, const SE3d& T_W_C, std::size_t index) {
   f.has_pose = true;
   f.depth_m = cv::Mat(cam.height, cam.width, CV_32FC1, cv::Scalar(0.0f));
   f.rgb = cv::Mat(cam.height, cam.width, CV_8UC3, cv::Scalar(0, 0, 0));
+  if (with_labels) f.labels = cv::Mat(cam.height, cam.width, CV_16UC1, cv::Scalar(kUnknownClassId));
   const Eigen::Vector3d c = T_W_C.translation();
   for (int v = 0; v < cam.height; ++v) {
     for (int u = 0; u < cam.width; ++u) {
@@ -75,8 +93,13 @@ Frame Render(const PinholeCamera& cam, const SE3d& T_W_C, std::size_t index) {
       if (!(t > 0.0)) continue;
       const double x = c.x() + t * d.x(), y = c.y() + t * d.y();
       f.depth_m.at<float>(v, u) = static_cast<float>(t);
-      const bool checker =
-          (static_cast<int>(std::floor(x * 4.0)) + static_cast<int>(std::floor(y * 4.0))) % 2;
+      const int cell_x = static_cast<int>(std::floor(x * 4.0));
+      const int cell_y = static_cast<int>(std::floor(y * 4.0));
+      const bool checker = (cell_x + cell_y) % 2;
+      if (with_labels) {
+        const int c = ((3 * cell_x + 7 * cell_y) % kNumClasses + kNumClasses) % kNumClasses;
+        f.labels.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(10 + c);
+      }
       const auto base = static_cast<std::uint8_t>(checker ? 180 : 70);
       f.rgb.at<cv::Vec3b>(v, u) = cv::Vec3b(base, static_cast<std::uint8_t>(base / 2 + 40), 120);
     }
@@ -90,14 +113,6 @@ SurfelMapperOptions SingleThreadOptions() {
   return o;
 }
 
-// CPU time of the calling thread, ms: unlike wall time it does not count time the thread waits
-// for a core, so it stays meaningful on a loaded 2-core machine.
-double ThreadCpuMs() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
@@ -106,14 +121,26 @@ double Median(std::vector<double> v) {
 
 // One frame per iteration, ping-ponging over 40 pre-rendered frames along an arc so the map stays
 // at a steady size; counters are per-stage medians of wall time in milliseconds, plus the median
-// thread CPU time of a whole Integrate() call (cpu_ms).
-void BM_SurfelStages640x480(benchmark::State& state) {
+// CPU time of a whole Integrate() call (cpu_ms: the calling thread and the loop helpers working
+// for it, core/parallelism.h) and of its wall time (frame_ms).
+//
+// BM_SurfelStages640x480: geometry only (no class list), one thread.
+// BM_SurfelPipeline640x480/threads: the full pipeline — superpixels, association, fusion,
+// initialisation, pruning and multi-class log-odds semantics over 20 classes from a label image —
+// on 1 or 2 threads.
+void RunSurfelFrames(benchmark::State& state, const ClassList& classes, int threads) {
   const PinholeCamera cam = Camera(640, 480);
+  const bool with_labels = !classes.empty();
   std::vector<Frame> frames;
-  for (int i = 0; i < 40; ++i) frames.push_back(Render(cam, CirclePose(15.0, 0.02 / 15.0 * i), i));
-  SurfelMapper mapper(cam, ClassList(), SingleThreadOptions());
+  for (int i = 0; i < 40; ++i) {
+    frames.push_back(Render(cam, CirclePose(15.0, 0.02 / 15.0 * i), i, with_labels));
+  }
+  SurfelMapperOptions options = SingleThreadOptions();
+  options.superpixels.num_threads = threads;
+  options.semantics.model = FusionModel::kMulticlassLogOdds;
+  SurfelMapper mapper(cam, classes, options);
   std::map<std::string, std::vector<double>> stages;
-  std::vector<double> core_ms, cpu_ms;
+  std::vector<double> core_ms, cpu_ms, frame_ms;
   std::size_t k = 0;
   for (auto _ : state) {
     const std::size_t cycle = k % 78;
@@ -124,6 +151,7 @@ void BM_SurfelStages640x480(benchmark::State& state) {
     const double cpu_start = ThreadCpuMs();
     const IntegrateResult r = mapper.Integrate(frame);
     cpu_ms.push_back(ThreadCpuMs() - cpu_start);
+    frame_ms.push_back(r.timings.TotalMs());
     double core = 0.0;
     for (const auto& [name, ms] : r.timings.stages_ms) {
       stages[name].push_back(ms);
@@ -138,10 +166,24 @@ void BM_SurfelStages640x480(benchmark::State& state) {
   for (const auto& [name, values] : stages) state.counters[name + "_ms"] = Median(values);
   state.counters["sp+assoc+fuse+init_ms"] = Median(core_ms);
   state.counters["cpu_ms"] = Median(cpu_ms);
+  state.counters["frame_ms"] = Median(frame_ms);
   state.counters["surfels"] = static_cast<double>(mapper.Stats().num_elements);
   state.counters["active"] = static_cast<double>(mapper.surfel_map().active_slots().size());
 }
+
+void BM_SurfelStages640x480(benchmark::State& state) { RunSurfelFrames(state, ClassList(), 1); }
 BENCHMARK(BM_SurfelStages640x480)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(200);
+
+void BM_SurfelPipeline640x480(benchmark::State& state) {
+  RunSurfelFrames(state, TwentyClasses(), static_cast<int>(state.range(0)));
+}
+BENCHMARK(BM_SurfelPipeline640x480)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(200);
 
 // A 5,000-frame loop (radius 16 m, 2 cm per frame) at 320×240 that covers new ground all the way
 // round: the map grows steadily while the local map stays the same size. Counters per twentieth

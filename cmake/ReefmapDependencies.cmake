@@ -1,6 +1,5 @@
 # Every dependency comes from a Debian 12 package installed by scripts/install_deps.sh.
 find_package(Threads REQUIRED)
-find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Debian ships OpenCVConfig.cmake only in the all-modules libopencv-dev; the three module
 # packages we install carry headers and libraries, so fall back to plain imported targets.

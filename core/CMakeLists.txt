@@ -1,5 +1,5 @@
 reefmap_add_library(core
-  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc OpenMP::OpenMP_CXX Threads::Threads
+  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc Threads::Threads
          Ceres::ceres reefmap_octomap)
 
 # Optional external reference: Open3D's ScalableTSDFVolume behind the Mapper interface. Kept out

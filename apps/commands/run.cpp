@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "commands/commands.h"
+#include "reefmap/core/parallelism.h"
+#include "reefmap/experiments/load_monitor.h"
 #include "reefmap/experiments/mapper_registry.h"
 #include "reefmap/datasets/io/tum_files.h"
 #include "reefmap/experiments/mission_table.h"
@@ -70,11 +72,18 @@ int RunRun(const RunArgs& a) {
   std::fprintf(stderr, "%s\n",
                DescribeSweepPlan(config.experiment, options.shard, PlanSweep(config, options)).c_str());
   if (a.dry_run) return kExitOk;
+  LoadMonitor load;
   const RunnerSummary s = RunExperiment(config, options);
+  const double max_load = load.Stop();
   std::fprintf(stderr, "%s: %zu runs in shard %s: %zu run, %zu skipped (complete), %zu failed; %.1f s\n",
                config.experiment.c_str(), s.total, a.shard.c_str(), s.completed, s.skipped,
                s.failures.size(), s.seconds);
   for (const std::string& n : s.notes) std::cerr << "note: " << n << "\n";
+  if (s.completed > 0) {
+    if (const auto warning = LoadWarning(max_load, HardwareThreads())) {
+      std::fprintf(stderr, "%s\n", warning->c_str());
+    }
+  }
   for (const std::string& f : s.failures) std::cerr << "failed: " << f << "\n";
   const std::set<std::string> ids = RunIds(config);
   const int status = s.failures.empty() ? kExitOk : kExitInputError;

@@ -20,7 +20,6 @@
 namespace reefmap {
 namespace {
 
-using Clock = StageClock;
 
 std::uint8_t ToByte(double c) { return std::uint8_t(std::lround(std::clamp(c, 0.0, 1.0) * 255.0)); }
 
@@ -88,7 +87,7 @@ IntegrateResult Open3DTsdfMapper::Integrate(const Frame& frame) {
     return result;
   }
 
-  Clock::time_point start = Clock::now();
+  Stopwatch watch;
   const int w = camera_.width, h = camera_.height;
   open3d::geometry::Image depth, colour;
   depth.Prepare(w, h, 1, 4);
@@ -111,14 +110,13 @@ IntegrateResult Open3DTsdfMapper::Integrate(const Frame& frame) {
   const auto rgbd = open3d::geometry::RGBDImage::CreateFromColorAndDepth(
       colour, depth, /*depth_scale=*/1.0, options_.max_depth_m,
       /*convert_rgb_to_intensity=*/false);
-  result.timings.Add("conversion", MsSince(start));
+  result.timings.Add("conversion", watch.Lap());
 
-  start = Clock::now();
   // An empty frame allocates nothing in Open3D either; skipping it keeps that explicit.
   if (any_depth) {
     impl_->volume.Integrate(*rgbd, impl_->intrinsic, Inverse(frame.T_W_C).matrix());
   }
-  result.timings.Add("integration", MsSince(start));
+  result.timings.Add("integration", watch.Lap());
   ++frames_integrated_;
   return result;
 }

@@ -1,17 +1,238 @@
 #include "reefmap/core/parallelism.h"
 
-#include <omp.h>
+#include <time.h>
 
-#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <cstdlib>
+#include <deque>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 namespace reefmap {
+namespace {
+
+// Threads per loop asked for by ConfigureParallelismForThisThread; 0 = the process default.
+thread_local int t_max_threads = 0;
+// Nanoseconds of helper CPU time spent on loops this thread started.
+thread_local std::int64_t t_helper_cpu_ns = 0;
+
+// How long an idle helper keeps looking for the next loop before it sleeps, and how long a
+// caller whose chunks are done spins before it sleeps until the helpers' last chunks end. Loops
+// of one frame follow each other within microseconds; between frames the helpers sleep.
+constexpr auto kHelperSpin = std::chrono::microseconds(50);
+constexpr auto kCallerSpin = std::chrono::microseconds(20);
+constexpr int kMaxHelpers = 255;
+
+std::int64_t ThreadCpuNs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
+
+void CpuRelax() {
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+
+int ProcessDefaultThreads() {
+  static const int threads = [] {
+    if (const char* env = std::getenv("OMP_NUM_THREADS")) {
+      char* end = nullptr;
+      const long n = std::strtol(env, &end, 10);
+      if (end != env && n > 0) return static_cast<int>(std::min<long>(n, kMaxHelpers + 1));
+    }
+    return HardwareThreads();
+  }();
+  return threads;
+}
+
+// One parallel loop, owned by the calling thread's stack frame. Fields below `next` are guarded
+// by the pool's mutex.
+struct Job {
+  parallel_internal::ChunkFn fn;
+  const void* body;
+  std::int64_t end;
+  int grain;
+  std::atomic<std::int64_t> next;
+  int helpers_wanted = 0;  // helpers that may still join
+  int helpers_active = 0;  // helpers inside RunChunks
+  bool withdrawn = false;  // the caller has no chunks left and waits for helpers_active == 0
+  std::int64_t helper_cpu_ns = 0;
+  std::condition_variable helpers_done;
+
+  // Runs chunks until none is left.
+  void RunChunks() {
+    for (;;) {
+      const std::int64_t b = next.fetch_add(grain, std::memory_order_relaxed);
+      if (b >= end) return;
+      fn(body, static_cast<int>(b), static_cast<int>(std::min<std::int64_t>(end, b + grain)));
+    }
+  }
+};
+
+class Pool {
+ public:
+  static Pool& Instance() {
+    static Pool pool;
+    return pool;
+  }
+
+  ~Pool() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    work_.notify_all();
+    for (std::thread& t : workers_) t.join();
+  }
+
+  void Run(Job* job, int helpers) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      while (static_cast<int>(workers_.size()) < std::min(helpers, kMaxHelpers)) {
+        workers_.emplace_back([this] { WorkerLoop(); });
+      }
+      job->helpers_wanted = helpers;
+      queue_.push_back(job);
+      pending_.fetch_add(1, std::memory_order_release);
+      if (sleeping_ > 0) {
+        if (helpers >= sleeping_) {
+          work_.notify_all();
+        } else {
+          for (int i = 0; i < helpers; ++i) work_.notify_one();
+        }
+      }
+    }
+    job->RunChunks();
+    // Helpers already inside the job finish the chunks they took; usually within microseconds.
+    const auto spin_until = std::chrono::steady_clock::now() + kCallerSpin;
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      if (!job->withdrawn) {
+        job->withdrawn = true;
+        if (job->helpers_wanted > 0) Remove(job);
+      }
+      if (job->helpers_active == 0) break;
+      if (std::chrono::steady_clock::now() < spin_until) {
+        lock.unlock();
+        for (int i = 0; i < 64; ++i) CpuRelax();
+        lock.lock();
+        continue;
+      }
+      job->helpers_done.wait(lock, [job] { return job->helpers_active == 0; });
+    }
+    t_helper_cpu_ns += job->helper_cpu_ns;
+  }
+
+ private:
+  void Remove(Job* job) {
+    for (auto it = queue_.begin(); it != queue_.end(); ++it) {
+      if (*it == job) {
+        queue_.erase(it);
+        pending_.fetch_sub(1, std::memory_order_relaxed);
+        return;
+      }
+    }
+  }
+
+  void WorkerLoop() {
+    t_max_threads = 1;  // loops started inside a chunk run on this helper alone
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      if (stop_) return;
+      if (queue_.empty()) {
+        // Spin without the lock for the next loop, then sleep.
+        lock.unlock();
+        const auto spin_until = std::chrono::steady_clock::now() + kHelperSpin;
+        bool found = false;
+        while (!found && std::chrono::steady_clock::now() < spin_until) {
+          for (int i = 0; i < 32 && !found; ++i) {
+            found = pending_.load(std::memory_order_acquire) > 0;
+            if (!found) CpuRelax();
+          }
+        }
+        lock.lock();
+        if (queue_.empty() && !stop_) {
+          ++sleeping_;
+          work_.wait(lock, [this] { return stop_ || !queue_.empty(); });
+          --sleeping_;
+        }
+        continue;
+      }
+      Job* job = queue_.front();
+      if (--job->helpers_wanted == 0) {
+        queue_.pop_front();
+        pending_.fetch_sub(1, std::memory_order_relaxed);
+      }
+      ++job->helpers_active;
+      lock.unlock();
+      const std::int64_t cpu_start = ThreadCpuNs();
+      job->RunChunks();
+      const std::int64_t cpu_ns = ThreadCpuNs() - cpu_start;
+      lock.lock();
+      job->helper_cpu_ns += cpu_ns;
+      if (--job->helpers_active == 0 && job->withdrawn) job->helpers_done.notify_one();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable work_;
+  std::deque<Job*> queue_;
+  std::atomic<int> pending_{0};  // queue_.size(), readable without the lock
+  std::vector<std::thread> workers_;
+  int sleeping_ = 0;
+  bool stop_ = false;
+};
+
+}  // namespace
 
 void ConfigureParallelismForThisThread(int max_threads) {
-  if (max_threads > 0) omp_set_num_threads(max_threads);
+  t_max_threads = std::max(0, max_threads);
 }
 
-int ThreadsPerJob(int jobs) {
-  return std::max(1, omp_get_num_procs() / std::max(1, jobs));
+int MaxThreadsForThisThread() {
+  return t_max_threads > 0 ? t_max_threads : ProcessDefaultThreads();
 }
 
+int HardwareThreads() {
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+int ThreadsPerJob(int jobs) { return std::max(1, HardwareThreads() / std::max(1, jobs)); }
+
+double ThreadCpuMs() { return (ThreadCpuNs() + t_helper_cpu_ns) * 1e-6; }
+
+namespace parallel_internal {
+
+void RunParallel(int begin, int end, int grain, int num_threads, ChunkFn fn, const void* body) {
+  const int threads = num_threads > 0 ? num_threads : MaxThreadsForThisThread();
+  const std::int64_t chunks = (static_cast<std::int64_t>(end) - begin + grain - 1) / grain;
+  const int helpers = static_cast<int>(std::min<std::int64_t>(threads - 1, chunks - 1));
+  if (helpers <= 0) {
+    for (std::int64_t b = begin; b < end; b += grain) {
+      fn(body, static_cast<int>(b), static_cast<int>(std::min<std::int64_t>(end, b + grain)));
+    }
+    return;
+  }
+  Job job;
+  job.fn = fn;
+  job.body = body;
+  job.end = end;
+  job.grain = grain;
+  job.next.store(begin, std::memory_order_relaxed);
+  Pool::Instance().Run(&job, helpers);
+}
+
+}  // namespace parallel_internal
 }  // namespace reefmap

@@ -1,6 +1,12 @@
-#include <omp.h>
-
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <mutex>
+#include <set>
 #include <thread>
+#include <vector>
+
+#include <time.h>
 
 #include <gtest/gtest.h>
 
@@ -9,32 +15,144 @@
 namespace reefmap {
 namespace {
 
+// Distinct threads that ran chunks of a loop over `n` indices on `threads` threads.
+std::size_t ThreadsUsed(int n, int threads) {
+  std::mutex mutex;
+  std::set<std::thread::id> ids;
+  ParallelFor(0, n, 1, threads, [&](int) {
+    // Long enough per index that a helper gets to take some.
+    volatile double x = 0.0;
+    for (int k = 0; k < 20000; ++k) x += std::sqrt(static_cast<double>(k));
+    std::lock_guard<std::mutex> lock(mutex);
+    ids.insert(std::this_thread::get_id());
+  });
+  return ids.size();
+}
+
 TEST(Parallelism, ConfiguresTheCallingThreadOnly) {
-  int threads_in_worker = 0, team = 0;
+  int threads_in_worker = 0;
+  std::size_t used_in_worker = 0;
   std::thread worker([&] {
     ConfigureParallelismForThisThread(1);
-    threads_in_worker = omp_get_max_threads();
-#pragma omp parallel
-    {
-#pragma omp single
-      team = omp_get_num_threads();
-    }
+    threads_in_worker = MaxThreadsForThisThread();
+    used_in_worker = ThreadsUsed(64, 0);
   });
   worker.join();
   EXPECT_EQ(threads_in_worker, 1);
-  EXPECT_EQ(team, 1);
+  EXPECT_EQ(used_in_worker, 1u);
   // A thread that was not configured keeps the process default.
   int untouched = -1;
-  std::thread other([&] { untouched = omp_get_max_threads(); });
+  std::thread other([&] { untouched = MaxThreadsForThisThread(); });
   other.join();
-  EXPECT_EQ(untouched, omp_get_max_threads());
+  EXPECT_EQ(untouched, MaxThreadsForThisThread());
+  std::thread reset([&] {
+    ConfigureParallelismForThisThread(3);
+    ConfigureParallelismForThisThread(0);
+    untouched = MaxThreadsForThisThread();
+  });
+  reset.join();
+  EXPECT_EQ(untouched, MaxThreadsForThisThread());
 }
 
 TEST(Parallelism, ThreadsPerJobShareTheCores) {
-  EXPECT_EQ(ThreadsPerJob(1), omp_get_num_procs());
-  EXPECT_EQ(ThreadsPerJob(0), omp_get_num_procs());
-  EXPECT_EQ(ThreadsPerJob(omp_get_num_procs()), 1);
+  EXPECT_EQ(ThreadsPerJob(1), HardwareThreads());
+  EXPECT_EQ(ThreadsPerJob(0), HardwareThreads());
+  EXPECT_EQ(ThreadsPerJob(HardwareThreads()), 1);
   EXPECT_EQ(ThreadsPerJob(1000), 1);
+}
+
+// Every index exactly once, for ranges that are not a multiple of the grain, empty ranges,
+// negative starts and more threads than indices.
+TEST(ParallelFor, VisitsEveryIndexExactlyOnce) {
+  for (int threads : {1, 2, 3, 8}) {
+    for (int grain : {1, 3, 64}) {
+      for (auto [begin, end] : {std::pair{0, 0}, std::pair{5, 4}, std::pair{0, 1},
+                                std::pair{-7, 200}, std::pair{10, 1000}}) {
+        std::vector<std::atomic<int>> visits(std::max(0, end - begin));
+        ParallelFor(begin, end, grain, threads, [&](int i) { ++visits[i - begin]; });
+        for (std::size_t i = 0; i < visits.size(); ++i) {
+          ASSERT_EQ(visits[i].load(), 1) << "index " << begin + static_cast<int>(i) << ", threads "
+                                         << threads << ", grain " << grain;
+        }
+      }
+    }
+  }
+}
+
+TEST(ParallelFor, ChunksAreConsecutiveGrainsOfTheRange) {
+  std::mutex mutex;
+  std::set<std::pair<int, int>> chunks;
+  ParallelForChunks(3, 40, 8, 4, [&](int b, int e) {
+    std::lock_guard<std::mutex> lock(mutex);
+    chunks.insert({b, e});
+  });
+  const std::set<std::pair<int, int>> expected = {{3, 11}, {11, 19}, {19, 27}, {27, 35}, {35, 40}};
+  EXPECT_EQ(chunks, expected);
+}
+
+TEST(ParallelFor, UsesHelpersWhenAskedAndOnlyTheCallerForOneThread) {
+  EXPECT_EQ(ThreadsUsed(64, 1), 1u);
+  // A helper joins when the machine lets it: the caller may finish every chunk alone, so the
+  // loop is repeated until one does (at most a few tries on a loaded machine).
+  std::size_t most = 0;
+  for (int attempt = 0; attempt < 50 && most < 2; ++attempt) most = std::max(most, ThreadsUsed(64, 2));
+  EXPECT_EQ(most, 2u);
+}
+
+// Loops started concurrently from several threads (runner workers) and loops nested in a chunk
+// all complete, each index once.
+TEST(ParallelFor, ConcurrentAndNestedLoopsComplete) {
+  constexpr int kCallers = 4, kOuter = 16, kInner = 100;
+  std::vector<std::vector<std::atomic<int>>> visits(kCallers);
+  for (auto& v : visits) v = std::vector<std::atomic<int>>(kOuter * kInner);
+  std::vector<std::thread> callers;
+  for (int c = 0; c < kCallers; ++c) {
+    callers.emplace_back([&, c] {
+      for (int repeat = 0; repeat < 20; ++repeat) {
+        ParallelFor(0, kOuter, 1, 3, [&](int o) {
+          ParallelFor(0, kInner, 7, 2, [&](int i) { ++visits[c][o * kInner + i]; });
+        });
+      }
+    });
+  }
+  for (auto& t : callers) t.join();
+  for (int c = 0; c < kCallers; ++c) {
+    for (const auto& v : visits[c]) ASSERT_EQ(v.load(), 20);
+  }
+}
+
+double OwnThreadCpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+// ThreadCpuMs counts the helpers' work on the caller's loops: a loop that keeps two threads busy
+// adds about its whole CPU time, not just the caller's share.
+TEST(ParallelFor, HelperCpuTimeIsCountedForTheCaller) {
+  auto busy_loop = [](int threads) {
+    ParallelFor(0, 64, 1, threads, [](int) {
+      volatile double x = 0.0;
+      for (int k = 0; k < 200000; ++k) x += std::sqrt(static_cast<double>(k));
+    });
+  };
+  const double own0 = OwnThreadCpuMs(), total0 = ThreadCpuMs();
+  busy_loop(1);
+  const double single_ms = ThreadCpuMs() - total0;
+  EXPECT_NEAR(single_ms, OwnThreadCpuMs() - own0, 0.05 * single_ms + 0.5);
+  // Repeat until a helper took part (see above), then compare with the caller's own time.
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    const double own1 = OwnThreadCpuMs(), total1 = ThreadCpuMs();
+    busy_loop(2);
+    const double own = OwnThreadCpuMs() - own1, total = ThreadCpuMs() - total1;
+    EXPECT_GE(total, own);
+    if (total > own + 0.2 * single_ms) {
+      // Caller and helper together did the work of the single-thread loop.
+      EXPECT_NEAR(total, single_ms, 0.5 * single_ms);
+      return;
+    }
+  }
+  ADD_FAILURE() << "no helper took part in 20 loops of 64 chunks";
 }
 
 }  // namespace

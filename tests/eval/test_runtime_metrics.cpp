@@ -71,11 +71,12 @@ TEST(RuntimeMetrics, PerStageStatisticsOnAKnownList) {
 
 TEST(RuntimeMetrics, TimingsCsvHasOneRowPerFrameAndEmptyCellsForMissingStages) {
   const std::string expected =
-      "frame,superpixel_ms,fusion_ms,loop_closure_ms,total_ms\n"
-      "0,10,5,,15\n"
-      "1,20,5,,25\n"
-      "2,30,5,100,135\n"
-      "3,40,6,,46\n";
+      "frame,superpixel_ms,fusion_ms,loop_closure_ms,total_ms,superpixel_cpu_ms,fusion_cpu_ms,"
+      "loop_closure_cpu_ms,total_cpu_ms\n"
+      "0,10,5,,15,,,,\n"
+      "1,20,5,,25,,,,\n"
+      "2,30,5,100,135,,,,\n"
+      "3,40,6,,46,,,,\n";
   EXPECT_EQ(TimingsCsv(KnownTimings()), expected);
 
   testing::TempDir dir;
@@ -83,6 +84,43 @@ TEST(RuntimeMetrics, TimingsCsvHasOneRowPerFrameAndEmptyCellsForMissingStages) {
   WriteTimingsCsv(file, KnownTimings());
   EXPECT_EQ(testing::ReadTextFile(file), expected);
   EXPECT_FALSE(std::filesystem::exists(file.string() + ".tmp"));
+}
+
+// Stages timed with a StageLap carry their CPU time beside the wall time: per-stage statistics,
+// the frame total, and the CSV's CPU columns. A frame with a stage lacking CPU time has no CPU
+// total (it is left out, not counted as 0).
+std::vector<StageTimings> TimingsWithCpu() {
+  std::vector<StageTimings> frames(3);
+  frames[0].Add("superpixel", StageLap{10.0, 4.0});
+  frames[0].Add("fusion", StageLap{5.0, 5.0});
+  frames[1].Add("superpixel", StageLap{20.0, 8.0});
+  frames[1].Add("fusion", StageLap{5.0, 1.0});
+  frames[1].Add("fusion", StageLap{1.0, 0.5});
+  frames[2].Add("superpixel", StageLap{30.0, 6.0});
+  frames[2].Add("fusion", 2.0);  // wall time only
+  return frames;
+}
+
+TEST(RuntimeMetrics, CpuTimePerStageAndFrameBesideWallTime) {
+  const RuntimeResult r = SummariseRuntime(TimingsWithCpu(), MapperStats{}, -1);
+  ASSERT_EQ(r.stages.size(), 2u);
+  EXPECT_EQ(r.stages[0].cpu_ms.count, 3u);
+  EXPECT_DOUBLE_EQ(r.stages[0].cpu_ms.median, 6.0);
+  EXPECT_DOUBLE_EQ(r.stages[0].ms.median, 20.0);
+  // fusion: 5, 1 + 0.5; the third frame's fusion has no CPU time.
+  EXPECT_EQ(r.stages[1].cpu_ms.count, 2u);
+  EXPECT_DOUBLE_EQ(r.stages[1].cpu_ms.max, 5.0);
+  EXPECT_DOUBLE_EQ(r.stages[1].cpu_ms.min, 1.5);
+  // Frame CPU totals 9 and 9.5; the third frame is left out.
+  EXPECT_EQ(r.frame_cpu_ms.count, 2u);
+  EXPECT_DOUBLE_EQ(r.frame_cpu_ms.median, 9.25);
+  EXPECT_DOUBLE_EQ(r.frame_ms.median, 26.0);
+  const std::string expected =
+      "frame,superpixel_ms,fusion_ms,total_ms,superpixel_cpu_ms,fusion_cpu_ms,total_cpu_ms\n"
+      "0,10,5,15,4,5,9\n"
+      "1,20,6,26,8,1.5,9.5\n"
+      "2,30,2,32,6,,\n";
+  EXPECT_EQ(TimingsCsv(TimingsWithCpu()), expected);
 }
 
 TEST(RuntimeMetrics, PeakRssIsAHighWaterMark) {

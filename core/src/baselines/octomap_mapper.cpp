@@ -9,7 +9,6 @@
 namespace reefmap {
 namespace {
 
-using Clock = StageClock;
 
 const OctoMapMapperOptions& CheckedOptions(const OctoMapMapperOptions& options,
                                            const PinholeCamera& camera) {
@@ -52,7 +51,7 @@ IntegrateResult OctoMapMapper::Integrate(const Frame& frame) {
     return result;
   }
 
-  Clock::time_point start = Clock::now();
+  Stopwatch watch;
   const Eigen::Matrix3d R_W_C = frame.T_W_C.rotation();
   const Eigen::Vector3d t_W_C = frame.T_W_C.translation();
   const bool with_semantics = semantics_.FrameHasSemantics(frame);
@@ -78,17 +77,15 @@ IntegrateResult OctoMapMapper::Integrate(const Frame& frame) {
       }
     }
   }
-  result.timings.Add("point_cloud", MsSince(start));
+  result.timings.Add("point_cloud", watch.Lap());
 
-  start = Clock::now();
   if (cloud.size() > 0) {
     const octomap::point3d origin(float(t_W_C.x()), float(t_W_C.y()), float(t_W_C.z()));
     tree_->insertPointCloud(cloud, origin, options_.max_range_m, /*lazy_eval=*/false,
                             options_.discretize);
   }
-  result.timings.Add("ray_insertion", MsSince(start));
+  result.timings.Add("ray_insertion", watch.Lap());
 
-  start = Clock::now();
   if (!endpoints.empty()) {
     std::vector<VoxelObservation> observations;
     observations.reserve(endpoints.size());
@@ -100,7 +97,7 @@ IntegrateResult OctoMapMapper::Integrate(const Frame& frame) {
     }
     semantics_.Fuse(frame, &observations);
   }
-  result.timings.Add("semantics", MsSince(start));
+  result.timings.Add("semantics", watch.Lap());
   ++frames_integrated_;
   return result;
 }

@@ -254,10 +254,13 @@ IntegrateResult PixelSurfelMapper::Integrate(const Frame& frame) {
   }
   Stopwatch watch;
   ExtractPixelBlocks(frame, camera_, options_, &blocks_);
-  const double blocks_ms = watch.LapMs();
+  const StageLap blocks = watch.Lap();
   result = surfels_.IntegrateSuperpixels(frame, blocks_);
   auto& stages = result.timings.stages_ms;
-  if (!stages.empty() && stages.front().first == "superpixels") stages.front().second = blocks_ms;
+  if (!stages.empty() && stages.front().first == "superpixels") {
+    stages.front().second = blocks.wall_ms;
+    result.timings.cpu_ms.front() = blocks.cpu_ms;
+  }
   return result;
 }
 

@@ -7,11 +7,11 @@
 #include <string>
 
 #include "baselines/voxel_block_key.h"
+#include "reefmap/core/parallelism.h"
 
 namespace reefmap {
 namespace {
 
-using Clock = StageClock;
 
 const VoxelMapperOptions& CheckedOptions(const VoxelMapperOptions& options,
                                          const PinholeCamera& camera) {
@@ -186,30 +186,27 @@ IntegrateResult VoxelMapper::Integrate(const Frame& frame) {
     return result;
   }
 
-  Clock::time_point start = Clock::now();
+  Stopwatch watch;
   std::vector<std::int32_t> touched;
   AllocateBlocks(frame, &touched);
-  result.timings.Add("allocation", MsSince(start));
+  result.timings.Add("allocation", watch.Lap());
 
-  start = Clock::now();
   const bool with_semantics = semantics_.FrameHasSemantics(frame);
   std::vector<std::vector<VoxelObservation>> observations(with_semantics ? touched.size() : 0);
   const int num_touched = int(touched.size());
-#pragma omp parallel for schedule(dynamic, 4)
-  for (int k = 0; k < num_touched; ++k) {
+ParallelFor(0, num_touched, 4, 0, [&](int k) {
     const std::int32_t id = touched[std::size_t(k)];
     IntegrateBlock(frame, blocks_[std::size_t(id)].get(), with_semantics, id,
                    with_semantics ? &observations[std::size_t(k)] : nullptr);
-  }
-  result.timings.Add("integration", MsSince(start));
+  });
+  result.timings.Add("integration", watch.Lap());
 
-  start = Clock::now();
   if (with_semantics) {
     std::vector<VoxelObservation> all;
     for (const auto& o : observations) all.insert(all.end(), o.begin(), o.end());
     semantics_.Fuse(frame, &all);
   }
-  result.timings.Add("semantics", MsSince(start));
+  result.timings.Add("semantics", watch.Lap());
   ++frames_integrated_;
   return result;
 }

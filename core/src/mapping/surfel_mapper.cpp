@@ -63,7 +63,7 @@ IntegrateResult SurfelMapper::Integrate(const Frame& frame) {
   Stopwatch watch;
   const cv::Mat& rgb = frame.rgb.empty() ? grey_rgb_ : frame.rgb;
   slic_->Compute(rgb, frame.depth_m, camera_, &superpixels_);  // reuses the buffers
-  result.timings.Add("superpixels", watch.LapMs());
+  result.timings.Add("superpixels", watch.Lap());
   return Run(frame, superpixels_, std::move(result.timings));
 }
 
@@ -84,7 +84,7 @@ IntegrateResult SurfelMapper::IntegrateSuperpixels(const Frame& frame,
     return result;
   }
   superpixels_ = superpixels;
-  result.timings.Add("superpixels", 0.0);
+  result.timings.Add("superpixels", StageLap{});
   return Run(frame, superpixels_, std::move(result.timings));
 }
 
@@ -101,7 +101,7 @@ IntegrateResult SurfelMapper::Run(const Frame& frame, const SuperpixelImage& sup
       return result;
     }
   }
-  double semantics_ms = semantics_watch.LapMs();
+  StageLap semantics_lap = semantics_watch.Lap();
   ++frames_integrated_;
   observations_.clear();
   Stopwatch watch;
@@ -116,19 +116,19 @@ IntegrateResult SurfelMapper::Run(const Frame& frame, const SuperpixelImage& sup
   }
   // A frame without a single usable measurement (no depth, all out of range) changes nothing:
   // no keyframe, no fusion, no free-space carving.
-  double deformation_ms = 0.0;
+  StageLap deformation_lap;
   const bool new_keyframe = any_usable && (current_keyframe_ == kNoKeyframe ||
                                            IsNewKeyframe(graph_[current_keyframe_].T_W_K, T_W_C,
                                                          last_overlap_ratio_, options_.keyframes));
-  if (new_keyframe) deformation_ms = AddKeyframe(frame, T_W_C);
+  if (new_keyframe) deformation_lap = AddKeyframe(frame, T_W_C);
   const SE3d T_W_C_used = Orthonormalized(correction_ * frame.T_W_C);  // moved by a loop closure
   last_T_W_C_ = T_W_C_used;
-  result.timings.Add("keyframe", watch.LapMs() - deformation_ms);
+  result.timings.Add("keyframe", watch.Lap() - deformation_lap);
   if (!any_usable) {
     for (const char* stage : {"association", "fusion", "initialisation", "pruning"}) {
-      result.timings.Add(stage, 0.0);
+      result.timings.Add(stage, StageLap{});
     }
-    result.timings.Add("deformation", 0.0);
+    result.timings.Add("deformation", StageLap{});
     return result;
   }
 
@@ -137,7 +137,7 @@ IntegrateResult SurfelMapper::Run(const Frame& frame, const SuperpixelImage& sup
   // map of the keyframe decision). A keyframe's own new surfels explain its view, so after a
   // keyframe the overlap criterion starts afresh.
   last_overlap_ratio_ = new_keyframe ? 1.0 : association_.OverlapRatio();
-  result.timings.Add("association", watch.LapMs());
+  result.timings.Add("association", watch.Lap());
 
   const FusionCounts counts =
       FuseAssociatedSurfels(association_, superpixels, T_W_C_used, current_keyframe_,
@@ -145,24 +145,24 @@ IntegrateResult SurfelMapper::Run(const Frame& frame, const SuperpixelImage& sup
   summary_.surfels_fused += counts.fused;
   summary_.removed_free_space += counts.removed_free_space;
   summary_.down_weighted_free_space += counts.down_weighted;
-  result.timings.Add("fusion", watch.LapMs());
+  result.timings.Add("fusion", watch.Lap());
 
   summary_.surfels_created +=
       InitialiseSurfels(association_, superpixels, T_W_C_used, current_keyframe_, options_.fusion,
                         &map_, &observations_);
-  result.timings.Add("initialisation", watch.LapMs());
+  result.timings.Add("initialisation", watch.Lap());
 
   if (semantics_) semantics_->Apply(observations_, map_);
-  semantics_ms += watch.LapMs();
-  result.timings.Add("semantics", semantics_ms);
+  semantics_lap = semantics_lap + watch.Lap();
+  result.timings.Add("semantics", semantics_lap);
 
   summary_.pruned += PruneUnstableActiveSurfels(current_keyframe_, options_.pruning, &map_);
-  result.timings.Add("pruning", watch.LapMs());
-  result.timings.Add("deformation", deformation_ms);
+  result.timings.Add("pruning", watch.Lap());
+  result.timings.Add("deformation", deformation_lap);
   return result;
 }
 
-double SurfelMapper::AddKeyframe(const Frame& frame, const SE3d& T_W_C) {
+StageLap SurfelMapper::AddKeyframe(const Frame& frame, const SE3d& T_W_C) {
   Keyframe keyframe;
   keyframe.frame_index = frame.index;
   keyframe.stamp = frame.stamp;
@@ -183,7 +183,7 @@ double SurfelMapper::AddKeyframe(const Frame& frame, const SE3d& T_W_C) {
     graph_.AddEdge(edge);
   }
 
-  double deformation_ms = 0.0;
+  StageLap deformation_lap;
   const std::vector<KeyframeId> local = graph_.LocalMap(current_keyframe_, options_.local_map_hops);
   if (auto loop =
           DetectGroundTruthLoop(graph_, current_keyframe_, local, options_.loop_closure, &rng_)) {
@@ -193,11 +193,11 @@ double SurfelMapper::AddKeyframe(const Frame& frame, const SE3d& T_W_C) {
     if (options_.optimize_on_loop_closure) {
       Stopwatch watch;
       OptimizeAndDeform();
-      deformation_ms = watch.LapMs();
+      deformation_lap = watch.Lap();
     }
   }
   UpdateLocalMap();
-  return deformation_ms;
+  return deformation_lap;
 }
 
 void SurfelMapper::OptimizeAndDeform() {

@@ -47,7 +47,7 @@ void SlicSuperpixels::Compute(const cv::Mat& rgb, const cv::Mat& depth_m,
   }
   AssignSlicPixels(planes, grid, seeds, options, &result->assignment);
   SlicMembers& members = impl_->members;
-  GroupSlicMembers(planes, grid, result->assignment, &members);
+  GroupSlicMembers(planes, grid, result->assignment, options, &members);
   FitSuperpixels(members, seeds, camera, options, &result->superpixels);
 }
 

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <limits>
 
+#include "reefmap/core/parallelism.h"
 #include "reefmap/core/superpixel/slic_steps.h"
 #include "slic_lanes.h"
 
@@ -131,11 +132,10 @@ void AssignSlicPixels(const SlicPlanes& planes, const SlicGrid& grid,
 #if REEFMAP_SLIC_HAVE_AVX2
   if (SlicUseAvx2(options.use_avx2)) assign_row = AssignRowAvx2;
 #endif
-#pragma omp parallel for schedule(static) num_threads(SlicThreadCount(options))
-  for (int y = 0; y < grid.height; ++y) {
+ParallelFor(0, grid.height, kSlicRowGrain, SlicThreadCount(options), [&](int y) {
     assign_row(y, planes, grid, features,
                assignment->data() + static_cast<std::size_t>(y) * grid.width);
-  }
+  });
 }
 
 }  // namespace reefmap

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "reefmap/core/parallelism.h"
 #include "reefmap/core/superpixel/slic_steps.h"
 #include "slic_lanes.h"
 #include "slic_member_sums.h"
@@ -192,14 +193,13 @@ void FitSuperpixels(const SlicMembers& members, const std::vector<SlicSeed>& see
 #if REEFMAP_SLIC_HAVE_AVX2
   if (SlicUseAvx2(options.use_avx2)) fit_one = FitOneAvx2;
 #endif
-#pragma omp parallel num_threads(SlicThreadCount(options))
-  {
-    PlanePoints points;
-#pragma omp for schedule(static)
-    for (int k = 0; k < num_seeds; ++k) {
-      (*superpixels)[k] = fit_one(k, members, seeds[k], camera, options, &points);
-    }
-  }
+ParallelForChunks(0, num_seeds, kSlicSeedGrain, SlicThreadCount(options),
+                    [&](int first, int last) {
+                      PlanePoints points;
+                      for (int k = first; k < last; ++k) {
+                        (*superpixels)[k] = fit_one(k, members, seeds[k], camera, options, &points);
+                      }
+                    });
 }
 
 std::vector<Superpixel> FitSuperpixels(const SlicMembers& members,

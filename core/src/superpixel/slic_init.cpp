@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "reefmap/core/parallelism.h"
 #include "reefmap/core/superpixel/slic_steps.h"
 #include "slic_member_sums.h"
 
@@ -119,14 +120,13 @@ SlicSeed InitSeed(int k, const SlicPlanes& planes, const SlicGrid& grid, const S
 void InitSlicSeeds(const SlicPlanes& planes, const SlicGrid& grid, const SlicOptions& options,
                    std::vector<SlicSeed>* seeds) {
   seeds->resize(grid.num_cells());
-#pragma omp parallel num_threads(SlicThreadCount(options))
-  {
-    std::vector<float> depths;
-#pragma omp for schedule(static)
-    for (int k = 0; k < grid.num_cells(); ++k) {
-      (*seeds)[k] = InitSeed(k, planes, grid, options, &depths);
-    }
-  }
+ParallelForChunks(0, grid.num_cells(), kSlicSeedGrain, SlicThreadCount(options),
+                    [&](int first, int last) {
+                      std::vector<float> depths;
+                      for (int k = first; k < last; ++k) {
+                        (*seeds)[k] = InitSeed(k, planes, grid, options, &depths);
+                      }
+                    });
 }
 
 std::vector<SlicSeed> InitSlicSeeds(const SlicPlanes& planes, const SlicGrid& grid,

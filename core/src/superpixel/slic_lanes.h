@@ -40,6 +40,12 @@ namespace reefmap::slic_internal {
 
 inline constexpr int kSlicLanes = 8;
 
+// Chunks of the parallel loops (ParallelFor, core/parallelism.h): image rows and seeds. Small
+// enough that a thread which joins late still finds work, large enough that handing out a chunk
+// costs nothing next to it.
+inline constexpr int kSlicRowGrain = 8;
+inline constexpr int kSlicSeedGrain = 64;
+
 template <int W>
 struct SlicVec {
   static_assert(kSlicLanes % W == 0, "a block is a whole number of vectors");

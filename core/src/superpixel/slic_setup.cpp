@@ -1,7 +1,5 @@
 // Input conversion and the seed grid of SLIC.
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -9,6 +7,7 @@
 
 #include <opencv2/core/check.hpp>
 
+#include "reefmap/core/parallelism.h"
 #include "reefmap/core/status.h"
 #include "reefmap/core/superpixel/slic_steps.h"
 #include "slic_lanes.h"
@@ -50,7 +49,7 @@ SlicFeatureScales MakeSlicFeatureScales(const SlicOptions& options) {
 }
 
 int SlicThreadCount(const SlicOptions& options) {
-  return options.num_threads > 0 ? options.num_threads : std::max(1, omp_get_max_threads());
+  return options.num_threads > 0 ? options.num_threads : MaxThreadsForThisThread();
 }
 
 namespace {
@@ -148,14 +147,13 @@ void PrepareSlicPlanes(const cv::Mat& rgb, const cv::Mat& depth_m, const Pinhole
 #if REEFMAP_SLIC_HAVE_AVX2
   if (SlicUseAvx2(options.use_avx2)) convert_row = ConvertRowAvx2;
 #endif
-#pragma omp parallel for schedule(static) num_threads(SlicThreadCount(options))
-  for (int y = 0; y < planes.height; ++y) {
+ParallelFor(0, planes.height, kSlicRowGrain, SlicThreadCount(options), [&](int y) {
     const std::size_t row = static_cast<std::size_t>(y) * width;
     convert_row(rgb.ptr<std::uint8_t>(y), depth_m.ptr<float>(y), width, grey_weights,
                 options.min_depth_m, options.max_depth_m, planes.scales.inverse_depth,
                 planes.intensity_feature.data() + row, planes.colour.data() + row,
                 planes.inv_depth_feature.data() + row, planes.depth_m.data() + row);
-  }
+  });
 }
 
 SlicGrid MakeSlicGrid(int width, int height, int grid_size_px) {

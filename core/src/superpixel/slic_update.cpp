@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "reefmap/core/parallelism.h"
 #include "reefmap/core/superpixel/slic_steps.h"
 #include "slic_member_sums.h"
 
@@ -207,10 +208,9 @@ void UpdateSlicSeeds(const SlicPlanes& planes, const SlicGrid& grid,
 #if REEFMAP_SLIC_HAVE_AVX2
   if (SlicUseAvx2(options.use_avx2)) update = UpdateSeedAvx2;
 #endif
-#pragma omp parallel for schedule(static) num_threads(SlicThreadCount(options))
-  for (int k = 0; k < num_seeds; ++k) {
+ParallelFor(0, num_seeds, kSlicSeedGrain, SlicThreadCount(options), [&](int k) {
     update(k, planes, grid, assignment.data(), options, &(*seeds)[k]);
-  }
+  });
 }
 
 }  // namespace reefmap

@@ -37,7 +37,7 @@ Status RenderOptions::Validate() const {
   if (!(max_backface_fraction >= 0.0 && max_backface_fraction <= 1.0)) {
     return Status::Error("max_backface_fraction must lie in [0, 1]");
   }
-  if (num_threads < 0) return Status::Error("num_threads must be >= 0 (0 = OpenMP default)");
+  if (num_threads < 0) return Status::Error("num_threads must be >= 0 (0 = the calling thread's default)");
   return Status::Ok();
 }
 

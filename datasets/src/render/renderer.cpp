@@ -1,7 +1,6 @@
 #include "reefmap/datasets/render/renderer.h"
 
 #include <embree3/rtcore.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <atomic>
@@ -14,6 +13,7 @@
 #include <string>
 
 #include "reefmap/core/class_list.h"
+#include "reefmap/core/parallelism.h"
 
 namespace reefmap {
 namespace {
@@ -289,12 +289,12 @@ RenderedFrame Renderer::Render(const PinholeCamera& camera, const SE3d& T_W_C) {
 
   const int tiles_x = (W + kTile - 1) / kTile;
   const int tiles_y = (H + kTile - 1) / kTile;
-  std::int64_t hits = 0, backface_hits = 0, dynamic_hits = 0;
-  const int threads = o.num_threads > 0 ? o.num_threads : omp_get_max_threads();
+  std::atomic<std::int64_t> total_hits{0}, total_backface_hits{0}, total_dynamic_hits{0};
 
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) \
-    reduction(+ : hits, backface_hits, dynamic_hits)
-  for (int ty = 0; ty < tiles_y; ++ty) {
+  // One row of tiles per chunk; the counts are integers, so their sum does not depend on the
+  // order in which rows finish.
+  ParallelFor(0, tiles_y, 1, o.num_threads, [&](int ty) {
+    std::int64_t hits = 0, backface_hits = 0, dynamic_hits = 0;
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
@@ -380,12 +380,16 @@ RenderedFrame Renderer::Render(const PinholeCamera& camera, const SE3d& T_W_C) {
         }
       }
     }
-  }
+    total_hits += hits;
+    total_backface_hits += backface_hits;
+    total_dynamic_hits += dynamic_hits;
+  });
 
+  const std::int64_t hits = total_hits, backface_hits = total_backface_hits;
   out.stats.rays = static_cast<std::int64_t>(W) * H;
   out.stats.hits = hits;
   out.stats.backface_hits = backface_hits;
-  out.stats.dynamic_hits = dynamic_hits;
+  out.stats.dynamic_hits = total_dynamic_hits;
   out.stats.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (hits > 0 && static_cast<double>(backface_hits) > o.max_backface_fraction * hits) {

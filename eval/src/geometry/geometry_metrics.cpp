@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "reefmap/core/parallelism.h"
 #include "reefmap/eval/geometry/point_hash_grid.h"
 
 namespace reefmap {
@@ -67,10 +68,9 @@ GeometryResult EvaluateGeometry(const MapCloud& map, const GroundTruthSurface& g
 
   std::vector<double> distances(positions.size());
   const MeshDistanceQuery& query = ground_truth.query();
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(positions.size()); ++i) {
+ParallelFor(0, static_cast<int>(positions.size()), 256, 0, [&](int i) {
     distances[i] = query.Closest(positions[i]).distance_m;
-  }
+  });
 
   const SurfaceSamples samples = SampleObservedSurface(ground_truth, options.sampling, rng);
   result.num_samples = samples.points.size();
@@ -82,10 +82,9 @@ GeometryResult EvaluateGeometry(const MapCloud& map, const GroundTruthSurface& g
   const PointHashGrid grid(positions, elements.normals, elements.radii,
                            max_threshold + elements.max_radius_m);
   std::vector<double> sample_distances(samples.points.size());
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(samples.points.size()); ++i) {
+ParallelFor(0, static_cast<int>(samples.points.size()), 256, 0, [&](int i) {
     sample_distances[i] = grid.NearestDistance(samples.points[i], max_threshold);
-  }
+  });
 
   for (double tau : options.thresholds_m) {
     ThresholdScores s;

@@ -112,10 +112,12 @@ json ToJson(const ClassAreaResult& r) {
 json ToJson(const RuntimeResult& r) {
   json stages = json::object();
   for (const StageRuntime& s : r.stages) {
-    stages[s.stage] = {{"num_frames", s.num_frames}, {"ms", ToJson(s.ms)}};
+    stages[s.stage] = {
+        {"num_frames", s.num_frames}, {"ms", ToJson(s.ms)}, {"cpu_ms", ToJson(s.cpu_ms)}};
   }
   return {{"num_frames", r.num_frames},
           {"frame_ms", ToJson(r.frame_ms)},
+          {"frame_cpu_ms", ToJson(r.frame_cpu_ms)},
           {"total_time_s", r.total_time_s},
           {"frames_per_second", r.frames_per_second},
           {"map_bytes", r.map_bytes},

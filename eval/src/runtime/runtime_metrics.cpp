@@ -11,29 +11,48 @@
 namespace reefmap {
 namespace {
 
-// Stage names in order of first appearance, and per frame the summed time of each (nullopt
-// where the frame did not run it).
+// Stage names in order of first appearance, and per frame the summed wall and CPU time of each
+// (nullopt where the frame did not run it, or for CPU time did not measure it).
 struct StageTable {
   std::vector<std::string> stages;
-  std::vector<std::vector<std::optional<double>>> ms;  // [frame][stage]
+  std::vector<std::vector<std::optional<double>>> ms;      // [frame][stage]
+  std::vector<std::vector<std::optional<double>>> cpu_ms;  // [frame][stage]
 };
+
+void AddTo(std::optional<double>* cell, double ms) { *cell = cell->value_or(0.0) + ms; }
 
 StageTable Tabulate(const std::vector<StageTimings>& frames) {
   StageTable table;
   for (const StageTimings& frame : frames) {
-    std::vector<std::optional<double>> row(table.stages.size());
-    for (const auto& [stage, ms] : frame.stages_ms) {
+    std::vector<std::optional<double>> row(table.stages.size()), cpu_row(table.stages.size());
+    // A stage listed twice has a CPU time only when both entries have one.
+    std::vector<bool> cpu_missing(table.stages.size(), false);
+    for (std::size_t i = 0; i < frame.stages_ms.size(); ++i) {
+      const auto& [stage, ms] = frame.stages_ms[i];
       std::size_t k = 0;
       while (k < table.stages.size() && table.stages[k] != stage) ++k;
       if (k == table.stages.size()) {
         table.stages.push_back(stage);
         row.emplace_back();
+        cpu_row.emplace_back();
+        cpu_missing.push_back(false);
       }
-      row[k] = row[k].value_or(0.0) + ms;
+      AddTo(&row[k], ms);
+      const double cpu = frame.CpuMs(i);
+      if (std::isnan(cpu)) {
+        cpu_missing[k] = true;
+      } else {
+        AddTo(&cpu_row[k], cpu);
+      }
+    }
+    for (std::size_t k = 0; k < cpu_row.size(); ++k) {
+      if (cpu_missing[k]) cpu_row[k].reset();
     }
     table.ms.push_back(std::move(row));
+    table.cpu_ms.push_back(std::move(cpu_row));
   }
   for (auto& row : table.ms) row.resize(table.stages.size());
+  for (auto& row : table.cpu_ms) row.resize(table.stages.size());
   return table;
 }
 
@@ -45,18 +64,25 @@ RuntimeResult SummariseRuntime(const std::vector<StageTimings>& frames, const Ma
   RuntimeResult result;
   result.num_frames = frames.size();
   for (std::size_t k = 0; k < table.stages.size(); ++k) {
-    std::vector<double> values;
-    for (const auto& row : table.ms) {
-      if (row[k]) values.push_back(*row[k]);
+    std::vector<double> values, cpu_values;
+    for (std::size_t f = 0; f < table.ms.size(); ++f) {
+      if (table.ms[f][k]) values.push_back(*table.ms[f][k]);
+      if (table.cpu_ms[f][k]) cpu_values.push_back(*table.cpu_ms[f][k]);
     }
     StageRuntime stage;
     stage.stage = table.stages[k];
     stage.num_frames = values.size();
     stage.ms = ComputeDistributionStats(std::move(values));
+    stage.cpu_ms = ComputeDistributionStats(std::move(cpu_values));
     result.stages.push_back(std::move(stage));
   }
-  std::vector<double> totals;
-  for (const StageTimings& frame : frames) totals.push_back(frame.TotalMs());
+  std::vector<double> totals, cpu_totals;
+  for (const StageTimings& frame : frames) {
+    totals.push_back(frame.TotalMs());
+    const double cpu = frame.TotalCpuMs();
+    if (!std::isnan(cpu)) cpu_totals.push_back(cpu);
+  }
+  result.frame_cpu_ms = ComputeDistributionStats(std::move(cpu_totals));
   double total_ms = 0.0;
   for (double t : totals) total_ms += t;
   result.frame_ms = ComputeDistributionStats(std::move(totals));
@@ -89,14 +115,24 @@ std::string TimingsCsv(const std::vector<StageTimings>& frames) {
   out.precision(9);
   out << "frame";
   for (const std::string& stage : table.stages) out << ',' << stage << "_ms";
-  out << ",total_ms\n";
-  for (std::size_t f = 0; f < frames.size(); ++f) {
-    out << f;
-    for (const auto& cell : table.ms[f]) {
+  out << ",total_ms";
+  for (const std::string& stage : table.stages) out << ',' << stage << "_cpu_ms";
+  out << ",total_cpu_ms\n";
+  auto cells = [&out](const std::vector<std::optional<double>>& row) {
+    for (const auto& cell : row) {
       out << ',';
       if (cell) out << *cell;
     }
-    out << ',' << frames[f].TotalMs() << '\n';
+  };
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    out << f;
+    cells(table.ms[f]);
+    out << ',' << frames[f].TotalMs();
+    cells(table.cpu_ms[f]);
+    out << ',';
+    const double cpu = frames[f].TotalCpuMs();
+    if (!std::isnan(cpu)) out << cpu;
+    out << '\n';
   }
   return out.str();
 }

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "reefmap/core/parallelism.h"
 #include "reefmap/eval/geometry/geometry_metrics.h"
 #include "reefmap/eval/geometry/point_hash_grid.h"
 #include "reefmap/eval/semantics/confusion_matrix.h"
@@ -51,13 +52,12 @@ void MeasureCoverage(const MapCloud& map, const GroundTruthSurface& ground_truth
                            options.coverage_threshold_m + discs.max_radius_m);
   const double sample_area = samples.area_m2 / static_cast<double>(samples.points.size());
   std::vector<std::int64_t> nearest(samples.points.size(), -1);
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(samples.points.size()); ++i) {
+ParallelFor(0, static_cast<int>(samples.points.size()), 256, 0, [&](int i) {
     std::size_t k = 0;
     if (std::isfinite(grid.NearestDistance(samples.points[i], options.coverage_threshold_m, &k))) {
       nearest[i] = static_cast<std::int64_t>(discs.element[k]);
     }
-  }
+  });
   for (std::int64_t e : nearest) {
     if (e >= 0) AddArea(index_of, map.elements[e].label, sample_area, result);
   }

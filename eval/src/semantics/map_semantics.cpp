@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "reefmap/core/parallelism.h"
+
 namespace reefmap {
 
 Status MapSemanticsOptions::Validate() const {
@@ -29,16 +31,15 @@ MapSemanticsResult EvaluateMapSemantics(const MapCloud& map, const GroundTruthSu
   // Nearest triangle per element (parallel), then the sequential, deterministic tally.
   std::vector<ClosestSurfacePoint> matches(n);
   const MeshDistanceQuery& query = ground_truth.query();
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
+ParallelFor(0, static_cast<int>(n), 256, 0, [&](int i) {
     const MapElement& e = map.elements[i];
-    if (!e.p_W.allFinite()) continue;
+    if (!e.p_W.allFinite()) return;
     const bool unoriented = !(e.n_W.allFinite() && e.n_W.norm() > 0.5f);
     const double extent = options.add_element_radius && unoriented && std::isfinite(e.radius_m)
                               ? std::clamp(static_cast<double>(e.radius_m), 0.0, options.max_radius_m)
                               : 0.0;
     matches[i] = query.Closest(e.p_W.cast<double>(), options.match_distance_m + extent);
-  }
+  });
 
   MapSemanticsResult result;
   ConfusionMatrix per_element(classes.size()), area_weighted(classes.size());

@@ -203,12 +203,21 @@ TEST(SurfelMapper, StageTimingsAndMemoryStatsAreReported) {
   const IntegrateResult r = mapper.Integrate(PlaneFrame(camera, 2.0f));
   ASSERT_TRUE(r.status.ok());
   std::vector<std::string> names;
-  for (const auto& [name, ms] : r.timings.stages_ms) {
+  ASSERT_EQ(r.timings.cpu_ms.size(), r.timings.stages_ms.size());
+  for (std::size_t i = 0; i < r.timings.stages_ms.size(); ++i) {
+    const auto& [name, ms] = r.timings.stages_ms[i];
     names.push_back(name);
     EXPECT_GE(ms, 0.0) << name;
+    // Every stage has a CPU time; on one thread it cannot exceed the wall time (plus the
+    // clocks' granularity).
+    EXPECT_GE(r.timings.cpu_ms[i], 0.0) << name;
+    EXPECT_LE(r.timings.cpu_ms[i], ms + 0.05) << name;
   }
   EXPECT_EQ(names, (std::vector<std::string>{"superpixels", "keyframe", "association", "fusion",
                                              "initialisation", "semantics", "pruning", "deformation"}));
+  // SLIC takes measurable CPU time (the thread clock counts nanoseconds).
+  EXPECT_GT(r.timings.cpu_ms[0], 0.0);
+  EXPECT_FALSE(std::isnan(r.timings.TotalCpuMs()));
   const MapperStats stats = mapper.Stats();
   EXPECT_GE(stats.bytes_per_element, sizeof(Surfel));
   EXPECT_GE(stats.map_bytes, stats.num_elements * sizeof(Surfel));

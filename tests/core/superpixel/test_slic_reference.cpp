@@ -347,7 +347,7 @@ TEST(SlicPlaneFit, MatchesReferenceStatisticsAndPlane) {
   const SlicRun run = RunSlic(planes, grid, options);
   const std::vector<std::int32_t>& assignment = run.assignment;
   SlicMembers members;
-  GroupSlicMembers(planes, grid, assignment, &members);
+  GroupSlicMembers(planes, grid, assignment, options, &members);
   const std::vector<Superpixel> fast = FitSuperpixels(members, run.seeds, scene.camera, options);
   ASSERT_EQ(static_cast<int>(fast.size()), grid.num_cells());
   int valid = 0;

@@ -148,7 +148,7 @@ TEST(SlicHuberDepth, MatchesTheReferenceWithAndWithoutOutliers) {
   EXPECT_GT(outlier_cases, 10) << "the outliers must move the plain mean";
 }
 
-TEST(SlicGroupMembers, EveryPixelOnceDepthFirstAndColourSums) {
+TEST(SlicGroupMembers, EveryPixelOnceDepthFirstRowMajorAndColourSums) {
   const PinholeCamera camera = SmallCamera(101, 77, 100.0);
   const cv::Mat rgb = testing::RandomTexture(camera.width, camera.height, 4);
   const cv::Mat depth = PatchyDepth(camera, 8);
@@ -159,7 +159,7 @@ TEST(SlicGroupMembers, EveryPixelOnceDepthFirstAndColourSums) {
   std::vector<std::int32_t> assignment;
   AssignSlicPixels(planes, grid, InitSlicSeeds(planes, grid, options), options, &assignment);
   SlicMembers members;
-  GroupSlicMembers(planes, grid, assignment, &members);
+  GroupSlicMembers(planes, grid, assignment, options, &members);
   ASSERT_EQ(static_cast<int>(members.offsets.size()), grid.num_cells() + 1);
   EXPECT_EQ(members.offsets.front(), 0);
   EXPECT_EQ(members.offsets.back(), camera.width * camera.height);
@@ -184,6 +184,10 @@ TEST(SlicGroupMembers, EveryPixelOnceDepthFirstAndColourSums) {
     for (int i = first; i < first + count; ++i) {
       const int x = members.xy[i] & 0xffff, y = members.xy[i] >> 16;
       actual.insert({x, y});
+      if (i > first && i != first + with_depth) {
+        const int px = members.xy[i - 1] & 0xffff, py = members.xy[i - 1] >> 16;
+        EXPECT_LT(py * camera.width + px, y * camera.width + x) << "row-major within each part";
+      }
       const float z = planes.depth_m[y * camera.width + x];
       EXPECT_EQ(members.depth_m[i], z);
       EXPECT_EQ(z > 0.0f, i < first + with_depth) << "members with depth come first";

@@ -1,22 +1,76 @@
 #pragma once
-// How OpenMP regions started from a thread may use the machine.
+// Parallel loops that never make a frame slower than running it on one thread.
 //
-// reefmap's parallel loops are short (a few milliseconds per frame, several parallel regions
-// each), so their barriers dominate when a team member is descheduled: with more busy threads
-// than cores (a second `--jobs` worker, a compile), libgomp's spinning threads made the surfel
-// mapper 14× slower (88 ms instead of 6 ms per 320×240 frame, 2 cores at load 2). Each runner
-// worker therefore gets ⌊cores / jobs⌋ threads. OpenMP's dynamic teams are not used: libgomp
-// sizes them from the 15-minute load average, which includes reefmap's own threads, so a long
-// run would throttle itself to one thread. On a machine shared with other work, run with
-// OMP_WAIT_POLICY=passive (measured 6.1 ms per frame at load 2).
+// reefmap's parallel loops are short (a few hundred microseconds each, several per frame), so
+// how a loop waits decides its speed on a shared machine. With OpenMP's barriers every team
+// member must arrive: when one is descheduled (a second `--jobs` worker, a compile, any busy
+// process on a 2-core machine) the others spin or sleep until it runs again, and the surfel
+// mapper took 60–100 ms instead of 6 ms per frame. ParallelFor instead hands out chunks of the
+// range one at a time from a shared counter, and the calling thread takes chunks like every
+// helper: a helper that has not started yet is simply not waited for, so a loop is never slower
+// than the calling thread doing it alone, plus the chunks already running on helpers. Helpers are
+// a small persistent pool that sleeps on a condition variable (after a spin of a few
+// microseconds, which catches the next loop of the same frame).
+//
+// Results never depend on the thread count: each index is processed exactly once, by a body
+// that must not depend on which thread runs it or on the order of chunks (per-index outputs, or
+// per-chunk partial results combined in index order by the caller).
+//
+// CPU time: helpers add the thread CPU time they spend on a loop to the calling thread's
+// account, so ThreadCpuMs() below is the CPU time of "the mapping thread(s)" — the calling
+// thread plus the helper time spent on its loops — which stays meaningful when other processes
+// compete for the cores, where wall time does not.
+
+#include <algorithm>
 
 namespace reefmap {
 
-// For OpenMP regions encountered by the calling thread (ICVs are per thread, so call it at the
-// start of every worker thread): at most `max_threads` threads per region when > 0.
+// For parallel loops started by the calling thread: at most `max_threads` threads per loop when
+// > 0; 0 restores the process default (the OMP_NUM_THREADS environment variable when it is a
+// positive number, else the machine's hardware threads). Call it at the start of every worker
+// thread that should use fewer threads.
 void ConfigureParallelismForThisThread(int max_threads = 0);
 
-// Threads per region for each of `jobs` concurrent workers on this machine: ⌊cores / jobs⌋, ≥ 1.
+// Threads a loop started by the calling thread uses when it asks for 0 (the default), ≥ 1.
+int MaxThreadsForThisThread();
+
+// Hardware threads of the machine (std::thread::hardware_concurrency), ≥ 1.
+int HardwareThreads();
+
+// Threads per loop for each of `jobs` concurrent workers on this machine: ⌊cores / jobs⌋, ≥ 1.
 int ThreadsPerJob(int jobs);
+
+// CPU time in milliseconds of the calling thread, plus what pool helpers spent on the loops it
+// started (CLOCK_THREAD_CPUTIME_ID of each thread).
+double ThreadCpuMs();
+
+namespace parallel_internal {
+using ChunkFn = void (*)(const void* body, int begin, int end);
+void RunParallel(int begin, int end, int grain, int num_threads, ChunkFn fn, const void* body);
+}  // namespace parallel_internal
+
+// Calls body(chunk_begin, chunk_end) for consecutive chunks of `grain` indices (the last one may
+// be shorter) covering [begin, end), on up to `num_threads` threads (0 = MaxThreadsForThisThread();
+// 1 runs on the calling thread only). Returns when every chunk is done. Exceptions must not
+// leave the body.
+template <typename Body>
+void ParallelForChunks(int begin, int end, int grain, int num_threads, const Body& body) {
+  if (end <= begin) return;
+  grain = std::max(1, grain);
+  parallel_internal::RunParallel(
+      begin, end, grain, num_threads,
+      [](const void* b, int chunk_begin, int chunk_end) {
+        (*static_cast<const Body*>(b))(chunk_begin, chunk_end);
+      },
+      &body);
+}
+
+// Calls body(i) for every i in [begin, end) (see ParallelForChunks).
+template <typename Body>
+void ParallelFor(int begin, int end, int grain, int num_threads, const Body& body) {
+  ParallelForChunks(begin, end, grain, num_threads, [&body](int chunk_begin, int chunk_end) {
+    for (int i = chunk_begin; i < chunk_end; ++i) body(i);
+  });
+}
 
 }  // namespace reefmap

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -21,15 +22,49 @@
 
 namespace reefmap {
 
-// Wall time of each pipeline stage for one frame, in milliseconds, in pipeline order.
+// Wall and CPU time of one stage, milliseconds. CPU time is that of the mapping thread(s): the
+// thread that called Integrate() plus what parallel-loop helpers spent on its loops
+// (ThreadCpuMs, core/parallelism.h). Unlike wall time it does not grow while the threads wait
+// for a core that another process holds.
+struct StageLap {
+  double wall_ms = 0.0;
+  double cpu_ms = 0.0;
+
+  StageLap operator+(const StageLap& o) const { return {wall_ms + o.wall_ms, cpu_ms + o.cpu_ms}; }
+  StageLap operator-(const StageLap& o) const { return {wall_ms - o.wall_ms, cpu_ms - o.cpu_ms}; }
+};
+
+// Wall time of each pipeline stage for one frame, in milliseconds, in pipeline order, and the
+// CPU time of each (cpu_ms[i] belongs to stages_ms[i]; NaN where a stage was added without it).
 struct StageTimings {
   std::vector<std::pair<std::string, double>> stages_ms;
+  std::vector<double> cpu_ms;
 
-  void Add(const std::string& stage, double ms) { stages_ms.emplace_back(stage, ms); }
+  // A stage with wall time only (CPU time unknown).
+  void Add(const std::string& stage, double ms) {
+    stages_ms.emplace_back(stage, ms);
+    cpu_ms.push_back(std::numeric_limits<double>::quiet_NaN());
+  }
+  void Add(const std::string& stage, const StageLap& lap) {
+    stages_ms.emplace_back(stage, lap.wall_ms);
+    cpu_ms.push_back(lap.cpu_ms);
+  }
   double TotalMs() const {
     double total = 0.0;
     for (const auto& s : stages_ms) total += s.second;
     return total;
+  }
+  // Σ CPU time over the stages; NaN when a stage has none.
+  double TotalCpuMs() const {
+    double total = 0.0;
+    for (std::size_t i = 0; i < stages_ms.size(); ++i) {
+      total += i < cpu_ms.size() ? cpu_ms[i] : std::numeric_limits<double>::quiet_NaN();
+    }
+    return total;
+  }
+  // CPU time of stage i (NaN when unknown).
+  double CpuMs(std::size_t i) const {
+    return i < cpu_ms.size() ? cpu_ms[i] : std::numeric_limits<double>::quiet_NaN();
   }
 };
 

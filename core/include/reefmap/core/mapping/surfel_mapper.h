@@ -115,8 +115,8 @@ class SurfelMapper final : public Mapper {
 
  private:
   IntegrateResult Run(const Frame& frame, const SuperpixelImage& superpixels, StageTimings timings);
-  // Creates a keyframe for `frame` at T_W_C; returns the ms spent optimising + deforming.
-  double AddKeyframe(const Frame& frame, const SE3d& T_W_C);
+  // Creates a keyframe for `frame` at T_W_C; returns the time spent optimising + deforming.
+  StageLap AddKeyframe(const Frame& frame, const SE3d& T_W_C);
   void OptimizeAndDeform();
   void UpdateLocalMap();
 

@@ -50,7 +50,8 @@ struct SlicOptions {
   // ill-conditioned centre point p_C.
   float min_view_cos = 0.05f;
 
-  // OpenMP threads for every stage; 0 = OpenMP's default (all cores). Results do not depend on it.
+  // Threads for every stage; 0 = the calling thread's default (MaxThreadsForThisThread in
+  // core/parallelism.h). Results do not depend on it.
   int num_threads = 0;
   // Run the hot loops with AVX2 when the CPU has it (chosen at run time, no -march needed);
   // false keeps them on the SSE2 baseline. Results are bit-identical either way.

@@ -81,10 +81,10 @@ struct SlicSeed {
   bool has_depth = false;
 };
 
-// Member pixels of every seed, grouped by seed (counting sort), with their depth. Seed k owns
-// [offsets[k], offsets[k+1]): first its num_valid[k] members with valid depth, then those without;
-// the order within each part is fixed (the same for every run) but not row-major. Every array has
-// kSlicPlanePadding extra entries at its end.
+// Member pixels of every seed, grouped by seed (gathered from its window), with their depth.
+// Seed k owns [offsets[k], offsets[k+1]): first its num_valid[k] members with valid depth, then
+// those without; the order within each part is row-major. Every array has kSlicPlanePadding extra
+// entries at its end.
 struct SlicMembers {
   std::vector<std::int32_t> offsets;     // num_seeds + 1 entries
   std::vector<std::int32_t> num_valid;   // per seed
@@ -118,9 +118,11 @@ void AssignSlicPixels(const SlicPlanes& planes, const SlicGrid& grid,
                       const std::vector<SlicSeed>& seeds, const SlicOptions& options,
                       std::vector<std::int32_t>* assignment);
 
-// Fills `members` from `assignment`, reusing its buffers.
+// Fills `members` from `assignment`, reusing its buffers. Within each part (with depth, without)
+// a seed's members are in row-major order.
 void GroupSlicMembers(const SlicPlanes& planes, const SlicGrid& grid,
-                      const std::vector<std::int32_t>& assignment, SlicMembers* members);
+                      const std::vector<std::int32_t>& assignment, const SlicOptions& options,
+                      SlicMembers* members);
 
 // Moves every seed to the mean position and intensity of its member pixels (those `assignment`
 // gives to it) and sets its depth to the Huber mean of the members' valid depths
@@ -156,7 +158,7 @@ std::vector<Superpixel> FitSuperpixels(const SlicMembers& members,
                                        const std::vector<SlicSeed>& seeds,
                                        const PinholeCamera& camera, const SlicOptions& options);
 
-// Threads an OpenMP region of this module uses for `options`.
+// Threads a parallel loop of this module uses for `options` (core/parallelism.h).
 int SlicThreadCount(const SlicOptions& options);
 
 }  // namespace reefmap

@@ -35,7 +35,7 @@ struct RenderOptions {
   // faces (winding: see triangle_mesh.h). 1 disables the check (e.g. for meshes with mixed winding).
   double max_backface_fraction = 0.5;
 
-  int num_threads = 0;  // render threads; 0 = OpenMP default
+  int num_threads = 0;  // render threads; 0 = MaxThreadsForThisThread() (core/parallelism.h)
 
   Status Validate() const;
 };

@@ -16,13 +16,17 @@ namespace reefmap {
 struct StageRuntime {
   std::string stage;
   std::size_t num_frames = 0;  // frames that ran the stage
-  DistributionStats ms;        // per-frame time of the stage, milliseconds
+  DistributionStats ms;        // per-frame wall time of the stage, milliseconds
+  DistributionStats cpu_ms;    // per-frame CPU time of the mapping thread(s) in the stage, ms
 };
 
 struct RuntimeResult {
   std::size_t num_frames = 0;
   std::vector<StageRuntime> stages;  // in order of first appearance
-  DistributionStats frame_ms;        // per-frame total over stages, milliseconds
+  DistributionStats frame_ms;        // per-frame total wall time over stages, milliseconds
+  // Per-frame total CPU time of the mapping thread(s) over stages (StageLap), milliseconds;
+  // frames whose stages lack a CPU time are left out (count says how many were measured).
+  DistributionStats frame_cpu_ms;
   double total_time_s = 0.0;         // sum of all stage times
   double frames_per_second = 0.0;    // num_frames / total_time_s (NaN when the total is 0)
   std::size_t map_bytes = 0;         // MapperStats::map_bytes
@@ -39,8 +43,9 @@ RuntimeResult SummariseRuntime(const std::vector<StageTimings>& frames, const Ma
 // VmHWM of this process from /proc/self/status in bytes, -1 where unavailable.
 std::int64_t ReadPeakRssBytes();
 
-// One row per frame (`frame,<stage>_ms…,total_ms`), stages in order of first appearance; a stage
-// a frame did not run is an empty cell.
+// One row per frame (`frame,<stage>_ms…,total_ms,<stage>_cpu_ms…,total_cpu_ms`): wall times, then
+// CPU times of the mapping thread(s), stages in order of first appearance; a stage a frame did
+// not run, or a CPU time that was not measured, is an empty cell.
 std::string TimingsCsv(const std::vector<StageTimings>& frames);
 
 // Writes TimingsCsv atomically; throws InputError naming the file when it cannot be written.

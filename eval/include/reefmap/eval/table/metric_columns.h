@@ -17,8 +17,9 @@ struct MetricColumnSpec {
 };
 
 // The columns of the mapping comparison: accuracy (mean, cm), completeness and F-score at 2 cm
-// (%), area-weighted mIoU (%), mean class-area relative error (%), median frame time (ms),
-// frames per second, map size (MiB) and peak RSS (MiB).
+// (%), area-weighted mIoU (%), mean class-area relative error (%), median frame time (wall,
+// ms), median frame CPU time (of the mapping thread(s), ms: the one to quote when the machine
+// was shared), frames per second, map size (MiB) and peak RSS (MiB).
 std::vector<MetricColumnSpec> StandardMapColumns();
 
 // One table row's runs: its keys and, per seed, the flattened metrics of that run
