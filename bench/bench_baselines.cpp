@@ -13,6 +13,9 @@
 // fusion, keyframe and semantic options and per-stage counters; BM_PixelBlocks times the block
 // extraction alone.
 //
+// BM_SurfelVsOpen3D maps 40 frames with the SLIC surfel mapper and Open3D's ScalableTSDFVolume
+// (2 cm) in turn and reports the ratio of their median frame times.
+//
 // One iteration integrates the next frame into a map that keeps growing, as in a sequence.
 // Run: bench_baselines --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 
@@ -28,6 +31,7 @@
 #include "reefmap/core/baselines/octomap_mapper.h"
 #include "reefmap/core/baselines/pixel_surfel_mapper.h"
 #include "reefmap/core/baselines/voxel_mapper.h"
+#include "reefmap/core/mapping/surfel_mapper.h"
 #ifdef REEFMAP_HAVE_OPEN3D
 #include "reefmap/core/baselines/open3d_tsdf_mapper.h"
 #endif
@@ -201,6 +205,50 @@ void BM_Open3D(benchmark::State& state) {
   });
 }
 REEFMAP_BASELINE_BENCH(BM_Open3D);
+
+double MedianOf(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// reefmap's surfel mapper (one thread, labels fused) and Open3D's ScalableTSDFVolume at 2 cm on
+// the same 40 frames, alternating frame by frame in this one process so that both see the same
+// machine state; counters are medians over the frames and their ratio (open3d / surfel, > 1:
+// the surfel mapper is faster). Open3D's own OpenMP loops take every core they may: pin the
+// process to one core (taskset -c 0) for a one-thread comparison.
+void BM_SurfelVsOpen3D(benchmark::State& state) {
+  constexpr int kComparisonFrames = 40;
+  std::vector<Frame> frames;
+  for (int i = 0; i < kComparisonFrames; ++i) frames.push_back(RenderFrame(BenchCamera(), i));
+  std::vector<double> surfel_ms, surfel_cpu_ms, open3d_ms;
+  for (auto _ : state) {
+    SurfelMapperOptions surfel_options;
+    surfel_options.superpixels.num_threads = 1;
+    SurfelMapper surfel(BenchCamera(), BenchClasses(), surfel_options);
+    Open3DTsdfMapperOptions open3d_options;
+    open3d_options.voxel_size_m = 0.02f;
+    open3d_options.truncation_distance_m = 0.08f;
+    Open3DTsdfMapper open3d(BenchCamera(), ClassList(), open3d_options);
+    for (const Frame& frame : frames) {
+      const IntegrateResult s = surfel.Integrate(frame);
+      const IntegrateResult o = open3d.Integrate(frame);
+      if (!s.status.ok() || !o.status.ok()) {
+        state.SkipWithError("a frame was rejected");
+        return;
+      }
+      surfel_ms.push_back(s.timings.TotalMs());
+      surfel_cpu_ms.push_back(s.timings.TotalCpuMs());
+      open3d_ms.push_back(o.timings.TotalMs());
+    }
+  }
+  const double surfel = MedianOf(surfel_ms), open3d = MedianOf(open3d_ms);
+  state.counters["surfel_ms"] = surfel;
+  state.counters["surfel_cpu_ms"] = MedianOf(surfel_cpu_ms);
+  state.counters["open3d_ms"] = open3d;
+  state.counters["open3d_over_surfel"] = open3d / surfel;
+}
+BENCHMARK(BM_SurfelVsOpen3D)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 #endif
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands/commands.h"
+#include "reefmap/core/parallelism.h"
 #include "reefmap/datasets/io/staged_folder.h"
 #include "reefmap/datasets/sequence_reader.h"
 #include "reefmap/eval/runtime/runtime_metrics.h"
@@ -31,6 +32,7 @@ struct MapArgs {
   std::vector<std::string> set;
   std::size_t max_frames = 0;
   std::uint64_t seed = 1;
+  int threads = 0;
   std::string colour_by = "rgb";
   bool per_class = false;
   bool overwrite = false;
@@ -75,6 +77,7 @@ YAML::Node MethodBlock(const MapArgs& a) {
 }
 
 int RunMap(const MapArgs& a) {
+  if (a.threads > 0) ConfigureParallelismForThisThread(a.threads);
   SequenceReadOptions read_options;
   read_options.format = ParseSequenceFormat(a.format);
   read_options.pose_source = ParsePoseSource(a.pose_source);
@@ -175,6 +178,11 @@ void RegisterMapCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--max-frames", a->max_frames, "Stop after N frames (0 = all)")
       ->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of the mapper's random choices")->capture_default_str();
+  cmd->add_option("--threads", a->threads,
+                  "Threads per parallel loop (0 = OMP_NUM_THREADS if set, else every core); "
+                  "the map does not depend on it")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--colour-by", a->colour_by, "Colours in the exported map")
       ->check(CLI::IsMember({"rgb", "label", "confidence", "entropy"}))
       ->capture_default_str();

@@ -132,7 +132,8 @@ IntegrateResult SurfelMapper::Run(const Frame& frame, const SuperpixelImage& sup
     return result;
   }
 
-  AssociateSurfels(map_, superpixels, camera_, T_W_C_used, options_.fusion, &association_);
+  AssociateSurfels(map_, superpixels, camera_, T_W_C_used, options_.fusion, &association_,
+                   options_.superpixels.num_threads);
   // The overlap decides about the next frame (one frame late, because association needs the local
   // map of the keyframe decision). A keyframe's own new surfels explain its view, so after a
   // keyframe the overlap criterion starts afresh.

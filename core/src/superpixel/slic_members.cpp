@@ -65,23 +65,6 @@ REEFMAP_SLIC_INLINE void ForEachWindowVector(int k, const MemberWindow& window,
   }
 }
 
-// Lane bits of a mask vector (bit l set when lane l is −1).
-template <int W>
-REEFMAP_SLIC_INLINE unsigned MaskBits(const typename SlicVec<W>::I& mask) {
-  using F = typename SlicVec<W>::F;
-#if defined(__x86_64__)
-  if constexpr (W == 8) {
-    return static_cast<unsigned>(__builtin_ia32_movmskps256(reinterpret_cast<F>(mask)));
-  } else {
-    return static_cast<unsigned>(__builtin_ia32_movmskps(reinterpret_cast<F>(mask)));
-  }
-#else
-  unsigned bits = 0;
-  for (int l = 0; l < W; ++l) bits |= (mask[l] & 1u) << l;
-  return bits;
-#endif
-}
-
 // Members and members with depth of seed k.
 template <int W>
 REEFMAP_SLIC_INLINE void CountSeedMembers(int k, const SlicPlanes& planes, const SlicGrid& grid,
@@ -143,25 +126,27 @@ REEFMAP_SLIC_INLINE void PlaceSeedMembers(int k, const SlicPlanes& planes, const
   ForEachWindowVector<W>(
       k, MemberWindow(k, grid), planes, labels,
       [&](int y, std::size_t row, int x, const I& member, const I& has_depth) {
-        unsigned bits = MaskBits<W>(member);
-        if (bits == 0) return;
-        const U xy = (lane + static_cast<std::uint32_t>(x)) | static_cast<std::uint32_t>(y) << 16;
+        std::int32_t is_member[W], is_valid[W];
+        Store(member, is_member);
+        Store(has_depth, is_valid);
+        std::uint64_t any = 0;
+        for (int l = 0; l < W; ++l) any |= static_cast<std::uint32_t>(is_member[l]);
+        if (any == 0) return;
+        std::uint32_t xy[W];
+        Store((lane + static_cast<std::uint32_t>(x)) | static_cast<std::uint32_t>(y) << 16, xy);
         const float* z = planes.depth_m.data() + row + x;
-        const unsigned valid_bits = MaskBits<W>(has_depth);
-        const unsigned missing_bits = bits & ~valid_bits;
-        // Branch-free compaction: every lane is stored, the index advances over members only.
+        const std::uint64_t* c = pixel_colour + row + x;  // padded, like the planes
+        if (packed_count + W > 256) unpack();
+        // Branch-free compaction: every lane is stored, the index advances over members only
+        // (mask lanes are −1 or 0).
         for (int l = 0; l < W; ++l) {
           valid_xy[n_valid] = xy[l];
           valid_z[n_valid] = z[l];
-          n_valid += static_cast<int>((valid_bits >> l) & 1u);
+          n_valid -= is_valid[l];
           missing_xy[n_missing] = xy[l];
-          n_missing += static_cast<int>((missing_bits >> l) & 1u);
-        }
-        if (packed_count + W > 256) unpack();
-        packed_count += __builtin_popcount(bits);
-        while (bits != 0) {
-          packed += pixel_colour[row + x + __builtin_ctz(bits)];
-          bits &= bits - 1;
+          n_missing -= is_member[l] & ~is_valid[l];
+          packed += c[l] & static_cast<std::uint64_t>(static_cast<std::int64_t>(is_member[l]));
+          packed_count -= is_member[l];
         }
       });
   unpack();

@@ -138,7 +138,8 @@ void PrepareSlicPlanes(const cv::Mat& rgb, const cv::Mat& depth_m, const Pinhole
   for (int x = 0; x < planes.width; ++x) {
     planes.u_feature[x] = static_cast<float>(x) * planes.scales.spatial;
   }
-  planes.colour.resize(n);
+  planes.colour.resize(n + kSlicPlanePadding);
+  std::fill(planes.colour.begin() + static_cast<std::ptrdiff_t>(n), planes.colour.end(), 0);
   const float grey_weights[3] = {static_cast<float>(kGreyR) * planes.scales.intensity,
                                  static_cast<float>(kGreyG) * planes.scales.intensity,
                                  static_cast<float>(kGreyB) * planes.scales.intensity};

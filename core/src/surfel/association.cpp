@@ -2,8 +2,13 @@
 
 #include <cmath>
 
+#include "reefmap/core/parallelism.h"
+
 namespace reefmap {
 namespace {
+
+// Surfels per chunk of the parallel projection.
+constexpr int kAssociationGrain = 2048;
 
 constexpr float kDegToRad = 3.14159265358979323846f / 180.0f;
 // Below this cosine between the viewing ray and the plane normal the plane is too oblique to
@@ -22,7 +27,8 @@ bool IsUsableSuperpixel(const Superpixel& sp, const SurfelFusionOptions& options
 
 void AssociateSurfels(const SurfelMap& map, const SuperpixelImage& image,
                       const PinholeCamera& camera, const SE3d& T_W_C,
-                      const SurfelFusionOptions& options, SurfelAssociation* out) {
+                      const SurfelFusionOptions& options, SurfelAssociation* out,
+                      int num_threads) {
   const std::vector<SurfelSlot>& slots = map.active_slots();
   const std::size_t num_sp = image.superpixels.size();
   out->match.assign(slots.size(), -1);
@@ -58,37 +64,58 @@ void AssociateSurfels(const SurfelMap& map, const SuperpixelImage& image,
   const Superpixel* superpixels = image.superpixels.data();
   const std::uint8_t* usable = out->superpixel_usable.data();
 
-  for (std::size_t i = 0; i < slots.size(); ++i) {
-    const Surfel& s = map[slots[i]];
-    const Eigen::Vector3f p_C = R_C_W * s.p_W + t_C_W;
-    const float z = p_C.z();
-    if (!(z >= options.min_depth_m && z <= options.max_depth_m)) continue;
-    const float inv_z = 1.0f / z;
-    const int u = static_cast<int>(std::floor(fx * p_C.x() * inv_z + cx + 0.5f));
-    const int v = static_cast<int>(std::floor(fy * p_C.y() * inv_z + cy + 0.5f));
-    if (u < 0 || v < 0 || u >= w || v >= h) continue;
-    ++out->num_in_view;
-    const std::int32_t sp = assignment[static_cast<std::size_t>(v) * w + u];
-    if (sp < 0 || static_cast<std::size_t>(sp) >= num_sp || !usable[sp]) continue;
-    const Superpixel& o = superpixels[sp];
+  // Chunks of surfels in parallel, each with its own counts and free-space list; the lists are
+  // joined in chunk order, which is the order of a single pass.
+  const int num_slots = static_cast<int>(slots.size());
+  const int num_chunks = (num_slots + kAssociationGrain - 1) / kAssociationGrain;
+  struct ChunkResult {
+    std::size_t in_view = 0;
+    std::vector<SurfelSlot> free_space;
+  };
+  std::vector<ChunkResult> chunks(num_chunks);
+  std::int32_t* match = out->match.data();
+  ParallelForChunks(0, num_slots, kAssociationGrain, num_threads, [&](int first, int last) {
+    ChunkResult& chunk = chunks[first / kAssociationGrain];
+    for (int i = first; i < last; ++i) {
+      const Surfel& s = map[slots[i]];
+      const Eigen::Vector3f p_C = R_C_W * s.p_W + t_C_W;
+      const float z = p_C.z();
+      if (!(z >= options.min_depth_m && z <= options.max_depth_m)) continue;
+      const float inv_z = 1.0f / z;
+      const int u = static_cast<int>(std::floor(fx * p_C.x() * inv_z + cx + 0.5f));
+      const int v = static_cast<int>(std::floor(fy * p_C.y() * inv_z + cy + 0.5f));
+      if (u < 0 || v < 0 || u >= w || v >= h) continue;
+      ++chunk.in_view;
+      const std::int32_t sp = assignment[static_cast<std::size_t>(v) * w + u];
+      if (sp < 0 || static_cast<std::size_t>(sp) >= num_sp || !usable[sp]) continue;
+      const Superpixel& o = superpixels[sp];
 
-    // Measured depth along the surfel's own viewing ray: intersection with the superpixel plane.
-    const Eigen::Vector3f ray = p_C * inv_z;
-    const float denom = o.n_C.dot(ray);
-    float z_meas = o.mean_depth_m;
-    if (std::abs(denom) > kMinPlaneRayCos * ray.norm()) {
-      const float z_plane = o.n_C.dot(o.p_C) / denom;
-      if (z_plane > 0.0f) z_meas = z_plane;
+      // Measured depth along the surfel's own viewing ray: intersection with the superpixel plane.
+      const Eigen::Vector3f ray = p_C * inv_z;
+      const float denom = o.n_C.dot(ray);
+      float z_meas = o.mean_depth_m;
+      if (std::abs(denom) > kMinPlaneRayCos * ray.norm()) {
+        const float z_plane = o.n_C.dot(o.p_C) / denom;
+        if (z_plane > 0.0f) z_meas = z_plane;
+      }
+      const float tolerance = options.DepthTolerance(z_meas, focal_px);
+      const float dz = z - z_meas;
+      if (dz < -options.free_space_tolerance_factor * tolerance) {
+        if (check_free_space) chunk.free_space.push_back(slots[i]);
+        continue;
+      }
+      if (std::abs(dz) > tolerance) continue;
+      if ((R_C_W * s.n_W).dot(o.n_C) < cos_gate) continue;
+      match[i] = sp;
     }
-    const float tolerance = options.DepthTolerance(z_meas, focal_px);
-    const float dz = z - z_meas;
-    if (dz < -options.free_space_tolerance_factor * tolerance) {
-      if (check_free_space) out->free_space_violations.push_back(slots[i]);
-      continue;
-    }
-    if (std::abs(dz) > tolerance) continue;
-    if ((R_C_W * s.n_W).dot(o.n_C) < cos_gate) continue;
-    out->match[i] = sp;
+  });
+  for (const ChunkResult& chunk : chunks) {
+    out->num_in_view += chunk.in_view;
+    out->free_space_violations.insert(out->free_space_violations.end(), chunk.free_space.begin(),
+                                      chunk.free_space.end());
+  }
+  for (const std::int32_t sp : out->match) {
+    if (sp < 0) continue;
     ++out->num_matched;
     if (!out->superpixel_matched[sp]) {
       out->superpixel_matched[sp] = 1;

@@ -145,6 +145,40 @@ TEST(SurfelFusion, FastImplementationMatchesReference) {
   EXPECT_GT(removed, 100u) << "the sequence must exercise free-space removal";
 }
 
+// The projection runs in chunks on several threads; matches, counts and the free-space list (in
+// slot order) must be those of one thread. The map holds a near plane (many chunks of surfels),
+// and the frame sees the far plane behind it, so most surfels are free-space violations and the
+// rest are matched.
+TEST(SurfelAssociation, AnyThreadCountGivesTheSingleThreadResult) {
+  PinholeCamera cam;  // 640×480
+  SurfelFusionOptions o;
+  o.free_space_tolerance_factor = 1.5f;
+  const Eigen::Vector3d n_W = Eigen::Vector3d(0.1, -0.2, -1.0).normalized();
+  SurfelMap map;
+  const SE3d T_W_C = SE3d::Identity();
+  FastIntegrate(MakePlaneSuperpixels(cam, T_W_C, n_W, -1.2, 4), cam, T_W_C, o, &map);
+  FastIntegrate(MakePlaneSuperpixels(cam, T_W_C, Eigen::Vector3d(0, 0, -1), -3.0, 4), cam,
+                MakeSE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.5, 0, 0)), o, &map);
+  ASSERT_GT(map.active_slots().size(), 5u * 2048u) << "several chunks of surfels";
+  const SE3d T_W_C2 = MakeSE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.2, 0.05, 0.0));
+  const SuperpixelImage far = MakePlaneSuperpixels(cam, T_W_C2, n_W, -2.0, 8);
+  SurfelAssociation single;
+  AssociateSurfels(map, far, cam, T_W_C2, o, &single, 1);
+  ASSERT_GT(single.free_space_violations.size(), 1000u);
+  ASSERT_GT(single.num_matched, 1000u);
+  for (const int threads : {2, 3, 0}) {
+    SCOPED_TRACE("threads " + std::to_string(threads));
+    SurfelAssociation a;
+    AssociateSurfels(map, far, cam, T_W_C2, o, &a, threads);
+    EXPECT_EQ(a.match, single.match);
+    EXPECT_EQ(a.free_space_violations, single.free_space_violations);
+    EXPECT_EQ(a.superpixel_matched, single.superpixel_matched);
+    EXPECT_EQ(a.num_in_view, single.num_in_view);
+    EXPECT_EQ(a.num_matched, single.num_matched);
+    EXPECT_EQ(a.num_matched_superpixels, single.num_matched_superpixels);
+  }
+}
+
 TEST(SurfelFusion, DepthGateFollowsDisparityTolerance) {
   const PinholeCamera cam = SmallCamera();
   SurfelFusionOptions o;

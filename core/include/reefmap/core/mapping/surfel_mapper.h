@@ -35,7 +35,8 @@
 namespace reefmap {
 
 struct SurfelMapperOptions {
-  SlicOptions superpixels;             // superpixel extraction (eq. 4.2)
+  // Superpixel extraction (eq. 4.2); its num_threads also sets the threads of the association.
+  SlicOptions superpixels;
   SurfelFusionOptions fusion;          // association gates and eq. 4.3 weights
   SurfelPruningOptions pruning;        // unstable-surfel removal
   KeyframeSelectionOptions keyframes;  // when a frame becomes a keyframe

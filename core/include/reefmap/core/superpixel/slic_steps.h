@@ -44,7 +44,8 @@ struct SlicPlanes {
   std::vector<float> depth_m;            // z-depth, 0 where missing (see SlicOptions::min_depth_m)
   std::vector<float> u_feature;          // per column x: x · scales.spatial
   // R | G << 16 | B << 32 per pixel: one 64-bit addition adds all three channels, and 257
-  // pixels (257 · 255 < 2^16) add without carrying into the next channel.
+  // pixels (257 · 255 < 2^16) add without carrying into the next channel. Padded like the
+  // planes.
   std::vector<std::uint64_t> colour;
 };
 

@@ -42,9 +42,11 @@ struct SurfelAssociation {
 bool IsUsableSuperpixel(const Superpixel& superpixel, const SurfelFusionOptions& options);
 
 // Associates map.active_slots() with `image` seen from camera pose T_W_C. `out` is reused
-// between frames to avoid allocations.
+// between frames to avoid allocations. The surfels are projected on up to `num_threads` threads
+// (0 = the calling thread's default, core/parallelism.h); the result does not depend on it.
 void AssociateSurfels(const SurfelMap& map, const SuperpixelImage& image,
                       const PinholeCamera& camera, const SE3d& T_W_C,
-                      const SurfelFusionOptions& options, SurfelAssociation* out);
+                      const SurfelFusionOptions& options, SurfelAssociation* out,
+                      int num_threads = 1);
 
 }  // namespace reefmap
