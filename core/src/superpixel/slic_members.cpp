@@ -1,7 +1,6 @@
 // Grouping of pixels by seed (for the fit), and the Huber mean depth.
 
 #include <algorithm>
-#include <cstring>
 
 #include "reefmap/core/parallelism.h"
 #include "reefmap/core/superpixel/slic_steps.h"
@@ -20,211 +19,131 @@ void ResizePadded(std::size_t n, std::vector<T>* v) {
   std::fill(v->begin() + static_cast<std::ptrdiff_t>(n), v->end(), T{});
 }
 
-// Seed k's search window (SlicGrid), which holds every pixel the assignment can give to k.
-struct MemberWindow {
-  int x_first, x_last, y_first, y_last;
-
-  MemberWindow(int k, const SlicGrid& grid) {
-    const int cx = k % grid.cells_x, cy = k / grid.cells_x;
-    x_first = grid.window_x_first[cx];
-    x_last = grid.window_x_last[cx];
-    y_first = grid.window_y_first[cy];
-    y_last = grid.window_y_last[cy];
-  }
-};
-
-// Labels labels[j … j + W − 1]; past `end` (the image's last pixel + 1) they read as −1.
-template <int W>
-REEFMAP_SLIC_INLINE typename SlicVec<W>::I LoadMemberLabels(const std::int32_t* labels,
-                                                            std::size_t j, std::size_t end) {
-  using I = typename SlicVec<W>::I;
-  if (j + W <= end) return Load<I>(labels + j);
-  I v = Splat<I>(-1);
-  for (std::size_t l = 0; j + l < end; ++l) v[l] = labels[j + l];
-  return v;
-}
-
-// Calls visit(row, j, member, has_depth) for every vector of W pixels of seed k's window, row by
-// row, left to right; `member` masks the pixels labelled k, `has_depth` those of them with depth.
-template <int W, typename Visit>
-REEFMAP_SLIC_INLINE void ForEachWindowVector(int k, const MemberWindow& window,
-                                             const SlicPlanes& planes, const std::int32_t* labels,
-                                             Visit&& visit) {
-  using I = typename SlicVec<W>::I;
-  using F = typename SlicVec<W>::F;
-  const std::size_t end = static_cast<std::size_t>(planes.width) * planes.height;
-  const I key = Splat<I>(k);
-  for (int y = window.y_first; y <= window.y_last; ++y) {
-    const std::size_t row = static_cast<std::size_t>(y) * planes.width;
-    for (int x = window.x_first; x <= window.x_last; x += W) {
-      const I member =
-          LaneMask<W>(window.x_last + 1 - x) & (LoadMemberLabels<W>(labels, row + x, end) == key);
-      const I has_depth = member & (Load<F>(planes.depth_m.data() + row + x) > 0.0f);
-      visit(y, row, x, member, has_depth);
+// Calls visit(p, x, y) for every pixel p = y·width + x of rows [y_begin, y_end) in a fixed order:
+// four bands of those rows side by side, one pixel of each in turn, then the rows left over.
+// Consecutive pixels mostly belong to the same seed, so a single pass is a chain of dependent
+// counter updates (each reads what the last one wrote); four bands keep four independent chains
+// in flight.
+template <typename Visit>
+void ForEachPixelInBands(int width, int y_begin, int y_end, Visit&& visit) {
+  constexpr int kBands = 4;
+  const int band_rows = (y_end - y_begin) / kBands;
+  const std::size_t band_pixels = static_cast<std::size_t>(band_rows) * width;
+  for (int i = 0; i < band_rows; ++i) {
+    const int y = y_begin + i;
+    const std::size_t row = static_cast<std::size_t>(y) * width;
+    for (int x = 0; x < width; ++x) {
+      for (int b = 0; b < kBands; ++b) visit(row + b * band_pixels + x, x, y + b * band_rows);
     }
   }
-}
-
-// Members and members with depth of seed k.
-template <int W>
-REEFMAP_SLIC_INLINE void CountSeedMembers(int k, const SlicPlanes& planes, const SlicGrid& grid,
-                                          const std::int32_t* labels, std::int32_t* count,
-                                          std::int32_t* valid) {
-  using I = typename SlicVec<W>::I;
-  I members = {}, with_depth = {};
-  ForEachWindowVector<W>(k, MemberWindow(k, grid), planes, labels,
-                         [&](int, std::size_t, int, const I& member, const I& has_depth) {
-                           members -= member;
-                           with_depth -= has_depth;
-                         });
-  std::int32_t n = 0, v = 0;
-  for (int l = 0; l < W; ++l) {
-    n += members[l];
-    v += with_depth[l];
+  for (int y = y_begin + kBands * band_rows; y < y_end; ++y) {
+    for (int x = 0; x < width; ++x) visit(static_cast<std::size_t>(y) * width + x, x, y);
   }
-  *count = n;
-  *valid = v;
 }
 
-// Where PlaceSeedMembers gathers a seed's members before they are copied to their range: two
-// parts (with and without depth) of a window's pixels plus a vector each, so that the
-// compaction's unconditional stores never reach another seed's range, which another thread may
-// be writing.
-struct MemberStaging {
-  std::vector<std::uint32_t> valid_xy, missing_xy;
-  std::vector<float> valid_z;
-
-  explicit MemberStaging(std::size_t size) : valid_xy(size), missing_xy(size), valid_z(size) {}
-};
-
-// Writes seed k's members, row-major, those with depth to xy/depth [first, first + num_valid)
-// and the others after them, and sums their colours.
-template <int W>
-REEFMAP_SLIC_INLINE void PlaceSeedMembers(int k, const SlicPlanes& planes, const SlicGrid& grid,
-                                          const std::int32_t* labels, int first, int num_valid,
-                                          int count, MemberStaging* staging,
-                                          SlicMembers* members) {
-  using I = typename SlicVec<W>::I;
-  using U = typename SlicVec<W>::U;
-  U lane;
-  for (int l = 0; l < W; ++l) lane[l] = static_cast<std::uint32_t>(l);
-  std::uint32_t* valid_xy = staging->valid_xy.data();
-  std::uint32_t* missing_xy = staging->missing_xy.data();
-  float* valid_z = staging->valid_z.data();
-  int n_valid = 0, n_missing = 0;
-  std::uint64_t packed = 0;  // up to 256 colours (SlicPlanes::colour) before a carry
-  int packed_count = 0;
-  std::int64_t colour[3] = {0, 0, 0};
-  auto unpack = [&] {
-    colour[0] += packed & 0xffff;
-    colour[1] += (packed >> 16) & 0xffff;
-    colour[2] += packed >> 32;
-    packed = 0;
-    packed_count = 0;
-  };
-  const std::uint64_t* pixel_colour = planes.colour.data();
-  ForEachWindowVector<W>(
-      k, MemberWindow(k, grid), planes, labels,
-      [&](int y, std::size_t row, int x, const I& member, const I& has_depth) {
-        std::int32_t is_member[W], is_valid[W];
-        Store(member, is_member);
-        Store(has_depth, is_valid);
-        std::uint64_t any = 0;
-        for (int l = 0; l < W; ++l) any |= static_cast<std::uint32_t>(is_member[l]);
-        if (any == 0) return;
-        std::uint32_t xy[W];
-        Store((lane + static_cast<std::uint32_t>(x)) | static_cast<std::uint32_t>(y) << 16, xy);
-        const float* z = planes.depth_m.data() + row + x;
-        const std::uint64_t* c = pixel_colour + row + x;  // padded, like the planes
-        if (packed_count + W > 256) unpack();
-        // Branch-free compaction: every lane is stored, the index advances over members only
-        // (mask lanes are −1 or 0).
-        for (int l = 0; l < W; ++l) {
-          valid_xy[n_valid] = xy[l];
-          valid_z[n_valid] = z[l];
-          n_valid -= is_valid[l];
-          missing_xy[n_missing] = xy[l];
-          n_missing -= is_member[l] & ~is_valid[l];
-          packed += c[l] & static_cast<std::uint64_t>(static_cast<std::int64_t>(is_member[l]));
-          packed_count -= is_member[l];
-        }
-      });
-  unpack();
-  std::memcpy(members->xy.data() + first, valid_xy, sizeof(std::uint32_t) * num_valid);
-  std::memcpy(members->depth_m.data() + first, valid_z, sizeof(float) * num_valid);
-  std::memcpy(members->xy.data() + first + num_valid, missing_xy,
-              sizeof(std::uint32_t) * (count - num_valid));
-  std::fill_n(members->depth_m.data() + first + num_valid, count - num_valid, 0.0f);
-  std::int64_t* sum = members->colour_sum.data() + 3 * static_cast<std::size_t>(k);
-  for (int c = 0; c < 3; ++c) sum[c] = colour[c];
-}
-
-void CountSeedMembersBaseline(int k, const SlicPlanes& planes, const SlicGrid& grid,
-                              const std::int32_t* labels, std::int32_t* count,
-                              std::int32_t* valid) {
-  CountSeedMembers<4>(k, planes, grid, labels, count, valid);
-}
-
-void PlaceSeedMembersBaseline(int k, const SlicPlanes& planes, const SlicGrid& grid,
-                              const std::int32_t* labels, int first, int num_valid, int count,
-                              MemberStaging* staging, SlicMembers* members) {
-  PlaceSeedMembers<4>(k, planes, grid, labels, first, num_valid, count, staging, members);
-}
-
-#if REEFMAP_SLIC_HAVE_AVX2
-REEFMAP_SLIC_AVX2 void CountSeedMembersAvx2(int k, const SlicPlanes& planes, const SlicGrid& grid,
-                                            const std::int32_t* labels, std::int32_t* count,
-                                            std::int32_t* valid) {
-  CountSeedMembers<8>(k, planes, grid, labels, count, valid);
-}
-
-REEFMAP_SLIC_AVX2 void PlaceSeedMembersAvx2(int k, const SlicPlanes& planes, const SlicGrid& grid,
-                                            const std::int32_t* labels, int first, int num_valid,
-                                            int count, MemberStaging* staging,
-                                            SlicMembers* members) {
-  PlaceSeedMembers<8>(k, planes, grid, labels, first, num_valid, count, staging, members);
-}
-#endif
+// The image is grouped in stripes of rows, a fixed number for a given height (never the thread
+// count), so that the member order is the same on any number of threads.
+constexpr int kStripeRows = 64;
 
 }  // namespace
 
 void GroupSlicMembers(const SlicPlanes& planes, const SlicGrid& grid,
                       const std::vector<std::int32_t>& assignment, const SlicOptions& options,
                       SlicMembers* out) {
-  // Per seed, from its window (where all its pixels lie): count, then, once the ranges are
-  // known, place. Each seed writes only its own range, so seeds run in parallel, and nothing is
-  // scattered over the whole image.
+  // Counting sort, stripe by stripe: one pass counts each stripe's members of every seed (and
+  // sums their colours), then every stripe places its members into its own part of each seed's
+  // range. A seed's members with depth fill its range from the front, those without from the
+  // back, stripe after stripe, so the depth statistics read one contiguous run. Stripes run in
+  // parallel; their writes never overlap.
   SlicMembers& members = *out;
   const int num_seeds = grid.num_cells();
-  auto* count_members = CountSeedMembersBaseline;
-  auto* place_members = PlaceSeedMembersBaseline;
-#if REEFMAP_SLIC_HAVE_AVX2
-  if (SlicUseAvx2(options.use_avx2)) {
-    count_members = CountSeedMembersAvx2;
-    place_members = PlaceSeedMembersAvx2;
-  }
-#endif
+  const int width = grid.width;
+  const int stripes = std::max(1, (grid.height + kStripeRows - 1) / kStripeRows);
+  const std::size_t seeds = static_cast<std::size_t>(num_seeds);
+  std::vector<std::int32_t>& count = members.stripe_count;  // [stripe][seed]
+  std::vector<std::int32_t>& valid = members.stripe_valid;  // [stripe][seed]
+  std::vector<std::int64_t>& colour = members.stripe_colour;  // [stripe][seed][channel]
+  count.assign(stripes * seeds, 0);
+  valid.assign(stripes * seeds, 0);
+  colour.assign(3 * stripes * seeds, 0);
   const std::int32_t* labels = assignment.data();
-  members.offsets.resize(num_seeds + 1);
-  members.num_valid.resize(num_seeds);
-  members.colour_sum.resize(3 * static_cast<std::size_t>(num_seeds));
+  const float* depth = planes.depth_m.data();
+  const std::uint64_t* pixel_colour = planes.colour.data();
   const int threads = SlicThreadCount(options);
-  ParallelFor(0, num_seeds, kSlicSeedGrain, threads, [&](int k) {
-    count_members(k, planes, grid, labels, &members.offsets[k + 1], &members.num_valid[k]);
+  auto stripe_rows = [&](int s, int* y_begin, int* y_end) {
+    *y_begin = s * kStripeRows;
+    *y_end = std::min(grid.height, *y_begin + kStripeRows);
+  };
+
+  ParallelFor(0, stripes, 1, threads, [&](int s) {
+    std::int32_t* n = count.data() + s * seeds;
+    std::int32_t* n_valid = valid.data() + s * seeds;
+    std::int64_t* sum = colour.data() + 3 * s * seeds;
+    // Up to 256 colours of a seed in one packed word (SlicPlanes::colour), moved into the channel
+    // sums when full.
+    std::vector<std::uint64_t> packed(seeds, 0);
+    auto unpack = [&](std::int32_t k) {
+      std::int64_t* c = sum + 3 * static_cast<std::size_t>(k);
+      c[0] += packed[k] & 0xffff;
+      c[1] += (packed[k] >> 16) & 0xffff;
+      c[2] += packed[k] >> 32;
+      packed[k] = 0;
+    };
+    int y_begin, y_end;
+    stripe_rows(s, &y_begin, &y_end);
+    ForEachPixelInBands(width, y_begin, y_end, [&](std::size_t p, int, int) {
+      const std::int32_t k = labels[p];
+      packed[k] += pixel_colour[p];
+      n_valid[k] += depth[p] > 0.0f;
+      if ((++n[k] & 255) == 0) unpack(k);
+    });
+    for (int k = 0; k < num_seeds; ++k) {
+      if (packed[k] != 0) unpack(k);
+    }
   });
+
+  // Seed ranges, and every stripe's first slot for its members with and without depth (stored
+  // over its counts).
+  members.offsets.resize(seeds + 1);
+  members.num_valid.resize(seeds);
+  members.colour_sum.assign(3 * seeds, 0);
   members.offsets[0] = 0;
-  for (int k = 0; k < num_seeds; ++k) members.offsets[k + 1] += members.offsets[k];
+  for (std::size_t k = 0; k < seeds; ++k) {
+    std::int32_t total = 0, total_valid = 0;
+    for (int s = 0; s < stripes; ++s) {
+      total += count[s * seeds + k];
+      total_valid += valid[s * seeds + k];
+      for (int c = 0; c < 3; ++c) members.colour_sum[3 * k + c] += colour[3 * (s * seeds + k) + c];
+    }
+    members.offsets[k + 1] = members.offsets[k] + total;
+    members.num_valid[k] = total_valid;
+    std::int32_t front = members.offsets[k], back = members.offsets[k + 1];
+    for (int s = 0; s < stripes; ++s) {
+      const std::int32_t stripe_valid = valid[s * seeds + k];
+      const std::int32_t stripe_missing = count[s * seeds + k] - stripe_valid;
+      valid[s * seeds + k] = front;  // the stripe's next slot with depth
+      count[s * seeds + k] = back;   // one past the stripe's next slot without depth
+      front += stripe_valid;
+      back -= stripe_missing;
+    }
+  }
   ResizePadded(assignment.size(), &members.xy);
   ResizePadded(assignment.size(), &members.depth_m);
-  // A window spans 2S × 2S pixels at most.
-  const std::size_t staging_size = 4 * static_cast<std::size_t>(grid.grid_size_px) *
-                                       grid.grid_size_px + kSlicLanes;
-  ParallelForChunks(0, num_seeds, kSlicSeedGrain, threads, [&](int first, int last) {
-    MemberStaging staging(staging_size);
-    for (int k = first; k < last; ++k) {
-      place_members(k, planes, grid, labels, members.offsets[k], members.num_valid[k],
-                    members.offsets[k + 1] - members.offsets[k], &staging, &members);
-    }
+
+  // Two arrays only: the placement writes to one spot per seed and array, and these streams,
+  // not the arithmetic, bound its speed.
+  ParallelFor(0, stripes, 1, threads, [&](int s) {
+    std::int32_t* front = valid.data() + s * seeds;
+    std::int32_t* back = count.data() + s * seeds;
+    int y_begin, y_end;
+    stripe_rows(s, &y_begin, &y_end);
+    ForEachPixelInBands(width, y_begin, y_end, [&](std::size_t p, int x, int y) {
+      const std::int32_t k = labels[p];
+      const float z = depth[p];
+      const std::int32_t slot = z > 0.0f ? front[k]++ : --back[k];
+      members.xy[slot] = static_cast<std::uint32_t>(x) | static_cast<std::uint32_t>(y) << 16;
+      members.depth_m[slot] = z;
+    });
   });
 }
 

@@ -54,10 +54,44 @@ struct Window {
     x_last = grid.window_x_last[cx];
     y_first = grid.window_y_first[cy];
     y_last = grid.window_y_last[cy];
-    const int blocks_per_row = (x_last - x_first) / kSlicLanes + 1;
+    blocks_per_row = (x_last - x_first) / kSlicLanes + 1;
     rows_per_flush = std::max(1, kSlicFloatSumBlock / kSlicLanes / blocks_per_row);
   }
+
+  int blocks_per_row;
 };
+
+// A window is at most 2·256 pixels wide (SlicOptions::grid_size_px ≤ 256).
+constexpr int kMaxWindowBlocks = 2 * 256 / kSlicLanes;
+
+// What a window's column blocks have in every row, computed once per window: which lanes lie in
+// the window, and their pixel column.
+template <int W>
+struct WindowColumns {
+  using V = SlicVec<W>;
+  typename V::I in_window[kMaxWindowBlocks][V::kParts];
+  typename V::U column[kMaxWindowBlocks][V::kParts];
+
+  REEFMAP_SLIC_INLINE explicit WindowColumns(const Window& window) {
+    typename V::U lane;
+    for (int l = 0; l < W; ++l) lane[l] = static_cast<std::uint32_t>(l);
+    for (int b = 0; b < window.blocks_per_row; ++b) {
+      for (int part = 0; part < V::kParts; ++part) {
+        const int j = window.x_first + b * kSlicLanes + part * W;
+        in_window[b][part] = LaneMask<W>(window.x_last + 1 - j);
+        column[b][part] = lane + static_cast<std::uint32_t>(j);
+      }
+    }
+  }
+};
+
+// Labels of the window row at `row` + j: a plain load, unless the row's blocks reach past the
+// image's last pixel (`checked`).
+template <int W>
+REEFMAP_SLIC_INLINE typename SlicVec<W>::I RowLabels(const std::int32_t* labels, std::size_t p,
+                                                     std::size_t end, bool checked) {
+  return checked ? LoadLabels<W>(labels, p, end) : Load<typename SlicVec<W>::I>(labels + p);
+}
 
 template <int W>
 REEFMAP_SLIC_INLINE WindowSums SumWindow(const Window& window, const SlicPlanes& planes,
@@ -77,30 +111,34 @@ REEFMAP_SLIC_INLINE WindowSums SumWindow(const Window& window, const SlicPlanes&
     lo[part] = Splat<F>(std::numeric_limits<float>::infinity());
     hi[part] = -lo[part];
   }
-  U lane;
-  for (int l = 0; l < W; ++l) lane[l] = l;
+  const WindowColumns<W> columns(window);
   const I key = Splat<I>(window.k);
+  const std::size_t row_span = static_cast<std::size_t>(window.blocks_per_row) * kSlicLanes;
   WindowSums sums;
   for (int y0 = window.y_first; y0 <= window.y_last; y0 += window.rows_per_flush) {
     F si[K] = {}, sz[K] = {};
     for (int y = y0; y <= std::min(window.y_last, y0 + window.rows_per_flush - 1); ++y) {
       const std::size_t row = static_cast<std::size_t>(y) * planes.width;
+      const bool checked = row + window.x_first + row_span > end;
       const U yv = Splat<U>(static_cast<std::uint32_t>(y));
-      for (int x = window.x_first; x <= window.x_last; x += kSlicLanes) {
+      for (int b = 0; b < window.blocks_per_row; ++b) {
         for (int part = 0; part < K; ++part) {
-          const int j = x + part * W;
+          const std::size_t p = row + window.x_first + b * kSlicLanes + part * W;
           const I member =
-              LaneMask<W>(window.x_last + 1 - j) & (LoadLabels<W>(labels, row + j, end) == key);
-          const F z = Load<F>(planes.depth_m.data() + row + j);
+              columns.in_window[b][part] & (RowLabels<W>(labels, p, end, checked) == key);
+          const F z = Load<F>(planes.depth_m.data() + p);
           const I has_depth = member & (z > 0.0f);
           count[part] -= member;
           valid[part] -= has_depth;
-          sx[part] += member ? lane + static_cast<std::uint32_t>(j) : U{};
+          sx[part] += member ? columns.column[b][part] : U{};
           sy[part] += member ? yv : U{};
-          si[part] += member ? Load<F>(planes.intensity_feature.data() + row + j) : F{};
+          si[part] += member ? Load<F>(planes.intensity_feature.data() + p) : F{};
           sz[part] += has_depth ? z : F{};
-          lo[part] = (has_depth & (z < lo[part])) ? z : lo[part];
-          hi[part] = (has_depth & (z > hi[part])) ? z : hi[part];
+          // (z < lo ? z : lo is a single minimum instruction; depths with has_depth are finite.)
+          const F z_lo = z < lo[part] ? z : lo[part];
+          const F z_hi = z > hi[part] ? z : hi[part];
+          lo[part] = has_depth ? z_lo : lo[part];
+          hi[part] = has_depth ? z_hi : hi[part];
         }
       }
     }
@@ -136,17 +174,20 @@ struct WindowDepths {
     constexpr int K = V::kParts;
     const std::size_t end = static_cast<std::size_t>(planes.width) * planes.height;
     const I key = Splat<I>(window.k);
+    const WindowColumns<W> columns(window);
+    const std::size_t row_span = static_cast<std::size_t>(window.blocks_per_row) * kSlicLanes;
     HuberDeficitSums sums;
     for (int y0 = window.y_first; y0 <= window.y_last; y0 += window.rows_per_flush) {
       F dw[K] = {}, dwz[K] = {};
       for (int y = y0; y <= std::min(window.y_last, y0 + window.rows_per_flush - 1); ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * planes.width;
-        for (int x = window.x_first; x <= window.x_last; x += kSlicLanes) {
+        const bool checked = row + window.x_first + row_span > end;
+        for (int b = 0; b < window.blocks_per_row; ++b) {
           for (int part = 0; part < K; ++part) {
-            const int j = x + part * W;
-            const F z = Load<F>(planes.depth_m.data() + row + j);
-            const I has_depth = LaneMask<W>(window.x_last + 1 - j) &
-                                (LoadLabels<W>(labels, row + j, end) == key) & (z > 0.0f);
+            const std::size_t p = row + window.x_first + b * kSlicLanes + part * W;
+            const F z = Load<F>(planes.depth_m.data() + p);
+            const I has_depth = columns.in_window[b][part] &
+                                (RowLabels<W>(labels, p, end, checked) == key) & (z > 0.0f);
             const F deficit = HuberDeficit<W>(z, m, huber, has_depth);
             dw[part] += deficit;
             dwz[part] += deficit * z;

@@ -148,7 +148,7 @@ TEST(SlicHuberDepth, MatchesTheReferenceWithAndWithoutOutliers) {
   EXPECT_GT(outlier_cases, 10) << "the outliers must move the plain mean";
 }
 
-TEST(SlicGroupMembers, EveryPixelOnceDepthFirstRowMajorAndColourSums) {
+TEST(SlicGroupMembers, EveryPixelOnceDepthFirstAndColourSums) {
   const PinholeCamera camera = SmallCamera(101, 77, 100.0);
   const cv::Mat rgb = testing::RandomTexture(camera.width, camera.height, 4);
   const cv::Mat depth = PatchyDepth(camera, 8);
@@ -184,10 +184,6 @@ TEST(SlicGroupMembers, EveryPixelOnceDepthFirstRowMajorAndColourSums) {
     for (int i = first; i < first + count; ++i) {
       const int x = members.xy[i] & 0xffff, y = members.xy[i] >> 16;
       actual.insert({x, y});
-      if (i > first && i != first + with_depth) {
-        const int px = members.xy[i - 1] & 0xffff, py = members.xy[i - 1] >> 16;
-        EXPECT_LT(py * camera.width + px, y * camera.width + x) << "row-major within each part";
-      }
       const float z = planes.depth_m[y * camera.width + x];
       EXPECT_EQ(members.depth_m[i], z);
       EXPECT_EQ(z > 0.0f, i < first + with_depth) << "members with depth come first";
@@ -196,6 +192,34 @@ TEST(SlicGroupMembers, EveryPixelOnceDepthFirstRowMajorAndColourSums) {
     for (int ch = 0; ch < 3; ++ch) EXPECT_EQ(members.colour_sum[3 * k + ch], colour[ch]);
   }
   EXPECT_GT(mixed, 5) << "some superpixels must mix pixels with and without depth";
+}
+
+// Stripes of rows are grouped in parallel; the members, their order included, must not depend on
+// the thread count. The image is tall enough for several stripes.
+TEST(SlicGroupMembers, AnyThreadCountGivesTheSameMembersInTheSameOrder) {
+  const PinholeCamera camera = SmallCamera(150, 301, 120.0);
+  const cv::Mat rgb = testing::RandomTexture(camera.width, camera.height, 9);
+  const cv::Mat depth = PatchyDepth(camera, 8);
+  SlicOptions options;
+  options.num_threads = 1;
+  SlicPlanes planes;
+  PrepareSlicPlanes(rgb, depth, camera, options, &planes);
+  const SlicGrid grid = MakeSlicGrid(planes.width, planes.height, options.grid_size_px);
+  std::vector<std::int32_t> assignment;
+  AssignSlicPixels(planes, grid, InitSlicSeeds(planes, grid, options), options, &assignment);
+  SlicMembers single;
+  GroupSlicMembers(planes, grid, assignment, options, &single);
+  for (const int threads : {2, 3, 0}) {
+    SCOPED_TRACE("threads " + std::to_string(threads));
+    options.num_threads = threads;
+    SlicMembers members;
+    GroupSlicMembers(planes, grid, assignment, options, &members);
+    EXPECT_EQ(members.offsets, single.offsets);
+    EXPECT_EQ(members.num_valid, single.num_valid);
+    EXPECT_EQ(members.xy, single.xy);
+    EXPECT_EQ(members.depth_m, single.depth_m);
+    EXPECT_EQ(members.colour_sum, single.colour_sum);
+  }
 }
 
 }  // namespace

@@ -82,16 +82,19 @@ struct SlicSeed {
   bool has_depth = false;
 };
 
-// Member pixels of every seed, grouped by seed (gathered from its window), with their depth.
-// Seed k owns [offsets[k], offsets[k+1]): first its num_valid[k] members with valid depth, then
-// those without; the order within each part is row-major. Every array has kSlicPlanePadding extra
-// entries at its end.
+// Member pixels of every seed, grouped by seed (counting sort), with their depth. Seed k owns
+// [offsets[k], offsets[k+1]): first its num_valid[k] members with valid depth, then those without;
+// the order within each part is fixed (the same for every run and thread count) but not
+// row-major. Every array has kSlicPlanePadding extra entries at its end.
 struct SlicMembers {
   std::vector<std::int32_t> offsets;     // num_seeds + 1 entries
   std::vector<std::int32_t> num_valid;   // per seed
   std::vector<std::uint32_t> xy;         // pixel coordinates x | y << 16
   std::vector<float> depth_m;            // SlicPlanes::depth_m of the pixel (0 = missing)
   std::vector<std::int64_t> colour_sum;  // per seed Σ R, Σ G, Σ B of all members (3 entries)
+  // Scratch of GroupSlicMembers (per stripe of rows and seed), kept to reuse its buffers.
+  std::vector<std::int32_t> stripe_count, stripe_valid;
+  std::vector<std::int64_t> stripe_colour;
 };
 
 // Converts and validates the input into `planes`, reusing its buffers (fresh pages cost more
@@ -119,8 +122,7 @@ void AssignSlicPixels(const SlicPlanes& planes, const SlicGrid& grid,
                       const std::vector<SlicSeed>& seeds, const SlicOptions& options,
                       std::vector<std::int32_t>* assignment);
 
-// Fills `members` from `assignment`, reusing its buffers. Within each part (with depth, without)
-// a seed's members are in row-major order.
+// Fills `members` from `assignment`, reusing its buffers, on SlicThreadCount(options) threads.
 void GroupSlicMembers(const SlicPlanes& planes, const SlicGrid& grid,
                       const std::vector<std::int32_t>& assignment, const SlicOptions& options,
                       SlicMembers* members);
