@@ -146,9 +146,9 @@ TEST(SurfelFusion, FastImplementationMatchesReference) {
 }
 
 // The projection runs in chunks on several threads; matches, counts and the free-space list (in
-// slot order) must be those of one thread. The map holds a near plane (many chunks of surfels),
-// and the frame sees the far plane behind it, so most surfels are free-space violations and the
-// rest are matched.
+// slot order) must be those of one thread. The map holds a far plane and, seen from elsewhere, a
+// near one (many chunks of surfels); the frame sees the far plane, so its surfels are matched and
+// the near ones in view are free-space violations.
 TEST(SurfelAssociation, AnyThreadCountGivesTheSingleThreadResult) {
   PinholeCamera cam;  // 640×480
   SurfelFusionOptions o;
@@ -156,9 +156,9 @@ TEST(SurfelAssociation, AnyThreadCountGivesTheSingleThreadResult) {
   const Eigen::Vector3d n_W = Eigen::Vector3d(0.1, -0.2, -1.0).normalized();
   SurfelMap map;
   const SE3d T_W_C = SE3d::Identity();
-  FastIntegrate(MakePlaneSuperpixels(cam, T_W_C, n_W, -1.2, 4), cam, T_W_C, o, &map);
-  FastIntegrate(MakePlaneSuperpixels(cam, T_W_C, Eigen::Vector3d(0, 0, -1), -3.0, 4), cam,
-                MakeSE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.5, 0, 0)), o, &map);
+  FastIntegrate(MakePlaneSuperpixels(cam, T_W_C, n_W, -2.0, 4), cam, T_W_C, o, &map);
+  const SE3d T_W_C1 = MakeSE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.5, 0, 0));
+  FastIntegrate(MakePlaneSuperpixels(cam, T_W_C1, n_W, -1.2, 4), cam, T_W_C1, o, &map);
   ASSERT_GT(map.active_slots().size(), 5u * 2048u) << "several chunks of surfels";
   const SE3d T_W_C2 = MakeSE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.2, 0.05, 0.0));
   const SuperpixelImage far = MakePlaneSuperpixels(cam, T_W_C2, n_W, -2.0, 8);
