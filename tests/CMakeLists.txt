@@ -19,6 +19,15 @@ list(REMOVE_DUPLICATES test_dirs)
 foreach(d ${test_dirs})
   reefmap_add_test_dir(${d} reefmap::experiments)
 endforeach()
+# The fuzz targets' replay test (tests/fuzz/test_fuzz_corpus.cpp) runs the targets themselves;
+# with REEFMAP_FUZZ the libFuzzer binaries are built from the same targets.
+if(TARGET test_fuzz)
+  target_sources(test_fuzz PRIVATE fuzz/fuzz_targets.cpp)
+  target_include_directories(test_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/datasets/src)
+endif()
+if(REEFMAP_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 # CLI tests run the built binary.
 if(TARGET test_apps)
   add_dependencies(test_apps reefmap)
@@ -49,3 +58,12 @@ if(REEFMAP_CLUSTER_TESTS)
       LABELS cluster TIMEOUT 1800 RUN_SERIAL TRUE PASS_REGULAR_EXPRESSION "PASS: ")
   endforeach()
 endif()
+
+# Smoke run of a 2-run slice of drift.yaml (surfel mapper with loop closure on the drifting room
+# and reef): pose source odometry, pose graph and deformation end to end, and the table's two
+# ATE columns finite. About half a minute on 2 cores.
+add_test(NAME smoke_drift_experiment
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/smoke/drift_slice.sh $<TARGET_FILE:reefmap>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/smoke_drift)
+set_tests_properties(smoke_drift_experiment PROPERTIES
+  TIMEOUT 900 ENVIRONMENT "OMP_WAIT_POLICY=passive")

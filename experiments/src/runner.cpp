@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "reefmap/core/baselines/pixel_surfel_mapper.h"
 #include "reefmap/core/mapping/surfel_mapper.h"
 #include "reefmap/core/parallelism.h"
 #include "reefmap/datasets/sequence_reader.h"
@@ -21,6 +22,7 @@
 #include "reefmap/eval/runtime/runtime_metrics.h"
 #include "reefmap/eval/semantics/class_area.h"
 #include "reefmap/eval/semantics/frame_segmentation.h"
+#include "reefmap/eval/semantics/fusion_gain.h"
 #include "reefmap/eval/semantics/map_semantics.h"
 #include "reefmap/eval/table/metric_columns.h"
 #include "reefmap/experiments/evaluation_options.h"
@@ -28,6 +30,9 @@
 #include "reefmap/experiments/generate/generate_sequence.h"
 #include "reefmap/experiments/generate/generator_spec.h"
 #include "reefmap/experiments/generate/observed_surface.h"
+#include "reefmap/experiments/interrupt.h"
+#include "reefmap/experiments/preflight.h"
+#include "reefmap/datasets/io/output_path.h"
 #include "reefmap/experiments/map_outputs.h"
 #include "reefmap/experiments/map_sequence.h"
 #include "reefmap/experiments/mapper_registry.h"
@@ -43,12 +48,25 @@ bool Wants(const RunSpec& run, const std::string& group) {
   return std::find(run.metrics.begin(), run.metrics.end(), group) != run.metrics.end();
 }
 
-// Keyframe trajectory of a surfel run against ground truth (after pose-graph optimisation).
-void AddTrajectoryMetrics(const Mapper& mapper, MetricsReport* report) {
-  const auto* surfel = dynamic_cast<const SurfelMapper*>(&mapper);
-  if (surfel == nullptr) return;
+// The keyframe graph of a pose-graph mapper (surfel, pixel_surfel), or null.
+const KeyframeGraph* KeyframeGraphOf(const Mapper& mapper) {
+  if (const auto* surfel = dynamic_cast<const SurfelMapper*>(&mapper)) return &surfel->keyframe_graph();
+  if (const auto* pixel = dynamic_cast<const PixelSurfelMapper*>(&mapper)) {
+    return &pixel->surfel_mapper().keyframe_graph();
+  }
+  return nullptr;
+}
+
+// /ate_input: the poses the mapper was given against ground truth (every integrated frame);
+// /ate, /rpe: a pose-graph mapper's keyframes after its last optimisation. Mappers without a
+// keyframe graph get no /ate: they map with the input poses, whose error /ate_input is.
+void AddTrajectoryMetrics(const Mapper& mapper, const std::vector<StampedPose>& input_truth,
+                          const std::vector<StampedPose>& input_estimate, MetricsReport* report) {
+  if (input_estimate.size() >= 3) report->ate_input = ComputeAte(input_truth, input_estimate, AteOptions{});
+  const KeyframeGraph* graph = KeyframeGraphOf(mapper);
+  if (graph == nullptr) return;
   std::vector<StampedPose> estimate, truth;
-  for (const Keyframe& k : surfel->keyframe_graph().keyframes()) {
+  for (const Keyframe& k : graph->keyframes()) {
     if (!k.T_W_K_gt) continue;
     estimate.push_back({k.stamp, k.T_W_K});
     truth.push_back({k.stamp, *k.T_W_K_gt});
@@ -59,9 +77,51 @@ void AddTrajectoryMetrics(const Mapper& mapper, MetricsReport* report) {
   report->rpe = ComputeRpe(truth, estimate, rpe);
 }
 
+// The lock of one cache entry (<entry>.lock beside it), held while it is rendered.
+class CacheEntryLock {
+ public:
+  CacheEntryLock(const fs::path& entry, bool show_progress) {
+    std::error_code ec;
+    fs::create_directories(entry.parent_path(), ec);
+    const fs::path file = entry.parent_path() / (entry.filename().string() + ".lock");
+    std::optional<FileLock> lock = FileLock::TryAcquire(file);
+    if (!lock) {
+      if (show_progress) {
+        std::fprintf(stderr, "waiting for another process that renders %s\n", entry.filename().c_str());
+      }
+      lock = FileLock::Acquire(file);
+    }
+    lock_ = std::move(lock);
+  }
+
+ private:
+  std::optional<FileLock> lock_;
+};
+
+// Sets the process-wide limits for the lifetime of the object, then restores the previous ones.
+class ScopedResourceLimits {
+ public:
+  explicit ScopedResourceLimits(const ResourceLimits& limits) : previous_(CurrentResourceLimits()) {
+    SetResourceLimits(limits);
+  }
+  ~ScopedResourceLimits() { SetResourceLimits(previous_); }
+
+ private:
+  ResourceLimits previous_;
+};
+
+// The class of interest of a binary map, whose fusion gain is scored on {rest, interest}.
+std::optional<std::uint16_t> BinaryClassOfInterest(const YAML::Node& semantics,
+                                                   const ClassList& classes) {
+  const std::optional<std::size_t> index = BinaryClassIndex(semantics, classes.size());
+  if (!index) return std::nullopt;
+  return classes[*index].id;
+}
+
 void WriteText(const fs::path& path, const std::string& text) {
   std::ofstream out(path);
   out << text;
+  out.flush();
   if (!out) throw InputError(path.string() + ": write failed");
 }
 
@@ -96,27 +156,32 @@ std::vector<std::string> RunNotes(const RunSpec& run, const SequenceInfo& info) 
 }  // namespace
 
 fs::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t seed, const fs::path& runs_root,
-                        bool show_progress) {
+                        bool show_progress, bool* generated) {
+  if (generated != nullptr) *generated = false;
   if (!dataset.sequence.empty()) return dataset.sequence;
   const GeneratorSpec spec = LoadGeneratorSpec(dataset.generate, dataset.overrides, seed);
+  // The layout version keys the cache too: folders of an older layout are generated anew.
+  YAML::Node key;
+  key["spec"] = YAML::Clone(spec.resolved);
+  key["layout"] = kGeneratedSequenceLayout;
   const fs::path folder = runs_root / ".cache" /
-                          (dataset.name + "-seed" + std::to_string(seed) + "-" +
-                           StableHash(spec.resolved));
+                          (dataset.name + "-seed" + std::to_string(seed) + "-" + StableHash(key));
   if (fs::exists(folder / "sequence.yaml")) return folder;  // committed folders are complete
+  // One process renders a cache entry; another one waits for it and then reuses it.
+  const CacheEntryLock lock(folder, show_progress);
+  if (fs::exists(folder / "sequence.yaml")) return folder;
   GenerateOptions options;
   options.overwrite = true;
   options.show_progress = show_progress;
   GenerateSequence(spec, folder, options);
+  if (generated != nullptr) *generated = true;
   return folder;
 }
 
 void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& runs_root,
                 bool replace_existing, std::vector<std::string>* notes_out, int threads) {
   const auto start = std::chrono::steady_clock::now();
-  SequenceReadOptions read_options;
-  read_options.format = ParseSequenceFormat(run.dataset.format);
-  read_options.camera_preset = run.dataset.camera;
-  auto reader = OpenSequence(sequence, read_options);
+  auto reader = OpenSequence(sequence, DatasetReadOptions(run.dataset));
   const SequenceInfo& info = reader->info();
   const OptionsSource source{run.dataset.generate.empty() ? sequence : run.dataset.generate,
                              "methods[" + run.method.name + "]."};
@@ -126,6 +191,7 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   RunStaging staging(runs_root, run, replace_existing);
   YAML::Node resolved = run.Resolved();
   resolved["dataset"]["sequence_folder"] = sequence.string();
+  resolved["dataset"]["pose_source"] = ToString(run.dataset.pose_source);
   resolved["method"]["options"] = created.resolved["options"];
   resolved["method"]["semantics"] = created.resolved["semantics"];
   YAML::Node resolved_segmentation;
@@ -140,14 +206,32 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
                                     : segmentation_source.source != SegmentationSource::kNone;
   const bool evaluate_segmentation = Wants(run, "semantics") && has_input_labels &&
                                      info.has_gt_labels && info.classes.size() >= 2;
+  const EvaluationOptions scoring = ReadEvaluationOptions(run.evaluation, "evaluation");
+  std::optional<FusionGainEvaluator> fusion;
+  if (evaluate_segmentation) {
+    const std::size_t frames = run.dataset.max_frames > 0
+                                   ? std::min(run.dataset.max_frames, info.num_frames)
+                                   : info.num_frames;
+    fusion.emplace(info.classes, info.camera, frames,
+                   BinaryClassOfInterest(created.resolved["semantics"], info.classes), scoring.fusion);
+  }
   MapSequenceOptions map_options;
   map_options.max_frames = run.dataset.max_frames;
   map_options.show_progress = false;
   map_options.prepare_frame = [&](Frame* f) { return ApplySegmentationSource(segmentation_source, f); };
-  if (evaluate_segmentation) {
-    map_options.on_frame = [&](const Frame& f) { segmentation.Add(f); };
-  }
+  // The poses every mapper of the dataset is given, and the exact ones beside them (the
+  // frame's own pose when the pose source is ground truth).
+  std::vector<StampedPose> input_truth, input_estimate;
+  map_options.on_frame = [&](const Frame& f) {
+    if (evaluate_segmentation) {
+      segmentation.Add(f);
+      fusion->Add(f);
+    }
+    input_estimate.push_back({f.stamp, f.T_W_C});
+    input_truth.push_back({f.stamp, f.T_W_C_gt ? *f.T_W_C_gt : f.T_W_C});
+  };
   const MapSequenceResult result = MapSequence(*reader, *created.mapper, map_options);
+  CheckFramePolicy(result, run.dataset.allow_bad_frames).WithContext(sequence.string() + ": ").ThrowIfError();
 
   MetricsReport report;
   report.classes = info.classes;
@@ -156,13 +240,13 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   if (Wants(run, "runtime") || Wants(run, "memory")) {
     report.runtime = SummariseRuntime(timings, created.mapper->Stats(), ReadPeakRssBytes());
   }
+  const auto evaluation_start = std::chrono::steady_clock::now();
   const MapCloud cloud = created.mapper->ExportCloud();
+  CheckMapNotEmpty(cloud);
   const bool has_mesh = !info.scene_mesh.empty();
   if (has_mesh && (Wants(run, "geometry") || Wants(run, "semantics") || Wants(run, "class_area"))) {
-    // The observed part of the scene: accuracy against it, completeness of it.
-    const Scene observed = LoadObservedSurface(sequence);
-    const GroundTruthSurface truth(observed.mesh, {});
-    const EvaluationOptions scoring = ReadEvaluationOptions(run.evaluation, "evaluation");
+    // Accuracy against the whole scene, completeness and class area of the part the cameras saw.
+    const GroundTruthSurface truth = LoadGroundTruthSurface(sequence, info.scene_mesh);
     // One generator per metric: class areas must not change when geometry is (not) evaluated.
     if (Wants(run, "geometry")) {
       std::mt19937_64 rng(run.seed);
@@ -176,8 +260,15 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
       report.class_area = EvaluateClassArea(cloud, truth, info.classes, scoring.class_area, rng);
     }
   }
-  if (evaluate_segmentation) report.frame_segmentation = segmentation.Result();
-  if (Wants(run, "trajectory")) AddTrajectoryMetrics(*created.mapper, &report);
+  if (evaluate_segmentation) {
+    report.frame_segmentation = segmentation.Result();
+    report.fusion = fusion->Evaluate(cloud);
+  }
+  if (Wants(run, "trajectory")) {
+    AddTrajectoryMetrics(*created.mapper, input_truth, input_estimate, &report);
+  }
+  const double evaluation_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - evaluation_start).count();
 
   WriteMetricsJson(staging.folder() / "metrics.json", report);
   WriteTimingsCsv(staging.folder() / "timings.csv", timings);
@@ -188,10 +279,11 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   std::ostringstream log;
   log << "sequence " << sequence.string() << "\nframes integrated " << result.frames.size()
       << ", bad " << result.bad_frames << ", rejected " << result.rejected_frames << "\nwall time "
-      << result.wall_time_s << " s\n";
+      << result.wall_time_s << " s\nevaluation time " << evaluation_s << " s\n";
   const std::vector<std::string> notes = RunNotes(run, info);
   for (const std::string& n : notes) log << "note: " << n << "\n";
   for (const std::string& p : result.problems) log << p << "\n";
+  for (const std::string& w : result.warnings) log << w << "\n";
   WriteText(staging.folder() / "log.txt", log.str());
   if (notes_out) notes_out->insert(notes_out->end(), notes.begin(), notes.end());
   RunTiming timing;
@@ -301,6 +393,12 @@ std::string DescribeSweepPlan(const std::string& experiment, const Shard& shard,
 RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   RunnerSummary summary;
+  const ScopedResourceLimits limits(config.limits);
+  // Every dataset's spec and overrides, every method's options and every map's memory are
+  // checked before anything runs, naming the config's lines.
+  PreflightExperiment(config);
+  PrepareRunsFolder(options.runs_root);
+  summary.stale_removed = RemoveStaleStagingFolders(options.runs_root, true);
   const std::vector<RunSpec> runs = SelectShard(config.Runs(), options.shard);
   summary.total = runs.size();
 
@@ -332,30 +430,98 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
   for (const RunSpec* run : pending) {
     const std::string key = run->dataset.name + "#" + std::to_string(run->seed);
     if (sequences.count(key) == 0) {
-      sequences[key] = PrepareDataset(run->dataset, run->seed, options.runs_root, options.show_progress);
+      if (InterruptRequested()) {
+        summary.interrupted = true;
+        return summary;
+      }
+      bool generated = false;
+      try {
+        sequences[key] = PrepareDataset(run->dataset, run->seed, options.runs_root,
+                                        options.show_progress, &generated);
+      } catch (const InterruptedError&) {
+        summary.interrupted = true;
+        summary.interrupted_work.push_back("the dataset " + run->dataset.name + " (seed " +
+                                           std::to_string(run->seed) + ")");
+        return summary;
+      }
+      ++(generated ? summary.datasets_generated : summary.datasets_reused);
     }
+  }
+  {
+    std::vector<RunSpec> pending_runs;
+    for (const RunSpec* run : pending) pending_runs.push_back(*run);
+    PreflightMappers(config, pending_runs, sequences);
   }
 
   ProgressBar progress(config.experiment, pending.size(), options.show_progress);
   std::atomic<std::size_t> next{0};
   std::mutex mutex;
+  std::vector<const RunSpec*> deferred;  // locked by another process when their turn came
   const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(pending.size())));
+  // Runs `run` under its lock: a run another process completed meanwhile is not redone.
+  auto execute_locked = [&](const RunSpec& run) {
+    std::string on_disk;
+    const RunState state = InspectRun(options.runs_root, run, &on_disk);
+    if (state == RunState::kComplete || (state == RunState::kDifferentConfig && !options.replace_changed)) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (state == RunState::kComplete) {
+        ++summary.done_elsewhere;
+      } else {
+        summary.failures.push_back(run.RelativeFolder().string() +
+                                   ": another process wrote a run of a different config (hash " +
+                                   on_disk + ") while this one waited");
+      }
+      return;
+    }
+    std::vector<std::string> notes;
+    ExecuteRun(run, sequences.at(run.dataset.name + "#" + std::to_string(run.seed)),
+               options.runs_root, options.replace_changed, &notes, ThreadsPerJob(jobs));
+    std::lock_guard<std::mutex> lock(mutex);
+    ++summary.completed;
+    for (const std::string& n : notes) summary.notes.insert("dataset " + run.dataset.name + ": " + n);
+  };
+  auto attempt = [&](const RunSpec& run, bool wait) {
+    try {
+      std::optional<FileLock> lock = TryLockRun(options.runs_root, run);
+      if (!lock && !wait) {
+        std::lock_guard<std::mutex> guard(mutex);
+        deferred.push_back(&run);
+        return false;
+      }
+      if (!lock) lock = LockRun(options.runs_root, run);
+      execute_locked(run);
+    } catch (const InterruptedError&) {
+      std::lock_guard<std::mutex> guard(mutex);
+      summary.interrupted = true;
+      summary.interrupted_work.push_back("the run " + run.RelativeFolder().generic_string());
+    } catch (const std::bad_alloc&) {
+      std::lock_guard<std::mutex> guard(mutex);
+      summary.failures.push_back(run.RelativeFolder().string() +
+                                 ": out of memory (the run's map or its evaluation did not fit)");
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> guard(mutex);
+      summary.failures.push_back(run.RelativeFolder().string() + ": " + e.what());
+    }
+    return true;
+  };
   auto worker = [&] {
     // Each concurrent run gets its share of the cores; dynamic teams absorb other load.
     ConfigureParallelismForThisThread(ThreadsPerJob(jobs));
     for (std::size_t i = next++; i < pending.size(); i = next++) {
-      const RunSpec& run = *pending[i];
-      try {
-        std::vector<std::string> notes;
-        ExecuteRun(run, sequences.at(run.dataset.name + "#" + std::to_string(run.seed)),
-                   options.runs_root, options.replace_changed, &notes, ThreadsPerJob(jobs));
-        std::lock_guard<std::mutex> lock(mutex);
-        ++summary.completed;
-        for (const std::string& n : notes) summary.notes.insert("dataset " + run.dataset.name + ": " + n);
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(mutex);
-        summary.failures.push_back(run.RelativeFolder().string() + ": " + e.what());
+      if (InterruptRequested()) break;
+      if (attempt(*pending[i], false)) progress.Advance();
+    }
+    // Then the runs other processes were computing: wait for each, and redo it only when that
+    // process died before completing it.
+    for (;;) {
+      const RunSpec* run = nullptr;
+      {
+        std::lock_guard<std::mutex> guard(mutex);
+        if (deferred.empty() || InterruptRequested()) break;
+        run = deferred.back();
+        deferred.pop_back();
       }
+      attempt(*run, true);
       progress.Advance();
     }
   };
@@ -363,6 +529,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
   for (auto& t : threads) t.join();
+  if (InterruptRequested()) summary.interrupted = true;
   summary.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;

@@ -61,6 +61,44 @@ seeds: [3, 4]
   EXPECT_EQ(hashes.size(), runs.size());
 }
 
+// Parallel workers (reefmap run --jobs) change the YAML of their own run while others read
+// theirs: runs must not share a node with each other or with the config, or yaml-cpp's shared
+// memory is written from two threads at once (it crashed --jobs 2 on sweeps).
+TEST(ExperimentConfig, EveryRunOwnsItsYaml) {
+  TempDir dir;
+  const auto file = WriteConfig(dir, R"(
+experiment: own
+datasets:
+  - {name: flat, generate: scene.yaml, overrides: {trajectory.frames: 4}, sweep: {noise.depth.preset: [none, kinect_v1]}}
+methods:
+  - {name: octo, mapper: octomap, options: {resolution_m: 0.1}, semantics: {num_classes: 3}}
+seeds: [1, 2]
+)");
+  const ExperimentConfig c = LoadExperimentConfig(file, kMappers);
+  ASSERT_EQ(c.datasets.size(), 2u);
+  EXPECT_EQ(c.datasets[0].overrides["noise.depth.preset"].as<std::string>(), "none");
+  EXPECT_EQ(c.datasets[1].overrides["noise.depth.preset"].as<std::string>(), "kinect_v1");
+  std::vector<RunSpec> runs = c.Runs();
+  ASSERT_EQ(runs.size(), 4u);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    for (std::size_t j = 0; j < runs.size(); ++j) {
+      if (i == j) continue;
+      EXPECT_FALSE(runs[i].method.options.is(runs[j].method.options)) << i << " " << j;
+      EXPECT_FALSE(runs[i].method.semantics.is(runs[j].method.semantics)) << i << " " << j;
+      EXPECT_FALSE(runs[i].dataset.overrides.is(runs[j].dataset.overrides)) << i << " " << j;
+    }
+    EXPECT_FALSE(runs[i].method.options.is(c.methods[0].options));
+  }
+  runs[0].method.options["resolution_m"] = 0.5;
+  runs[0].dataset.overrides["trajectory.frames"] = 9;
+  EXPECT_EQ(runs[1].method.options["resolution_m"].as<double>(), 0.1);
+  EXPECT_EQ(c.methods[0].options["resolution_m"].as<double>(), 0.1);
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    EXPECT_EQ(runs[i].dataset.overrides["trajectory.frames"].as<int>(), 4) << i;
+  }
+  EXPECT_EQ(c.datasets[0].overrides["trajectory.frames"].as<int>(), 4);
+}
+
 TEST(ExperimentConfig, AnchorsMergeKeysAndIncludesShareBlocks) {
   TempDir dir;
   WriteTextFile(dir / "common.yaml", "seeds: [7]\nmetrics: [geometry, runtime]\n");
@@ -134,6 +172,25 @@ TEST(ExperimentConfig, EvaluationBlockScoresRunsAndEntersTheirHash) {
   // The defaults are spelled out in every run: a change of eval's defaults re-runs.
   EXPECT_EQ(plain.Runs()[0].Resolved()["evaluation"]["geometry"]["completeness_elements"].as<std::string>(),
             "extent");
+  EXPECT_EQ(plain.Runs()[0].Resolved()["evaluation"]["geometry"]["precision_elements"].as<std::string>(),
+            "extent");
+  EXPECT_EQ(plain.Runs()[0].Resolved()["evaluation"]["geometry"]["extent_samples"].as<int>(), 32);
+  const ExperimentConfig centres = LoadExperimentConfig(
+      WriteConfig(dir, base + "evaluation: {geometry: {precision_elements: centres}}\n"), kMappers);
+  EXPECT_NE(centres.Runs()[0].Hash(), plain.Runs()[0].Hash());
+  EXPECT_EQ(ReadEvaluationOptions(centres.Runs()[0].evaluation, "x").geometry.precision_elements,
+            PrecisionElements::kCentres);
+  ExpectInputError(
+      [&] {
+        LoadExperimentConfig(WriteConfig(dir, base + "evaluation: {geometry: {precision_elements: discs}}\n"),
+                             kMappers);
+      },
+      {"exp.yaml:6", "precision_elements", "'discs'", "extent, centres"});
+  ExpectInputError(
+      [&] {
+        LoadExperimentConfig(WriteConfig(dir, base + "evaluation: {geometry: {extent_samples: 0}}\n"), kMappers);
+      },
+      {"exp.yaml:6", "evaluation.geometry.extent_samples"});
   const ExperimentConfig custom = LoadExperimentConfig(
       WriteConfig(dir, base + "evaluation:\n  geometry: {thresholds_m: [0.03, 0.1], completeness_elements: centres}\n"
                               "  class_area: {method: element_sum}\n"),
@@ -159,6 +216,20 @@ TEST(ExperimentConfig, EvaluationBlockScoresRunsAndEntersTheirHash) {
         LoadExperimentConfig(WriteConfig(dir, base + "evaluation: {class_area: {method: pixels}}\n"), kMappers);
       },
       {"exp.yaml:6", "pixels"});
+  const ExperimentConfig fusion = LoadExperimentConfig(
+      WriteConfig(dir, base + "evaluation: {fusion: {max_frames: 5, match_distance_m: 0.1}}\n"), kMappers);
+  const EvaluationOptions f = ReadEvaluationOptions(fusion.Runs()[0].evaluation, "x");
+  EXPECT_EQ(f.fusion.max_frames, 5u);
+  EXPECT_EQ(f.fusion.match_distance_m, 0.1);
+  EXPECT_NE(fusion.Runs()[0].Hash(), plain.Runs()[0].Hash());
+  ExpectInputError(
+      [&] { LoadExperimentConfig(WriteConfig(dir, base + "evaluation: {fusion: {max_frames: 0}}\n"), kMappers); },
+      {"exp.yaml:6", "evaluation.fusion.max_frames"});
+  ExpectInputError(
+      [&] {
+        LoadExperimentConfig(WriteConfig(dir, base + "evaluation: {fusion: {match_distance_m: -1}}\n"), kMappers);
+      },
+      {"exp.yaml:6", "evaluation.fusion.match_distance_m"});
 }
 
 // camera: of a sequence dataset (a TUM or ICL-NUIM folder recorded with another sensor): a preset
@@ -194,6 +265,58 @@ TEST(ExperimentConfig, SequenceDatasetCameraIsAPresetOrAFileBesideTheConfig) {
                              kMappers);
       },
       {"exp.yaml:3", "camera applies to sequence datasets"});
+}
+
+TEST(ExperimentConfig, PoseSourceChoosesTheTrajectoryAndEntersTheRunHash) {
+  TempDir dir;
+  WriteTextFile(dir / "drifting.yaml",
+                "scene: flat_seabed\npose_drift: {translation_sigma_m_per_sqrt_m: 0.01}\n");
+  const auto config = [&](const std::string& dataset) {
+    return WriteConfig(dir, "experiment: x\ndatasets:\n  - " + dataset +
+                                "\nmethods:\n  - {mapper: voxel}\n  - {mapper: surfel}\n");
+  };
+  const ExperimentConfig plain = LoadExperimentConfig(config("{name: a, generate: drifting.yaml}"), kMappers);
+  EXPECT_EQ(plain.datasets[0].pose_source, PoseSource::kGroundTruth) << "the default";
+  const ExperimentConfig explicit_gt = LoadExperimentConfig(
+      config("{name: a, generate: drifting.yaml, pose_source: groundtruth}"), kMappers);
+  EXPECT_EQ(explicit_gt.Runs()[0].Hash(), plain.Runs()[0].Hash())
+      << "spelling out the default must not re-run old runs";
+  EXPECT_FALSE(plain.Runs()[0].Resolved()["dataset"]["pose_source"].IsDefined());
+
+  const ExperimentConfig odometry = LoadExperimentConfig(
+      config("{name: a, generate: drifting.yaml, pose_source: odometry}"), kMappers);
+  ASSERT_EQ(odometry.Runs().size(), 2u);
+  for (const RunSpec& run : odometry.Runs()) {
+    SCOPED_TRACE(run.method.name);
+    EXPECT_EQ(run.dataset.pose_source, PoseSource::kOdometry) << "every method of the dataset";
+    EXPECT_EQ(run.Resolved()["dataset"]["pose_source"].as<std::string>(), "odometry");
+  }
+  EXPECT_NE(odometry.Runs()[0].Hash(), plain.Runs()[0].Hash());
+  EXPECT_NE(odometry.Runs()[1].Hash(), plain.Runs()[1].Hash());
+
+  // A bad value, and odometry where there is none, name the file and the line.
+  ExpectInputError(
+      [&] { LoadExperimentConfig(config("{name: a, generate: drifting.yaml, pose_source: vio}"), kMappers); },
+      {"exp.yaml:3", "datasets[0].pose_source 'vio'", "groundtruth or odometry"});
+  ExpectInputError(
+      [&] { LoadExperimentConfig(config("{name: a, generate: drifting.yaml, pose_source: [odometry]}"), kMappers); },
+      {"exp.yaml:3", "pose_source has the wrong type"});
+  ExpectInputError(
+      [&] { LoadExperimentConfig(config("{name: a, generate: scene.yaml, pose_source: odometry}"), kMappers); },
+      {"exp.yaml:3", "pose_source: odometry", "scene.yaml", "pose_drift"});
+  // An override that adds the drift is enough.
+  const ExperimentConfig overridden = LoadExperimentConfig(
+      config("{name: a, generate: scene.yaml, pose_source: odometry, "
+             "overrides: {pose_drift.yaw_sigma_rad_per_sqrt_m: 0.001}}"),
+      kMappers);
+  EXPECT_EQ(overridden.datasets[0].pose_source, PoseSource::kOdometry);
+  fs::create_directories(dir / "seq");
+  ExpectInputError(
+      [&] {
+        LoadExperimentConfig(config("{name: a, sequence: " + (dir / "seq").string() + ", pose_source: odometry}"),
+                             kMappers);
+      },
+      {"exp.yaml:3", "odometry.txt"});
 }
 
 RunSpec SmallRun(std::uint64_t seed, double resolution) {

@@ -35,6 +35,7 @@ void AssociateSurfels(const SurfelMap& map, const SuperpixelImage& image,
   out->superpixel_usable.assign(num_sp, 0);
   out->superpixel_matched.assign(num_sp, 0);
   out->free_space_violations.clear();
+  out->contradicted.clear();
   out->num_in_view = 0;
   out->num_matched = 0;
   out->num_usable_superpixels = 0;
@@ -64,13 +65,14 @@ void AssociateSurfels(const SurfelMap& map, const SuperpixelImage& image,
   const Superpixel* superpixels = image.superpixels.data();
   const std::uint8_t* usable = out->superpixel_usable.data();
 
-  // Chunks of surfels in parallel, each with its own counts and free-space list; the lists are
-  // joined in chunk order, which is the order of a single pass.
+  // Chunks of surfels in parallel, each with its own counts and lists; the lists are joined in
+  // chunk order, which is the order of a single pass.
   const int num_slots = static_cast<int>(slots.size());
   const int num_chunks = (num_slots + kAssociationGrain - 1) / kAssociationGrain;
   struct ChunkResult {
     std::size_t in_view = 0;
     std::vector<SurfelSlot> free_space;
+    std::vector<SurfelSlot> contradicted;
   };
   std::vector<ChunkResult> chunks(num_chunks);
   std::int32_t* match = out->match.data();
@@ -102,10 +104,14 @@ void AssociateSurfels(const SurfelMap& map, const SuperpixelImage& image,
       const float dz = z - z_meas;
       if (dz < -options.free_space_tolerance_factor * tolerance) {
         if (check_free_space) chunk.free_space.push_back(slots[i]);
+        chunk.contradicted.push_back(slots[i]);
         continue;
       }
-      if (std::abs(dz) > tolerance) continue;
-      if ((R_C_W * s.n_W).dot(o.n_C) < cos_gate) continue;
+      if (dz > tolerance) continue;  // behind the measured surface: occluded, no evidence either way
+      if (dz < -tolerance || (R_C_W * s.n_W).dot(o.n_C) < cos_gate) {
+        chunk.contradicted.push_back(slots[i]);
+        continue;
+      }
       match[i] = sp;
     }
   });
@@ -113,6 +119,8 @@ void AssociateSurfels(const SurfelMap& map, const SuperpixelImage& image,
     out->num_in_view += chunk.in_view;
     out->free_space_violations.insert(out->free_space_violations.end(), chunk.free_space.begin(),
                                       chunk.free_space.end());
+    out->contradicted.insert(out->contradicted.end(), chunk.contradicted.begin(),
+                             chunk.contradicted.end());
   }
   for (const std::int32_t sp : out->match) {
     if (sp < 0) continue;

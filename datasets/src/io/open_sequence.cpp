@@ -9,6 +9,7 @@
 #include "reefmap/datasets/io/image_io.h"
 #include "reefmap/datasets/io/sequence_metadata.h"
 #include "reefmap/datasets/io/tum_files.h"
+#include "reefmap/datasets/mesh_io/ply_mesh.h"
 #include "reefmap/datasets/sequence_reader.h"
 
 namespace reefmap {
@@ -152,7 +153,14 @@ std::unique_ptr<SequenceReader> OpenReefmap(const fs::path& folder, const Sequen
   info.depth_scale = meta.depth_scale;
   info.classes = meta.classes;
   info.provenance = meta.provenance;
-  if (!meta.scene_mesh.empty()) info.scene_mesh = folder / meta.scene_mesh;
+  if (!meta.scene_mesh.empty()) {
+    info.scene_mesh = folder / meta.scene_mesh;
+    if (!fs::is_regular_file(info.scene_mesh)) {
+      throw InputError((folder / "sequence.yaml").string() + ": scene_mesh " +
+                       info.scene_mesh.string() + " not found");
+    }
+    CheckPlyMeshFile(info.scene_mesh);  // the header and the size: a damaged mesh fails now
+  }
 
   auto frames = AssociateRgbDepth(folder, folder / "rgb.txt", folder / "depth.txt",
                                   o.max_association_dt_s, &info);
@@ -325,6 +333,10 @@ std::unique_ptr<SequenceReader> OpenSequence(const fs::path& folder,
   if (!fs::is_directory(folder)) throw InputError(folder.string() + ": sequence folder not found");
   SequenceFormat format = options.format;
   if (format == SequenceFormat::kAuto) format = DetectSequenceFormat(folder);
+  if (options.pose_source == PoseSource::kOdometry && format != SequenceFormat::kReefmap) {
+    throw InputError(folder.string() + ": pose source 'odometry' needs a reefmap sequence (this is " +
+                     ToString(format) + ", which has only its ground-truth trajectory)");
+  }
   switch (format) {
     case SequenceFormat::kReefmap:
       return OpenReefmap(folder, options);

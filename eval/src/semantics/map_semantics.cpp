@@ -30,15 +30,14 @@ MapSemanticsResult EvaluateMapSemantics(const MapCloud& map, const GroundTruthSu
 
   // Nearest triangle per element (parallel), then the sequential, deterministic tally.
   std::vector<ClosestSurfacePoint> matches(n);
-  const MeshDistanceQuery& query = ground_truth.query();
-ParallelFor(0, static_cast<int>(n), 256, 0, [&](int i) {
+  ParallelFor(0, static_cast<int>(n), 256, 0, [&](int i) {
     const MapElement& e = map.elements[i];
     if (!e.p_W.allFinite()) return;
     const bool unoriented = !(e.n_W.allFinite() && e.n_W.norm() > 0.5f);
     const double extent = options.add_element_radius && unoriented && std::isfinite(e.radius_m)
                               ? std::clamp(static_cast<double>(e.radius_m), 0.0, options.max_radius_m)
                               : 0.0;
-    matches[i] = query.Closest(e.p_W.cast<double>(), options.match_distance_m + extent);
+    matches[i] = ground_truth.ClosestObserved(e.p_W.cast<double>(), options.match_distance_m + extent);
   });
 
   MapSemanticsResult result;

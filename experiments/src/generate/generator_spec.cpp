@@ -6,8 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "reefmap/core/resource_limits.h"
 #include "reefmap/core/status.h"
 #include "reefmap/datasets/io/sequence_metadata.h"
+#include "reefmap/datasets/io/yaml_load.h"
 #include "reefmap/datasets/noise/noise_presets.h"
 #include "reefmap/experiments/experiment_config.h"
 #include "reefmap/experiments/generate/dataset_bindings.h"
@@ -34,7 +36,8 @@ constexpr KindName kKindNames[] = {{TrajectoryKind::kLawnmower, "lawnmower"},
 
 const std::vector<std::string> kTopLevelKeys = {
     "scene",  "scene_options", "seed",       "camera",      "camera_preset",      "trajectory",
-    "render", "depth_noise",   "pose_drift", "diver",       "segmentation_noise", "depth_scale"};
+    "render", "camera_noise",  "depth_noise", "pose_drift", "diver",  "segmentation_noise",
+    "depth_scale"};
 
 
 template <typename T>
@@ -67,6 +70,33 @@ std::string ResolveRelative(const std::string& path, const fs::path& file) {
 std::string ResolvePresetReference(const std::string& name_or_file, const fs::path& file) {
   const std::string relative = ResolveRelative(name_or_file, file);
   return fs::is_regular_file(relative) ? relative : name_or_file;
+}
+
+// A built-in segmentation-noise preset, or a YAML file (relative to the spec) of the
+// segmentation_noise fields. `where` is the spec's preset key, for messages.
+SegmentationNoiseOptions LoadSegmentationNoisePreset(const std::string& name, const fs::path& file,
+                                                     const YAML::Node& where) {
+  if (const std::optional<SegmentationNoiseOptions> preset = SegmentationNoisePreset(name)) {
+    return *preset;
+  }
+  const fs::path preset_file = ResolveRelative(name, file);
+  if (!fs::is_regular_file(preset_file)) {
+    std::string known;
+    for (const std::string& n : SegmentationNoisePresetNames()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError(Where(file, where) + ": segmentation_noise.preset: '" + name +
+                     "' is neither a preset (" + known + ") nor a file");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(preset_file.string());
+  } catch (const YAML::Exception& e) {
+    throw InputError(preset_file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  SegmentationNoiseOptions o;
+  ReadOptions(root, preset_file, "segmentation noise preset: ", &o,
+              [](FieldBinder& b, SegmentationNoiseOptions& x) { Bind(b, x); });
+  ThrowIfInvalid(o.Validate(), preset_file, root, "segmentation noise preset: ");
+  return o;
 }
 
 void BindTrajectory(FieldBinder& b, TrajectorySpec& t) {
@@ -184,6 +214,22 @@ TrajectoryKind ParseTrajectoryKind(const std::string& name) {
 }
 
 Trajectory MakeTrajectory(const TrajectorySpec& spec) {
+  const std::size_t max_frames = CurrentResourceLimits().max_generated_frames;
+  const std::string hint = " (limit max_generated_frames = " + std::to_string(max_frames) +
+                           "; raise it with --limit max_generated_frames=N)";
+  if (spec.frames > 0 && static_cast<std::size_t>(spec.frames) > max_frames) {
+    throw InputError("trajectory.frames is " + std::to_string(spec.frames) + ", above the limit" + hint);
+  }
+  if (spec.kind != TrajectoryKind::kTumFile && spec.frames == 0) {
+    // The path's own sampling: length / speed × rate poses, checked before they are made.
+    const double poses = PathLength(spec) / spec.timing.speed_mps * spec.timing.frame_rate_hz + 1.0;
+    if (!(poses <= static_cast<double>(max_frames))) {
+      throw InputError("trajectory: the " + std::string(TrajectoryKindName(spec.kind)) +
+                       " path at speed_mps " + std::to_string(spec.timing.speed_mps) + " and rate_hz " +
+                       std::to_string(spec.timing.frame_rate_hz) + " has about " +
+                       std::to_string(poses) + " poses, above the limit" + hint);
+    }
+  }
   Trajectory path;
   if (spec.kind == TrajectoryKind::kTumFile) {
     path = ReadTumTrajectory(spec.tum_file);
@@ -204,6 +250,10 @@ Trajectory MakeTrajectory(const TrajectorySpec& spec) {
                        std::to_string(path.size()) + " poses");
     }
     path.resize(static_cast<std::size_t>(spec.frames));
+  }
+  if (path.size() > max_frames) {
+    throw InputError(spec.tum_file.string() + ": " + std::to_string(path.size()) +
+                     " poses, above the limit" + hint);
   }
   return path;
 }
@@ -270,6 +320,8 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
   resolved["camera"] = ReadOptions(root["camera"], file, "camera.", &spec.camera,
                                    [](FieldBinder& b, PinholeCamera& c) { Bind(b, c); });
   ThrowIfInvalid(spec.camera.Validate(), file, root["camera"], "camera.");
+  ThrowIfInvalid(CheckImageSizeLimit(spec.camera.width, spec.camera.height), file, root["camera"],
+                 "camera: ");
 
   resolved["trajectory"] = ReadOptions(root["trajectory"], file, "trajectory.", &spec.trajectory,
                                        BindTrajectory);
@@ -277,10 +329,31 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
     spec.trajectory.tum_file = ResolveRelative(spec.trajectory.tum_file.string(), file);
   }
   ThrowIfInvalid(ValidateTrajectory(spec.trajectory), file, root["trajectory"], "trajectory.");
+  if (spec.trajectory.frames > 0 &&
+      static_cast<std::size_t>(spec.trajectory.frames) > CurrentResourceLimits().max_generated_frames) {
+    const YAML::Node frames = root["trajectory"] ? root["trajectory"]["frames"] : YAML::Node();
+    throw InputError(Where(file, frames ? frames : root["trajectory"]) + ": trajectory.frames is " +
+                     std::to_string(spec.trajectory.frames) + ", above the limit max_generated_frames = " +
+                     std::to_string(CurrentResourceLimits().max_generated_frames) +
+                     " (raise it with --limit max_generated_frames=N)");
+  }
 
   resolved["render"] = ReadOptions(root["render"], file, "render.", &spec.render,
                                    [](FieldBinder& b, RenderOptions& o) { Bind(b, o); });
   ThrowIfInvalid(spec.render.Validate(), file, root["render"], "render.");
+
+  // `camera_noise: none` is the exact render; a map overrides the default camera's fields.
+  const YAML::Node camera_block = root["camera_noise"];
+  const bool camera_none = camera_block && camera_block.IsScalar() && camera_block.Scalar() == "none";
+  if (camera_block && camera_block.IsScalar() && !camera_none) {
+    throw InputError(Where(file, camera_block) + ": camera_noise must be none or a map of its "
+                     "fields (got '" + camera_block.Scalar() + "')");
+  }
+  if (camera_none) spec.camera_noise = CameraNoiseOptions::None();
+  resolved["camera_noise"] = ReadOptions(camera_none ? YAML::Node() : camera_block, file,
+                                         "camera_noise.", &spec.camera_noise,
+                                         [](FieldBinder& b, CameraNoiseOptions& o) { Bind(b, o); });
+  ThrowIfInvalid(spec.camera_noise.Validate(), file, camera_block, "camera_noise.");
 
   // The preset is the base the block's other keys override, so it is read first.
   const YAML::Node depth_block = root["depth_noise"];
@@ -307,9 +380,21 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
                                         });
   ThrowIfInvalid(spec.depth_noise.Validate(), file, depth_block, "depth_noise.");
 
+  // As for depth noise, the preset is the base the block's other keys override.
+  const YAML::Node segmentation_block = root["segmentation_noise"];
+  YAML::Node segmentation_preset;
+  if (segmentation_block && segmentation_block.IsMap() && segmentation_block["preset"]) {
+    segmentation_preset = segmentation_block["preset"];
+    spec.segmentation_noise_preset = Scalar<std::string>(segmentation_block, "preset", file);
+  }
+  spec.segmentation_noise =
+      LoadSegmentationNoisePreset(spec.segmentation_noise_preset, file, segmentation_preset);
   resolved["segmentation_noise"] =
-      ReadOptions(root["segmentation_noise"], file, "segmentation_noise.", &spec.segmentation_noise,
-                  [](FieldBinder& b, SegmentationNoiseOptions& o) { Bind(b, o); });
+      ReadOptions(segmentation_block, file, "segmentation_noise.", &spec,
+                  [](FieldBinder& b, GeneratorSpec& s) {
+                    b.Field("preset", s.segmentation_noise_preset);
+                    Bind(b, s.segmentation_noise);
+                  });
   ThrowIfInvalid(spec.segmentation_noise.Validate(), file, root["segmentation_noise"],
                  "segmentation_noise.");
 
@@ -364,12 +449,7 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
 GeneratorSpec LoadGeneratorSpec(const fs::path& file, const YAML::Node& overrides,
                                 std::optional<std::uint64_t> seed) {
   if (!fs::is_regular_file(file)) throw InputError(file.string() + ": scene spec not found");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  YAML::Node root = LoadYamlFileStrict(file);
   if (overrides && !overrides.IsNull()) {
     if (!overrides.IsMap()) throw InputError("overrides must be a map of dotted keys to values");
     if (!root.IsMap()) throw InputError(file.string() + ": a scene spec must be a YAML map");

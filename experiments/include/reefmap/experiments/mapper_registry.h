@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,11 @@ const std::vector<MapperEntry>& MapperCatalog();
 std::string GeometryOnlyNote(const ClassList& classes);
 std::vector<std::string> MapperNames();
 
+// The class of interest of a binary map: its ClassList index when the resolved semantics block
+// (CreatedMapper::resolved["semantics"], or the copy in a run's config.resolved.yaml) is
+// binary_logodds with a binary_class_index below `num_classes`; nullopt otherwise.
+std::optional<std::size_t> BinaryClassIndex(const YAML::Node& semantics, std::size_t num_classes);
+
 // Builds mapper `name`; unknown names, unknown keys and invalid values throw InputError naming
 // the file, key and line. For a sequence with fewer than two classes (HasSemanticClasses: a
 // label-free TUM or ICL-NUIM recording) every mapper maps geometry only; the semantics block is
@@ -54,5 +60,12 @@ std::vector<std::string> MapperNames();
 CreatedMapper CreateMapper(const std::string& name, const YAML::Node& options,
                            const YAML::Node& semantics, const OptionsSource& source,
                            const MapperContext& context);
+
+// The options block of mapper `name` with every field (defaults filled in) and validated, without
+// building the mapper (no camera or classes needed): unknown keys, wrong types and invalid values
+// throw InputError naming the file, key and line (`fallback_where`, "file:line", when the
+// offending value has no line of its own).
+YAML::Node ResolveMapperOptions(const std::string& name, const YAML::Node& options,
+                                const OptionsSource& source, const std::string& fallback_where);
 
 }  // namespace reefmap

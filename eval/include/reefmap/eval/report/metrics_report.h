@@ -3,7 +3,8 @@
 // result struct lives in metrics_report.cpp and nowhere else.
 //
 // Layout: one object per present metric ("geometry", "map_semantics", "frame_segmentation",
-// "class_area", "runtime", "ate", "rpe", "navigation"); per-class entries are keyed by class
+// "fusion" (semantics/fusion_gain.h: /fusion/gain = /fusion/map_miou − /fusion/frame_miou),
+// "class_area", "runtime", "ate_input", "ate", "rpe", "navigation"); per-class entries are keyed by class
 // name, thresholds by τ in metres ("0.01"), stages by stage name, so that JSON pointers such as
 // "/geometry/thresholds/0.02/completeness" or "/map_semantics/area_weighted/mean_iou" name one
 // number stably. NaN and infinity are written as null.
@@ -20,6 +21,7 @@
 #include "reefmap/eval/runtime/runtime_metrics.h"
 #include "reefmap/eval/semantics/class_area.h"
 #include "reefmap/eval/semantics/frame_segmentation.h"
+#include "reefmap/eval/semantics/fusion_gain.h"
 #include "reefmap/eval/semantics/map_semantics.h"
 #include "reefmap/eval/trajectory/trajectory_metrics.h"
 
@@ -36,8 +38,13 @@ struct MetricsReport {
   std::optional<GeometryResult> geometry;
   std::optional<MapSemanticsResult> map_semantics;
   std::optional<FrameSegmentationResult> frame_segmentation;
+  std::optional<FusionGainResult> fusion;
   std::optional<ClassAreaResult> class_area;
   std::optional<RuntimeResult> runtime;
+  // ATE of the poses the mapper was given (its input trajectory, every integrated frame).
+  std::optional<AteResult> ate_input;
+  // ATE and RPE of a pose-graph mapper's keyframes after its last optimisation; absent for
+  // mappers without keyframes (they map with the input poses, whose error is ate_input).
   std::optional<AteResult> ate;
   std::optional<RpeResult> rpe;
   std::optional<NavigationMetrics> navigation;

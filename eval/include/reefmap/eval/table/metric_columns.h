@@ -17,10 +17,18 @@ struct MetricColumnSpec {
 };
 
 // The columns of the mapping comparison: accuracy (mean, cm), completeness and F-score at 2 cm
-// (%), area-weighted mIoU (%), mean class-area relative error (%), median frame time (wall,
-// ms), median frame CPU time (of the mapping thread(s), ms: the one to quote when the machine
-// was shared), frames per second, map size (MiB) and peak RSS (MiB).
+// (%), area-weighted mIoU (%), fusion gain (percentage points: the mIoU of the map's labels
+// rendered into the input frames minus that of the input labels, on the same pixels —
+// /fusion/gain, semantics/fusion_gain.h), mean class-area relative error (%), median frame time
+// (wall, ms), median frame CPU time (of the mapping thread(s), ms: the one to quote when the
+// machine was shared), frames per second, map size (MiB) and peak RSS (MiB).
 std::vector<MetricColumnSpec> StandardMapColumns();
+
+// The trajectory columns (cm, RMSE after SE(3) alignment, metrics.json's /ate_input and /ate):
+// "input ATE", the poses the mapper was given (the dataset's pose source, the same for every
+// method of a dataset), and "keyframe ATE", a pose-graph mapper's keyframes after its last
+// optimisation (a dash for mappers without keyframes).
+std::vector<MetricColumnSpec> StandardTrajectoryColumns();
 
 // One table row's runs: its keys and, per seed, the flattened metrics of that run
 // (FlattenMetricsJson).
