@@ -5,6 +5,7 @@
 #include <string>
 
 #include "reefmap/core/frame.h"
+#include "reefmap/core/parallelism.h"
 
 namespace reefmap {
 namespace {
@@ -156,73 +157,74 @@ void SurfaceVisibilityRecorder::AddFrame(const PinholeCamera& camera, const SE3d
       Eigen::Vector3d(0.0, camera.fy, camera.cy + 0.5).normalized(),
       Eigen::Vector3d(0.0, -camera.fy, H - 0.5 - camera.cy).normalized()};
 
-#pragma omp parallel for schedule(dynamic, 64)
-  for (std::ptrdiff_t ti = 0; ti < static_cast<std::ptrdiff_t>(triangles_.size()); ++ti) {
-    const Triangle& tri = triangles_[ti];
-    const std::uint32_t n = tri.level;
-    const std::uint64_t total = static_cast<std::uint64_t>(n) * n;
-    if (visible_[ti] == total || tri.normal.squaredNorm() == 0.0) continue;
-    const Eigen::Vector3d centre_C = R_C_W * tri.centre + t_C_W;
-    if (centre_C.z() + tri.radius < min_z || centre_C.z() - tri.radius > max_z) continue;
-    bool outside = false;
-    for (const Eigen::Vector3d& side : sides) outside = outside || side.dot(centre_C) < -tri.radius;
-    if (outside) continue;
+  ParallelForChunks(0, static_cast<int>(triangles_.size()), 64, 0, [&](int first, int last) {
+    for (std::ptrdiff_t ti = first; ti < last; ++ti) {
+      const Triangle& tri = triangles_[ti];
+      const std::uint32_t n = tri.level;
+      const std::uint64_t total = static_cast<std::uint64_t>(n) * n;
+      if (visible_[ti] == total || tri.normal.squaredNorm() == 0.0) continue;
+      const Eigen::Vector3d centre_C = R_C_W * tri.centre + t_C_W;
+      if (centre_C.z() + tri.radius < min_z || centre_C.z() - tri.radius > max_z) continue;
+      bool outside = false;
+      for (const Eigen::Vector3d& side : sides) outside = outside || side.dot(centre_C) < -tri.radius;
+      if (outside) continue;
 
-    const Eigen::Vector3d a_C = R_C_W * tri.a + t_C_W;
-    const Eigen::Vector3d e1 = R_C_W * (tri.b - tri.a) / n, e2 = R_C_W * (tri.c - tri.a) / n;
-    const Eigen::Vector3d n_C = R_C_W * tri.normal;
-    std::uint64_t* bits = words_.data() + word_begin_[ti];
-    std::uint64_t added = 0;
-    // Where pixel (pu, pv)'s ray meets the sub-triangle's plane, against its depth: −1 the
-    // pixel sees something in front (occluded), 0 no usable reading or something behind, 1 agrees.
-    const auto compare = [&](int pu, int pv, double n_dot_p) {
-      const float z_pixel = depth_m.at<float>(pv, pu);
-      if (!IsValidDepth(z_pixel) || z_pixel < min_z || z_pixel > max_z) return 0;
-      const Eigen::Vector3d ray((pu - camera.cx) / camera.fx, (pv - camera.cy) / camera.fy, 1.0);
-      const double n_dot_ray = n_C.dot(ray);
-      if (n_dot_ray == 0.0) return 0;
-      const double z_plane = n_dot_p / n_dot_ray;
-      const double tolerance = options_.depth_tolerance_m + options_.depth_tolerance_ratio * z_pixel;
-      if (std::abs(z_plane - z_pixel) <= tolerance) return 1;
-      return z_pixel < z_plane || !(z_plane > 0.0) ? -1 : 0;
-    };
-    const auto test = [&](const Eigen::Vector3d& p, std::uint64_t index) {
-      if ((bits[index / 64] >> (index % 64)) & 1u) return;
-      const double z = p.z();
-      if (!(z >= min_z && z <= max_z) || !(z > 0.0)) return;
-      const double u = camera.fx * p.x() / z + camera.cx, v = camera.fy * p.y() / z + camera.cy;
-      if (!(u > -0.5 && v > -0.5 && u < W - 0.5 && v < H - 0.5)) return;
-      const double n_dot_p = n_C.dot(p);
-      if (std::abs(n_dot_p) < min_cos * p.norm()) return;  // grazing
-      const int pu = static_cast<int>(std::lround(u)), pv = static_cast<int>(std::lround(v));
-      int verdict = compare(pu, pv, n_dot_p);
-      if (verdict == 0) {
-        // The nearest pixel's ray passed by (beyond the surface's edge, or out of range): the
-        // point is on the rim of what a neighbouring pixel saw if one of the four around it
-        // agrees. Without this, every surface that ends in the image would lose a half-pixel
-        // band along its outline; where the nearest pixel shows an occluder, the point stays
-        // hidden, so occlusion outlines are split at the pixel centres as before.
-        const int u0 = std::clamp(static_cast<int>(std::floor(u)), 0, camera.width - 1);
-        const int v0 = std::clamp(static_cast<int>(std::floor(v)), 0, camera.height - 1);
-        const int u1 = std::min(u0 + 1, camera.width - 1), v1 = std::min(v0 + 1, camera.height - 1);
-        const int around[4][2] = {{u0, v0}, {u1, v0}, {u0, v1}, {u1, v1}};
-        for (const auto& q : around) {
-          if ((q[0] != pu || q[1] != pv) && compare(q[0], q[1], n_dot_p) == 1) verdict = 1;
+      const Eigen::Vector3d a_C = R_C_W * tri.a + t_C_W;
+      const Eigen::Vector3d e1 = R_C_W * (tri.b - tri.a) / n, e2 = R_C_W * (tri.c - tri.a) / n;
+      const Eigen::Vector3d n_C = R_C_W * tri.normal;
+      std::uint64_t* bits = words_.data() + word_begin_[ti];
+      std::uint64_t added = 0;
+      // Where pixel (pu, pv)'s ray meets the sub-triangle's plane, against its depth: −1 the
+      // pixel sees something in front (occluded), 0 no usable reading or something behind, 1 agrees.
+      const auto compare = [&](int pu, int pv, double n_dot_p) {
+        const float z_pixel = depth_m.at<float>(pv, pu);
+        if (!IsValidDepth(z_pixel) || z_pixel < min_z || z_pixel > max_z) return 0;
+        const Eigen::Vector3d ray((pu - camera.cx) / camera.fx, (pv - camera.cy) / camera.fy, 1.0);
+        const double n_dot_ray = n_C.dot(ray);
+        if (n_dot_ray == 0.0) return 0;
+        const double z_plane = n_dot_p / n_dot_ray;
+        const double tolerance = options_.depth_tolerance_m + options_.depth_tolerance_ratio * z_pixel;
+        if (std::abs(z_plane - z_pixel) <= tolerance) return 1;
+        return z_pixel < z_plane || !(z_plane > 0.0) ? -1 : 0;
+      };
+      const auto test = [&](const Eigen::Vector3d& p, std::uint64_t index) {
+        if ((bits[index / 64] >> (index % 64)) & 1u) return;
+        const double z = p.z();
+        if (!(z >= min_z && z <= max_z) || !(z > 0.0)) return;
+        const double u = camera.fx * p.x() / z + camera.cx, v = camera.fy * p.y() / z + camera.cy;
+        if (!(u > -0.5 && v > -0.5 && u < W - 0.5 && v < H - 0.5)) return;
+        const double n_dot_p = n_C.dot(p);
+        if (std::abs(n_dot_p) < min_cos * p.norm()) return;  // grazing
+        const int pu = static_cast<int>(std::lround(u)), pv = static_cast<int>(std::lround(v));
+        int verdict = compare(pu, pv, n_dot_p);
+        if (verdict == 0) {
+          // The nearest pixel's ray passed by (beyond the surface's edge, or out of range): the
+          // point is on the rim of what a neighbouring pixel saw if one of the four around it
+          // agrees. Without this, every surface that ends in the image would lose a half-pixel
+          // band along its outline; where the nearest pixel shows an occluder, the point stays
+          // hidden, so occlusion outlines are split at the pixel centres as before.
+          const int u0 = std::clamp(static_cast<int>(std::floor(u)), 0, camera.width - 1);
+          const int v0 = std::clamp(static_cast<int>(std::floor(v)), 0, camera.height - 1);
+          const int u1 = std::min(u0 + 1, camera.width - 1), v1 = std::min(v0 + 1, camera.height - 1);
+          const int around[4][2] = {{u0, v0}, {u1, v0}, {u0, v1}, {u1, v1}};
+          for (const auto& q : around) {
+            if ((q[0] != pu || q[1] != pv) && compare(q[0], q[1], n_dot_p) == 1) verdict = 1;
+          }
+        }
+        if (verdict != 1) return;
+        bits[index / 64] |= std::uint64_t{1} << (index % 64);
+        ++added;
+      };
+      std::uint64_t index = 0;
+      for (std::uint32_t i = 0; i < n; ++i) {
+        for (std::uint32_t j = 0; j + i < n; ++j) {
+          test(a_C + (i + 1.0 / 3.0) * e1 + (j + 1.0 / 3.0) * e2, index++);  // up
+          if (i + j + 2 <= n) test(a_C + (i + 2.0 / 3.0) * e1 + (j + 2.0 / 3.0) * e2, index++);  // down
         }
       }
-      if (verdict != 1) return;
-      bits[index / 64] |= std::uint64_t{1} << (index % 64);
-      ++added;
-    };
-    std::uint64_t index = 0;
-    for (std::uint32_t i = 0; i < n; ++i) {
-      for (std::uint32_t j = 0; j + i < n; ++j) {
-        test(a_C + (i + 1.0 / 3.0) * e1 + (j + 1.0 / 3.0) * e2, index++);  // up
-        if (i + j + 2 <= n) test(a_C + (i + 2.0 / 3.0) * e1 + (j + 2.0 / 3.0) * e2, index++);  // down
-      }
+      visible_[ti] += added;
     }
-    visible_[ti] += added;
-  }
+  });
   ++frames_;
 }
 

@@ -110,7 +110,7 @@ struct SurfaceVisibilityOptions {
 };
 
 // Accumulates visibility frame by frame. Frames are independent: AddFrame is parallel inside
-// (OpenMP over triangles) and its result does not depend on the thread count.
+// (in parallel over triangles) and its result does not depend on the thread count.
 class SurfaceVisibilityRecorder {
  public:
   // Throws InputError for invalid options or an invalid mesh.
