@@ -297,7 +297,7 @@ TEST(ExperimentConfig, PoseSourceChoosesTheTrajectoryAndEntersTheRunHash) {
   // A bad value, and odometry where there is none, name the file and the line.
   ExpectInputError(
       [&] { LoadExperimentConfig(config("{name: a, generate: drifting.yaml, pose_source: vio}"), kMappers); },
-      {"exp.yaml:3", "datasets[0].pose_source 'vio'", "groundtruth or odometry"});
+      {"exp.yaml:3", "datasets[0].pose_source: unknown pose source 'vio' (valid: groundtruth, odometry)"});
   ExpectInputError(
       [&] { LoadExperimentConfig(config("{name: a, generate: drifting.yaml, pose_source: [odometry]}"), kMappers); },
       {"exp.yaml:3", "pose_source has the wrong type"});

@@ -57,7 +57,7 @@ TEST(SurfelPruningOptions, WangPresetStartsFromThreeInFiveAndKeysOverrideIt) {
 
 TEST(SurfelPruningOptions, BadValuesNameTheKey) {
   ExpectInputError([] { Make("{pruning: {rule: seldom}}"); },
-                   {"methods[0].options.pruning.rule", "rarely_seen or contradicted"});
+                   {"methods[0].options.pruning.rule", "unknown pruning rule 'seldom' (valid: rarely_seen, contradicted)"});
   ExpectInputError([] { Make("{pruning: {preset: thesis}}"); },
                    {"methods[0].options.pruning.preset", "wang2019"});
   ExpectInputError([] { Make("{pruning: {min_contradictions: 0}}"); }, {"min_contradictions"});

@@ -171,7 +171,7 @@ TEST(NoisePresets, ShippedPresetsLoadAndBadKeysAreNamed) {
                             {"typo.yaml", "baseline_mm"});
   testing::WriteTextFile(dir / "model.yaml", "model: lidar\n");
   testing::ExpectInputError([&] { LoadDepthNoisePreset((dir / "model.yaml").string()); },
-                            {"model.yaml", "unknown model 'lidar'"});
+                            {"model.yaml:1", "model: unknown depth noise model 'lidar' (valid: none, kinect, stereo, icl_nuim)"});
   testing::WriteTextFile(dir / "range.yaml", "min_depth_m: 5\nmax_depth_m: 1\n");
   testing::ExpectInputError([&] { LoadDepthNoisePreset((dir / "range.yaml").string()); },
                             {"range.yaml", "max_depth_m"});
