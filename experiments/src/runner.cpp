@@ -233,6 +233,11 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   const MapSequenceResult result = MapSequence(*reader, *created.mapper, map_options);
   CheckFramePolicy(result, run.dataset.allow_bad_frames).WithContext(sequence.string() + ": ").ThrowIfError();
 
+  // Scoring a large map takes seconds: a stop requested meanwhile is honoured between stages.
+  const auto stop_point = [&](const char* before) {
+    ThrowIfInterrupted("before " + std::string(before) + " of " + run.RelativeFolder().generic_string());
+  };
+  stop_point("scoring");
   MetricsReport report;
   report.classes = info.classes;
   std::vector<StageTimings> timings;
@@ -249,18 +254,22 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
     const GroundTruthSurface truth = LoadGroundTruthSurface(sequence, info.scene_mesh);
     // One generator per metric: class areas must not change when geometry is (not) evaluated.
     if (Wants(run, "geometry")) {
+      stop_point("the geometry metrics");
       std::mt19937_64 rng(run.seed);
       report.geometry = EvaluateGeometry(cloud, truth, scoring.geometry, rng);
     }
     if (info.classes.size() >= 2 && Wants(run, "semantics")) {
+      stop_point("the map semantics");
       report.map_semantics = EvaluateMapSemantics(cloud, truth, info.classes, scoring.semantics);
     }
     if (info.classes.size() >= 2 && Wants(run, "class_area")) {
+      stop_point("the class areas");
       std::mt19937_64 rng(run.seed ^ 0xC1A55A4EA0000000ull);
       report.class_area = EvaluateClassArea(cloud, truth, info.classes, scoring.class_area, rng);
     }
   }
   if (evaluate_segmentation) {
+    stop_point("the fusion gain");
     report.frame_segmentation = segmentation.Result();
     report.fusion = fusion->Evaluate(cloud);
   }
@@ -270,6 +279,7 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   const double evaluation_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - evaluation_start).count();
 
+  stop_point("writing the outputs");
   WriteMetricsJson(staging.folder() / "metrics.json", report);
   WriteTimingsCsv(staging.folder() / "timings.csv", timings);
   MapOutputOptions outputs;
@@ -440,7 +450,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
                                         options.show_progress, &generated);
       } catch (const InterruptedError&) {
         summary.interrupted = true;
-        summary.interrupted_work.push_back("the dataset " + run->dataset.name + " (seed " +
+        summary.interrupted_work.push_back("dataset " + run->dataset.name + " (seed " +
                                            std::to_string(run->seed) + ")");
         return summary;
       }
@@ -493,7 +503,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
     } catch (const InterruptedError&) {
       std::lock_guard<std::mutex> guard(mutex);
       summary.interrupted = true;
-      summary.interrupted_work.push_back("the run " + run.RelativeFolder().generic_string());
+      summary.interrupted_work.push_back("run " + run.RelativeFolder().generic_string());
     } catch (const std::bad_alloc&) {
       std::lock_guard<std::mutex> guard(mutex);
       summary.failures.push_back(run.RelativeFolder().string() +

@@ -1,5 +1,5 @@
 // The run store under the worst a user does to it: SIGKILL at several points of a sweep, then a
-// resume; Ctrl-C; two `reefmap run` on one runs folder (the same command twice, and two shards
+// resume; Ctrl-C and SIGTERM; two `reefmap run` on one runs folder (the same command twice, and two shards
 // at once); a full disk. Real processes, real signals, real file systems.
 
 #include <csignal>
@@ -170,26 +170,73 @@ TEST(RunStore, KillNineAtSeveralPointsThenResumeReproducesEveryResult) {
   }
 }
 
-TEST(RunStore, CtrlCRemovesTheRunInProgressAndSaysSo) {
+// Ctrl-C and SIGTERM (a scheduler's or `kill`'s stop) mid-sweep, after one run completed and
+// while the next maps: the run in progress is removed, the complete one kept, exit 130, and the
+// same command resumes by computing only the removed run (the SIGKILL test above checks that a
+// resume reproduces an uninterrupted sweep byte for byte).
+class StopSignal : public ::testing::TestWithParam<int> {};
+
+TEST_P(StopSignal, MidSweepRemovesTheRunInProgressKeepsCompleteRunsAndResumes) {
+  const int signal_number = GetParam();
   TempDir dir;
   const fs::path config = WriteSweep(dir.path(), "[1]");
   const fs::path runs = dir / "runs";
+  std::vector<fs::path> kept;
   {
-    CliProcess process(RunArgs(config, runs), dir / "log.txt");
-    ASSERT_TRUE(WaitFor([&] { return AnyStagingUnder(runs / "store") || !process.Running(); }, 900.0));
+    // A grace far beyond any stop: this test's process must stop by itself, not by the watchdog.
+    CliOptions options;
+    options.env = {"REEFMAP_STOP_GRACE_S=600"};
+    CliProcess process(RunArgs(config, runs), dir / "log.txt", options);
+    ASSERT_TRUE(WaitFor([&] {
+      return (CompleteRuns(runs).size() == 1 && AnyStagingUnder(runs / "store")) || !process.Running();
+    }, 900.0));
     ASSERT_TRUE(process.Running()) << ReadTextFile(dir / "log.txt");
-    process.Signal(SIGINT);
+    kept = CompleteRuns(runs);
+    process.Signal(signal_number);
     EXPECT_EQ(process.Wait(), 130) << ReadTextFile(dir / "log.txt");
   }
   const std::string log = ReadTextFile(dir / "log.txt");
   ExpectContains(log, "stopped: interrupted");
-  ExpectContains(log, "nothing half-written is left");
+  ExpectContains(log, "removed the unfinished run store/room/");
+  ExpectContains(log, "nothing half-written is left, the 1 complete run(s) are kept");
   ExpectContains(log, "run the same command again to resume");
+  EXPECT_EQ(log.find("did not stop within"), std::string::npos) << log;
   EXPECT_TRUE(StagingFolders(runs).empty()) << "the run in progress was removed";
+  EXPECT_EQ(CompleteRuns(runs), kept) << "the complete run is kept";
   ExpectNothingLooksCompleteThatIsNot(runs);
+  ASSERT_EQ(kept.size(), 1u);
+  const std::string kept_metrics = ReadTextFile(kept[0] / "metrics.json");
   std::string out;
   ASSERT_EQ(RunCliWith(RunArgs(config, runs), {}, &out), 0) << out;
+  ExpectContains(out, "1 run, 1 skipped (complete)");  // the resume redoes only the removed run
   EXPECT_EQ(CompleteRuns(runs).size(), 2u);
+  EXPECT_EQ(ReadTextFile(kept[0] / "metrics.json"), kept_metrics);
+}
+
+INSTANTIATE_TEST_SUITE_P(RunStore, StopSignal, ::testing::Values(SIGINT, SIGTERM),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return std::string(info.param == SIGINT ? "SIGINT" : "SIGTERM");
+                         });
+
+// `reefmap map` stopped by SIGTERM while it maps: exit 130, no output folder, no staging folder.
+TEST(RunStore, SigtermStopsMapAndLeavesNoOutput) {
+  TempDir dir;
+  WriteSweep(dir.path());
+  std::string out;
+  ASSERT_EQ(RunCliWith({"generate", (dir / "room.yaml").string(), "--out", (dir / "seq").string()}, {}, &out), 0)
+      << out;
+  CliOptions options;
+  options.env = {"REEFMAP_STOP_GRACE_S=600"};
+  CliProcess process({"map", (dir / "seq").string(), "--method", "octomap", "--set",
+                      "options.resolution_m=0.02", "--out", (dir / "map").string()},
+                     dir / "log.txt", options);
+  ASSERT_TRUE(WaitFor([&] { return AnyStagingUnder(dir.path()) || !process.Running(); }, 900.0));
+  ASSERT_TRUE(process.Running()) << ReadTextFile(dir / "log.txt");
+  process.Signal(SIGTERM);
+  EXPECT_EQ(process.Wait(), 130) << ReadTextFile(dir / "log.txt");
+  ExpectContains(ReadTextFile(dir / "log.txt"), "stopped: interrupted");
+  EXPECT_FALSE(fs::exists(dir / "map"));
+  EXPECT_TRUE(StagingFolders(dir.path()).empty());
 }
 
 TEST(RunStore, TwoProcessesOnOneRunsFolderComputeEachRunAndDatasetOnce) {

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "reefmap/core/status.h"
+#include "reefmap/datasets/io/quoted_bytes.h"
 
 namespace reefmap {
 namespace {
@@ -42,26 +43,6 @@ void AppendLittleEndian(T value, std::string* out) {
   }
 }
 
-// At most `max_chars` of `text` from `from`, with anything but printable ASCII as \xNN: header
-// bytes of a damaged file must not flood a message with binary.
-std::string Printable(const std::string& text, std::size_t from = 0, std::size_t max_chars = 80) {
-  std::string out;
-  static const char kHex[] = "0123456789abcdef";
-  const std::size_t end = std::min(text.size(), from + max_chars);
-  for (std::size_t i = from; i < end; ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c >= 0x20 && c < 0x7F) {
-      out.push_back(static_cast<char>(c));
-    } else {
-      out += "\\x";
-      out.push_back(kHex[c >> 4]);
-      out.push_back(kHex[c & 15]);
-    }
-  }
-  if (end < text.size()) out += "… (" + std::to_string(text.size() - end) + " more bytes)";
-  return out;
-}
-
 // The header is a Python dict literal: {'descr': '<f4', 'fortran_order': False, 'shape': (2, 3), }
 class HeaderParser {
  public:
@@ -90,9 +71,9 @@ class HeaderParser {
         *shape = Tuple();
         seen = &have_shape;
       } else {
-        Fail("unexpected key '" + Printable(key) + "'");
+        Fail("unexpected key '" + QuoteBytes(key) + "'");
       }
-      if (*seen) Fail("duplicate key '" + Printable(key) + "'");
+      if (*seen) Fail("duplicate key '" + QuoteBytes(key) + "'");
       *seen = true;
       SkipSpace();
       if (Peek() == ',') {
@@ -112,9 +93,9 @@ class HeaderParser {
   [[noreturn]] void Fail(const std::string& what) const {
     // The header near the fault, not all of it: a damaged header can be 64 KiB of anything.
     const std::size_t from = pos_ > 40 ? pos_ - 40 : 0;
-    throw InputError(path_.string() + ": malformed .npy header (" + Printable(what) +
+    throw InputError(path_.string() + ": malformed .npy header (" + QuoteBytes(what) +
                      " at character " + std::to_string(pos_) + "): " + (from > 0 ? "…" : "") +
-                     Printable(text_, from));
+                     QuoteBytes(text_, from));
   }
   char Peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
   void SkipSpace() {
@@ -282,10 +263,10 @@ NpyArray ReadNpy(const std::filesystem::path& path) {
     array.dtype = NpyDtype::kFloat64;
     item_size = 8;
   } else if (descr == ">f4" || descr == ">f8") {
-    throw InputError(path.string() + ": big-endian dtype '" + Printable(descr) +
+    throw InputError(path.string() + ": big-endian dtype '" + QuoteBytes(descr) +
                      "' is not supported (save with dtype '<f4' or '<f8')");
   } else {
-    throw InputError(path.string() + ": dtype '" + Printable(descr) +
+    throw InputError(path.string() + ": dtype '" + QuoteBytes(descr) +
                      "' is not supported (expected float32 '<f4' or float64 '<f8')");
   }
   if (fortran_order) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "reefmap/core/status.h"
+#include "reefmap/datasets/io/quoted_bytes.h"
 
 namespace reefmap {
 namespace {
@@ -53,10 +54,10 @@ double ParseNumber(const std::string& token, const std::filesystem::path& file, 
     used = 0;
   }
   if (used != token.size()) {
-    throw InputError(Where(file, line) + ": " + column + " '" + token + "' is not a number");
+    throw InputError(Where(file, line) + ": " + column + " '" + QuoteBytes(token) + "' is not a number");
   }
   if (!std::isfinite(value)) {
-    throw InputError(Where(file, line) + ": " + column + " is " + token + " (must be finite)");
+    throw InputError(Where(file, line) + ": " + column + " is " + QuoteBytes(token) + " (must be finite)");
   }
   return value;
 }

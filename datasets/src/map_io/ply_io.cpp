@@ -10,6 +10,7 @@
 
 #include "map_io/atomic_write.h"
 #include "reefmap/core/status.h"
+#include "reefmap/datasets/io/quoted_bytes.h"
 
 namespace reefmap {
 namespace {
@@ -254,7 +255,7 @@ MapCloud ReadCloudPly(const std::filesystem::path& path) {
       std::string format;
       ls >> format;
       if (format != "binary_little_endian") {
-        throw InputError(name + ": PLY format '" + format +
+        throw InputError(name + ": PLY format '" + QuoteBytes(format) +
                          "' is not supported "
                          "(binary_little_endian only)");
       }
@@ -262,7 +263,7 @@ MapCloud ReadCloudPly(const std::filesystem::path& path) {
     } else if (word == "element") {
       std::string element;
       std::size_t count = 0;
-      if (!(ls >> element >> count)) throw InputError(name + ": bad element line '" + line + "'");
+      if (!(ls >> element >> count)) throw InputError(name + ": bad element line '" + QuoteBytes(line) + "'");
       // Elements after `vertex` are not needed; elements before it would have to be skipped.
       if (element == "vertex") {
         if (seen_vertex) throw InputError(name + ": two vertex elements");
@@ -270,7 +271,7 @@ MapCloud ReadCloudPly(const std::filesystem::path& path) {
         num_vertices = count;
       } else {
         if (!seen_vertex && count > 0) {
-          throw InputError(name + ": element '" + element + "' before vertex is not supported");
+          throw InputError(name + ": element '" + QuoteBytes(element) + "' before vertex is not supported");
         }
         in_vertex = false;
       }
@@ -279,7 +280,7 @@ MapCloud ReadCloudPly(const std::filesystem::path& path) {
       ls >> type_name >> prop;
       Property p;
       if (type_name == "list" || !ParsePlyType(type_name, &p.type, &p.size)) {
-        throw InputError(name + ": vertex property '" + line + "' is not a supported scalar");
+        throw InputError(name + ": vertex property '" + QuoteBytes(line) + "' is not a supported scalar");
       }
       p.field = FieldOf(prop);
       vertex_properties.push_back(p);

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "reefmap/datasets/io/quoted_bytes.h"
+
 namespace reefmap {
 namespace {
 
@@ -24,18 +26,6 @@ struct Element {
   std::size_t count = 0;
   std::vector<Property> properties;
 };
-
-// At most 60 characters of `text`, anything but printable ASCII as '?': header text of a damaged
-// file must not flood a message with binary.
-std::string Printable(const std::string& text) {
-  std::string out;
-  for (std::size_t i = 0; i < text.size() && i < 60; ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    out.push_back(c >= 0x20 && c < 0x7F ? static_cast<char>(c) : '?');
-  }
-  if (text.size() > 60) out += "…";
-  return out;
-}
 
 int ScalarSize(const std::string& type) {
   if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
@@ -123,7 +113,7 @@ std::vector<Element> ReadHeader(std::ifstream& file, const std::string& where, C
       std::string format;
       in >> format;
       if (format != "binary_little_endian") {
-        throw InputError(at + ": format '" + Printable(format) + "' unsupported (binary_little_endian only)");
+        throw InputError(at + ": format '" + QuoteBytes(format) + "' unsupported (binary_little_endian only)");
       }
     } else if (keyword == "comment") {
       std::string tag, name;
@@ -151,11 +141,11 @@ std::vector<Element> ReadHeader(std::ifstream& file, const std::string& where, C
       else p.type = type;
       in >> p.name;
       if (ScalarSize(p.type) == 0 || (!p.count_type.empty() && ScalarSize(p.count_type) == 0)) {
-        throw InputError(at + ": unknown property type in '" + Printable(line) + "'");
+        throw InputError(at + ": unknown property type in '" + QuoteBytes(line) + "'");
       }
       elements.back().properties.push_back(p);
     } else if (keyword != "obj_info" && !keyword.empty()) {
-      throw InputError(at + ": unexpected '" + Printable(keyword) + "'");
+      throw InputError(at + ": unexpected '" + QuoteBytes(keyword) + "'");
     }
   }
   throw InputError(where + ": header has no end_header");
@@ -187,7 +177,7 @@ std::vector<Element> OpenChecked(const std::filesystem::path& path, const std::s
       fixed += static_cast<std::size_t>(p.count_type.empty() ? ScalarSize(p.type) : ScalarSize(p.count_type));
     }
     if (fixed > 0 && e.count > (body_bytes - std::min(needed, body_bytes)) / fixed) {
-      throw InputError(where + ": element '" + Printable(e.name) + "' claims " +
+      throw InputError(where + ": element '" + QuoteBytes(e.name) + "' claims " +
                        std::to_string(e.count) + " entries, more than the file's " +
                        std::to_string(body_bytes) + " bytes of data hold (truncated or damaged)");
     }
@@ -225,7 +215,7 @@ Scene ReadPlyMesh(const std::filesystem::path& path) {
           if (!file.read(count_bytes, ScalarSize(p.count_type))) break;
           const auto count_value = AsInteger(ReadScalar(count_bytes, p.count_type), 0, 1 << 20);
           if (!count_value) {
-            throw InputError(where + ": element '" + Printable(e.name) + "' " + std::to_string(i) +
+            throw InputError(where + ": element '" + QuoteBytes(e.name) + "' " + std::to_string(i) +
                              ": list length out of range");
           }
           const auto count = static_cast<std::size_t>(*count_value);

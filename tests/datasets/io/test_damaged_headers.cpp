@@ -1,11 +1,16 @@
 // Damaged headers of binary files give short, printable messages and never huge allocations:
-// a .npy header of 64 KiB of binary, a PLY header claiming billions of faces.
+// a .npy header of 64 KiB of binary, a PLY header claiming billions of faces. QuoteBytes, the
+// quoting every reader shares, against hand-written expectations; each reader that quotes the
+// offending bytes (npy, PLY mesh, PLY map, TUM tokens) quotes binary as \xNN through it.
 
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "reefmap/datasets/io/npy_io.h"
+#include "reefmap/datasets/io/quoted_bytes.h"
+#include "reefmap/datasets/io/tum_files.h"
+#include "reefmap/datasets/map_io/ply_io.h"
 #include "reefmap/datasets/mesh_io/ply_mesh.h"
 #include "support/expect_error.h"
 #include "support/temp_dir.h"
@@ -16,6 +21,36 @@ namespace {
 using testing::ExpectInputError;
 using testing::TempDir;
 using testing::WriteTextFile;
+
+TEST(QuoteBytes, PrintableAsciiStaysAndEveryOtherByteIsLowerCaseHex) {
+  EXPECT_EQ(QuoteBytes("descr"), "descr");
+  EXPECT_EQ(QuoteBytes(std::string("a\0b", 3)), "a\\x00b");
+  EXPECT_EQ(QuoteBytes("\x1f \x7e\x7f\x80\xff\n"), "\\x1f ~\\x7f\\x80\\xff\\x0a");
+  EXPECT_EQ(QuoteBytes("\xc3\xa9"), "\\xc3\\xa9") << "UTF-8 is bytes too: a header is ASCII";
+  EXPECT_EQ(QuoteBytes(""), "");
+}
+
+TEST(QuoteBytes, CutsAfterMaxCharsAndCountsTheRest) {
+  EXPECT_EQ(QuoteBytes("abcdefghij", 0, 4), "abcd… (6 more bytes)");
+  EXPECT_EQ(QuoteBytes("abcdefghij", 3, 4), "defg… (3 more bytes)");
+  EXPECT_EQ(QuoteBytes("abcdefghij", 6, 4), "ghij") << "exactly to the end: nothing cut";
+  EXPECT_EQ(QuoteBytes("abc", 7, 4), "") << "from past the end";
+  EXPECT_EQ(QuoteBytes(std::string(200, 'x')).size(), 80u + std::string("… (120 more bytes)").size());
+  // A cut byte counts as one byte, however many characters its quoted form takes.
+  EXPECT_EQ(QuoteBytes(std::string(5, '\x01'), 0, 2), "\\x01\\x01… (3 more bytes)");
+}
+
+// Every reader that names offending header text quotes it, so none puts raw binary into a message.
+TEST(DamagedHeaders, EveryReaderQuotesBinaryHeaderTextAsHex) {
+  TempDir dir;
+  const std::string junk = std::string("\x01\xfe", 2);
+  WriteTextFile(dir / "mesh.ply", "ply\nformat binary_" + junk + " 1.0\nend_header\n");
+  ExpectInputError([&] { ReadPlyMesh(dir / "mesh.ply"); }, {"mesh.ply", "binary_\\x01\\xfe"});
+  WriteTextFile(dir / "map.ply", "ply\nformat binary_little_endian 1.0\nelement " + junk + "\nend_header\n");
+  ExpectInputError([&] { ReadCloudPly(dir / "map.ply"); }, {"map.ply", "bad element line 'element \\x01\\xfe'"});
+  WriteTextFile(dir / "rgb.txt", "1.0" + junk + " rgb/a.png\n");
+  ExpectInputError([&] { ReadTumIndex(dir / "rgb.txt"); }, {"rgb.txt:1", "'1.0\\x01\\xfe'"});
+}
 
 TEST(DamagedHeaders, ANpyHeaderOfBinaryGivesAShortPrintableMessage) {
   TempDir dir;
