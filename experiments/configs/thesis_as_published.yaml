@@ -26,14 +26,31 @@ methods:
     semantics: {model: multiclass_logodds}
 seeds: [1, 2, 3]
 metrics: [geometry, semantics, runtime]
+# The colour-threshold rows read a blue precision of exactly 100 %: on this room (no
+# distractors) the threshold's false blue pixels, about 2 % of its blue ones (noise, demosaicing
+# fringes and highlights on the objects' edges), are too scattered to win any superpixel's
+# majority vote, so the map gets no blue vote where there is no blue. The columns beside it
+# show what the 100 % is computed from: the frames' own precision, the blue-labelled area on
+# non-blue surface (0 m², out of the ≈ 4 m² labelled blue) and the blue-labelled area too far
+# from any observed surface to be scored at all (in no precision; geometry's counts it). The multi-class row's blue recall of exactly
+# 100 % is the mirror image: the sequence's labels grow blue by 2 px (the spec's over-eager
+# detector), so no blue surface goes without blue votes (blue false negative 0 m²).
 table:
   metrics:
     - accuracy
     - F@2cm
+    - {name: frame blue precision, pointer: /frame_segmentation/per_pixel/per_class/blue_object/precision,
+       unit: "%", scale: 100, better: higher, decimals: 1}
     - {name: blue precision, pointer: /map_semantics/area_weighted/per_class/blue_object/precision,
        unit: "%", scale: 100, better: higher, decimals: 1}
+    - {name: blue false positive, pointer: /map_semantics/area_weighted/per_class/blue_object/false_positive,
+       unit: "m²", better: lower, decimals: 3}
+    - {name: blue off surface, pointer: /map_semantics/unmatched_area_m2_by_label/blue_object,
+       unit: "m²", better: lower, decimals: 3}
     - {name: blue recall, pointer: /map_semantics/area_weighted/per_class/blue_object/recall,
        unit: "%", scale: 100, better: higher, decimals: 1}
+    - {name: blue false negative, pointer: /map_semantics/area_weighted/per_class/blue_object/false_negative,
+       unit: "m²", better: lower, decimals: 3}
     - {name: blue IoU, pointer: /map_semantics/area_weighted/per_class/blue_object/iou,
        unit: "%", scale: 100, better: higher, decimals: 1}
     - mIoU

@@ -65,6 +65,18 @@ TEST(MapSemantics, CraftedLabellingGivesTheExpectedConfusionAndScores) {
   EXPECT_DOUBLE_EQ(pc[2].iou, 0.5);         // 1 / (2 + 1 − 1)
   EXPECT_DOUBLE_EQ(r.per_element.mean_iou, (4.0 / 7.0 + 0.5 + 0.5) / 3.0);
   EXPECT_DOUBLE_EQ(r.per_element.accuracy, 8.0 / 12.0);
+  // The counts behind the ratios: rock's precision of exactly 1 is 1 TP and 0 FP.
+  EXPECT_DOUBLE_EQ(pc[0].false_positive, 2.0);  // the two coral labels on sand
+  EXPECT_DOUBLE_EQ(pc[0].false_negative, 1.0);  // the sand label on coral
+  EXPECT_DOUBLE_EQ(pc[1].false_positive, 1.0);
+  EXPECT_DOUBLE_EQ(pc[1].false_negative, 2.0);
+  EXPECT_DOUBLE_EQ(pc[2].false_positive, 0.0);
+  EXPECT_DOUBLE_EQ(pc[2].false_negative, 1.0);
+  // The element 1 m above the coral, labelled coral, is in no precision: counted by its label.
+  ASSERT_EQ(r.unmatched_area_m2_by_label.size(), 3u);
+  EXPECT_DOUBLE_EQ(r.unmatched_area_m2_by_label[0], 7.0);
+  EXPECT_DOUBLE_EQ(r.unmatched_area_m2_by_label[1], 0.0);
+  EXPECT_DOUBLE_EQ(r.unmatched_area_m2_by_label[2], 0.0);
 
   // Area-weighted: coral row {4, 2, 0, 0}, sand row {1, 3, 0, 0}, rock row {0, 0, 1, 3}.
   const auto& aw = r.area_weighted;
@@ -74,6 +86,9 @@ TEST(MapSemantics, CraftedLabellingGivesTheExpectedConfusionAndScores) {
   EXPECT_DOUBLE_EQ(aw.accuracy, 8.0 / 14.0);
   EXPECT_DOUBLE_EQ(aw.per_class[0].iou, 4.0 / 7.0);  // 4 / (6 + 5 − 4)
   EXPECT_DOUBLE_EQ(aw.per_class[2].iou, 0.25);       // 1 / (4 + 1 − 1)
+  EXPECT_DOUBLE_EQ(aw.per_class[0].false_positive, 1.0);  // m² of coral labels on sand (2 × 0.5)
+  EXPECT_DOUBLE_EQ(aw.per_class[0].false_negative, 2.0);  // m² of coral labelled sand
+  EXPECT_DOUBLE_EQ(aw.per_class[2].false_negative, 3.0);  // m² of rock with an unknown label
 }
 
 TEST(MapSemantics, MatchDistanceDecidesUnmatched) {

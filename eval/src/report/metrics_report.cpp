@@ -63,7 +63,9 @@ json ToJson(const ClassificationScores& s, const std::vector<std::string>& names
     const ClassScores& k = s.per_class[c];
     per_class[name(c)] = {{"support", k.support},     {"predicted", k.predicted},
                           {"precision", k.precision}, {"recall", k.recall},
-                          {"iou", k.iou}};
+                          {"iou", k.iou},
+                          {"false_positive", k.false_positive},
+                          {"false_negative", k.false_negative}};
     column_names.push_back(name(c));
   }
   column_names.push_back("no_prediction");
@@ -101,11 +103,16 @@ json ToJson(const FusionGainResult& r) {
 }
 
 json ToJson(const MapSemanticsResult& r, const ClassList& classes) {
+  json unmatched_by_label = json::object();
+  for (std::size_t c = 0; c < classes.size() && c < r.unmatched_area_m2_by_label.size(); ++c) {
+    unmatched_by_label[classes[c].name] = r.unmatched_area_m2_by_label[c];
+  }
   return {{"num_elements", r.num_elements},
           {"num_invalid_elements", r.num_invalid_elements},
           {"num_matched", r.num_matched},
           {"num_unmatched", r.num_unmatched},
           {"unmatched_area_m2", r.unmatched_area_m2},
+          {"unmatched_area_m2_by_label", unmatched_by_label},
           {"num_unlisted_truth", r.num_unlisted_truth},
           {"per_element", ToJson(r.per_element, classes)},
           {"area_weighted", ToJson(r.area_weighted, classes)}};

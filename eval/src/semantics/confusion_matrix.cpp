@@ -43,6 +43,8 @@ ClassificationScores ScoreConfusion(const ConfusionMatrix& confusion) {
     s.precision = ratio(tp, s.predicted);
     s.recall = ratio(tp, s.support);
     s.iou = ratio(tp, s.support + s.predicted - tp);
+    s.false_positive = s.predicted - tp;
+    s.false_negative = s.support - tp;
     trace += tp;
     if (s.support > 0.0) {
       iou_sum += s.iou;

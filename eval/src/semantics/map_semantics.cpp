@@ -40,6 +40,7 @@ MapSemanticsResult EvaluateMapSemantics(const MapCloud& map, const GroundTruthSu
   }
 
   MapSemanticsResult result;
+  result.unmatched_area_m2_by_label.assign(classes.size(), 0.0);
   ConfusionMatrix per_element(classes.size()), area_weighted(classes.size());
   for (std::size_t i = 0; i < n; ++i) {
     const MapElement& e = map.elements[i];
@@ -50,7 +51,11 @@ MapSemanticsResult EvaluateMapSemantics(const MapCloud& map, const GroundTruthSu
     ++result.num_elements;
     if (!matches[i].found) {
       ++result.num_unmatched;
-      if (std::isfinite(e.area_m2)) result.unmatched_area_m2 += e.area_m2;
+      if (std::isfinite(e.area_m2)) {
+        result.unmatched_area_m2 += e.area_m2;
+        const int label = LookupClassIndex(index_of, e.label);
+        if (label >= 0) result.unmatched_area_m2_by_label[label] += e.area_m2;
+      }
       continue;
     }
     const int truth =

@@ -48,6 +48,10 @@ struct ClassScores {
   double precision = 0.0;  // TP / predicted (NaN when nothing was predicted as the class)
   double recall = 0.0;     // TP / support (NaN when the class is absent from the ground truth)
   double iou = 0.0;        // TP / (support + predicted − TP) (NaN when both are 0)
+  // The counts the ratios come from, so that a precision or recall of exactly 1 can be told
+  // apart from an empty denominator: FP = predicted − TP, FN = support − TP.
+  double false_positive = 0.0;
+  double false_negative = 0.0;
 };
 
 struct ClassificationScores {

@@ -9,6 +9,7 @@
 // class boundaries).
 
 #include <cstddef>
+#include <vector>
 
 #include "reefmap/core/class_list.h"
 #include "reefmap/core/mapping/mapper.h"
@@ -39,6 +40,9 @@ struct MapSemanticsResult {
   std::size_t num_matched = 0;           // scored elements
   std::size_t num_unmatched = 0;         // no observed surface within match_distance_m
   double unmatched_area_m2 = 0.0;
+  // Of that area, by the element's label (ClassList order; labels not in the list are left
+  // out): an element labelled c far from every observed surface is in no class's precision.
+  std::vector<double> unmatched_area_m2_by_label;
   // Matched to a triangle whose class is not in the ClassList (left out of the scores).
   std::size_t num_unlisted_truth = 0;
   ClassificationScores per_element;    // each element weighs 1
