@@ -80,10 +80,11 @@ TEST(ObservedSurface, WallOfTwoTrianglesSeenHalfIsHalfTheDenominator) {
 // The oracle: every frame's noise-free depth within the sensor's range and incidence limit,
 // back-projected, each pixel a disc over its footprint on the surface. It must cover the
 // observed surface (nothing counted as seen that no pixel saw) and lie on the mesh.
-void ExpectOracleScoresFull(const std::string& spec_name) {
+void ExpectOracleScoresFull(const std::string& spec_name, double max_depth_m = 0.0) {
   TempDir dir;
   YAML::Node overrides;
   overrides["trajectory.frames"] = 6;
+  if (max_depth_m > 0.0) overrides["depth_noise.max_depth_m"] = max_depth_m;
   const GeneratorSpec spec = LoadGeneratorSpec(
       fs::path(REEFMAP_SOURCE_DIR) / "experiments/configs/scenes" / spec_name, overrides);
   GenerateSequence(spec, dir / "seq");
@@ -130,6 +131,12 @@ void ExpectOracleScoresFull(const std::string& spec_name) {
 
 TEST(ObservedSurface, OracleMapIsCompleteAndPreciseOnTheRoom) { ExpectOracleScoresFull("room_small.yaml"); }
 TEST(ObservedSurface, OracleMapIsCompleteAndPreciseOnTheReef) { ExpectOracleScoresFull("reef_small.yaml"); }
+// Both specs see every surface within their 6 m range, so there the depth range never decides;
+// at 2.5 m the room's far walls and floor lie beyond it, and counting them as seen (no range
+// check in the visibility) must cost the oracle its completeness.
+TEST(ObservedSurface, OracleMapIsCompleteAndPreciseOnTheRoomWithAShortRange) {
+  ExpectOracleScoresFull("room_small.yaml", 2.5);
+}
 
 TEST(ObservedSurface, FolderWithoutTheFileNamesItAndSaysWhy) {
   TempDir dir;
