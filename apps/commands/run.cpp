@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "commands/commands.h"
+#include "reefmap/core/parallelism.h"
+#include "reefmap/experiments/load_monitor.h"
 #include "reefmap/datasets/io/output_path.h"
 #include "reefmap/experiments/interrupt.h"
 #include "reefmap/experiments/limits.h"
@@ -77,7 +79,9 @@ int RunRun(const RunArgs& a) {
   std::fprintf(stderr, "%s\n",
                DescribeSweepPlan(config.experiment, options.shard, PlanSweep(config, options)).c_str());
   if (a.dry_run) return kExitOk;
+  LoadMonitor load;
   const RunnerSummary s = RunExperiment(config, options);
+  const double max_load = load.Stop();
   if (s.stale_removed > 0) {
     std::fprintf(stderr, "note: removed %zu unfinished folder(s) left by processes that died\n",
                  s.stale_removed);
@@ -91,6 +95,11 @@ int RunRun(const RunArgs& a) {
                  s.done_elsewhere, a.runs.c_str());
   }
   std::fprintf(stderr, "datasets: %zu generated, %zu reused\n", s.datasets_generated, s.datasets_reused);
+  if (s.completed > 0) {
+    if (const auto warning = LoadWarning(max_load, HardwareThreads())) {
+      std::fprintf(stderr, "%s\n", warning->c_str());
+    }
+  }
   for (const std::string& f : s.failures) std::cerr << "failed: " << f << "\n";
   if (s.interrupted) {
     std::string what;

@@ -159,7 +159,7 @@ TEST(SlicGroupMembers, EveryPixelOnceDepthFirstAndColourSums) {
   std::vector<std::int32_t> assignment;
   AssignSlicPixels(planes, grid, InitSlicSeeds(planes, grid, options), options, &assignment);
   SlicMembers members;
-  GroupSlicMembers(planes, grid, assignment, &members);
+  GroupSlicMembers(planes, grid, assignment, options, &members);
   ASSERT_EQ(static_cast<int>(members.offsets.size()), grid.num_cells() + 1);
   EXPECT_EQ(members.offsets.front(), 0);
   EXPECT_EQ(members.offsets.back(), camera.width * camera.height);
@@ -192,6 +192,34 @@ TEST(SlicGroupMembers, EveryPixelOnceDepthFirstAndColourSums) {
     for (int ch = 0; ch < 3; ++ch) EXPECT_EQ(members.colour_sum[3 * k + ch], colour[ch]);
   }
   EXPECT_GT(mixed, 5) << "some superpixels must mix pixels with and without depth";
+}
+
+// Stripes of rows are grouped in parallel; the members, their order included, must not depend on
+// the thread count. The image is tall enough for several stripes.
+TEST(SlicGroupMembers, AnyThreadCountGivesTheSameMembersInTheSameOrder) {
+  const PinholeCamera camera = SmallCamera(150, 301, 120.0);
+  const cv::Mat rgb = testing::RandomTexture(camera.width, camera.height, 9);
+  const cv::Mat depth = PatchyDepth(camera, 8);
+  SlicOptions options;
+  options.num_threads = 1;
+  SlicPlanes planes;
+  PrepareSlicPlanes(rgb, depth, camera, options, &planes);
+  const SlicGrid grid = MakeSlicGrid(planes.width, planes.height, options.grid_size_px);
+  std::vector<std::int32_t> assignment;
+  AssignSlicPixels(planes, grid, InitSlicSeeds(planes, grid, options), options, &assignment);
+  SlicMembers single;
+  GroupSlicMembers(planes, grid, assignment, options, &single);
+  for (const int threads : {2, 3, 0}) {
+    SCOPED_TRACE("threads " + std::to_string(threads));
+    options.num_threads = threads;
+    SlicMembers members;
+    GroupSlicMembers(planes, grid, assignment, options, &members);
+    EXPECT_EQ(members.offsets, single.offsets);
+    EXPECT_EQ(members.num_valid, single.num_valid);
+    EXPECT_EQ(members.xy, single.xy);
+    EXPECT_EQ(members.depth_m, single.depth_m);
+    EXPECT_EQ(members.colour_sum, single.colour_sum);
+  }
 }
 
 }  // namespace
