@@ -238,6 +238,87 @@ TEST(SegmentationNoise, CnnLikeErrorsRecurInConsecutiveFrames) {
   EXPECT_GT(consecutive, 3.0 * independent) << consecutive << " vs " << independent;
 }
 
+// Each of cnn_like's three error sources at its documented size, on the still room-like view: a
+// band test of the mIoU alone lets any one of them halve, double or vanish. Interior pixels
+// (more than 12 px from every class boundary) see only the similar-class patches (about 10 % of
+// each class) and the random-class blobs (3 live discs of radius 8–30 px); the boundary band
+// sees the displacement field (σ = 3 px per axis) on top.
+TEST(SegmentationNoise, CnnLikeHasEachErrorSourceAtItsDocumentedSize) {
+  const ClassList room({{0, "floor", 1, 1, 1}, {1, "wall", 2, 2, 2}, {2, "furniture", 3, 3, 3},
+                        {3, "other_object", 4, 4, 4}, {4, "blue_object", 5, 5, 5}});
+  cv::Mat labels(240, 320, CV_16UC1, cv::Scalar(1));
+  labels.rowRange(140, 240).setTo(0);
+  labels(cv::Rect(40, 90, 90, 80)).setTo(2);
+  labels(cv::Rect(170, 120, 50, 40)).setTo(3);
+  labels(cv::Rect(240, 100, 40, 60)).setTo(4);
+  // Distance of every pixel to the nearest pixel with a 4-neighbour of another class.
+  cv::Mat not_boundary(labels.size(), CV_8U, cv::Scalar(255));
+  for (int v = 0; v < labels.rows; ++v) {
+    for (int u = 0; u < labels.cols; ++u) {
+      const std::uint16_t l = labels.at<std::uint16_t>(v, u);
+      const bool edge = (u + 1 < labels.cols && labels.at<std::uint16_t>(v, u + 1) != l) ||
+                        (v + 1 < labels.rows && labels.at<std::uint16_t>(v + 1, u) != l) ||
+                        (u > 0 && labels.at<std::uint16_t>(v, u - 1) != l) ||
+                        (v > 0 && labels.at<std::uint16_t>(v - 1, u) != l);
+      if (edge) not_boundary.at<std::uint8_t>(v, u) = 0;
+    }
+  }
+  cv::Mat distance;
+  cv::distanceTransform(not_boundary, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  // The groups as the preset's documentation names them: planar structure, objects.
+  const auto group = [](std::uint16_t id) { return id <= 1 ? 0 : 1; };
+
+  SegmentationNoiseModel model(room, *SegmentationNoisePreset("cnn_like"));
+  std::mt19937_64 rng(7);
+  const int frames = 24;
+  double interior = 0, in_group = 0, out_of_group = 0, band = 0, band_errors = 0, outer = 0,
+         outer_errors = 0, patch_overlap = 0;
+  cv::Mat previous_patches;
+  for (int f = 0; f < frames; ++f) {
+    const cv::Mat noisy = model.Apply(labels, rng);
+    cv::Mat patches(labels.size(), CV_8U, cv::Scalar(0));
+    for (int v = 0; v < labels.rows; ++v) {
+      for (int u = 0; u < labels.cols; ++u) {
+        const std::uint16_t t = labels.at<std::uint16_t>(v, u), n = noisy.at<std::uint16_t>(v, u);
+        const float d = distance.at<float>(v, u);
+        if (d > 12.0f) {
+          ++interior;
+          in_group += n != t && group(n) == group(t);
+          if (n != t && group(n) == group(t)) patches.at<std::uint8_t>(v, u) = 255;
+          out_of_group += n != t && group(n) != group(t);
+        } else if (d <= 1.0f) {
+          ++band;
+          band_errors += n != t;
+        } else if (d > 3.0f && d <= 5.0f) {
+          ++outer;
+          outer_errors += n != t;
+        }
+      }
+    }
+    if (f > 0) patch_overlap += MaskIoU(previous_patches, patches) / (frames - 1);
+    previous_patches = patches;
+  }
+  const double in_group_rate = in_group / interior, blob_px_per_frame = out_of_group / frames;
+  const double interior_rate = (in_group + out_of_group) / interior;
+  const double boundary_excess = outer_errors / outer - interior_rate;
+  // Similar-class patches: 10 % of each class, plus the blobs that drew a class of the group.
+  EXPECT_GT(in_group_rate, 0.10);  // measured 0.137; with similar_confusion 0.05: 0.079
+  EXPECT_LT(in_group_rate, 0.18);  // with 0.20: 0.248
+  // Blobs: 3 discs of mean area π·E[r²] = π·401 ≈ 1260 px, more than half of them of a class
+  // outside the group of what they cover: ≈ 2000–3000 px per frame.
+  EXPECT_GT(blob_px_per_frame, 1500.0);  // measured 2576; with 1 blob: 498; radius 8–15: 763
+  EXPECT_LT(blob_px_per_frame, 4000.0);
+  // Boundaries: 3–5 px from a boundary, a displacement of σ = 3 px still reaches across it on a
+  // few percent of the pixels beyond the interior's rate; σ = 1.5 px almost never does.
+  EXPECT_GT(boundary_excess, 0.025);  // measured 0.049; with σ = 1.5 px: 0.009
+  EXPECT_LT(boundary_excess, 0.09);   // with σ = 6 px: 0.155
+  // The patches last about 5 frames (temporal_correlation 0.8): consecutive frames share many
+  // of them, where independent 14 % masks would overlap by IoU ≈ 0.08.
+  EXPECT_GT(patch_overlap, 0.25) << patch_overlap;  // measured 0.37; with correlation 0: 0.085
+  // Right next to a boundary the displacement errs far more often than inside.
+  EXPECT_GT(band_errors / band, interior_rate + 0.2);  // measured 0.47 against 0.18
+}
+
 TEST(SegmentationNoise, NewFieldsAreValidatedByName) {
   using testing::ExpectInputError;
   const cv::Mat labels = Stripes(40, 30);
