@@ -204,19 +204,30 @@ TEST(SegmentationNoise, BoundaryDisplacementMovesLabelsOnlyNearBoundaries) {
   EXPECT_GT(near, 0.9 * cv::countNonZero(changed));
 }
 
+// The classes of a room, and a still 320×240 view of it: wall above floor, a piece of
+// furniture, another object and a blue one.
+ClassList RoomClasses() {
+  return ClassList({{0, "floor", 1, 1, 1}, {1, "wall", 2, 2, 2}, {2, "furniture", 3, 3, 3},
+                    {3, "other_object", 4, 4, 4}, {4, "blue_object", 5, 5, 5}});
+}
+
+cv::Mat RoomLikeView() {
+  cv::Mat labels(240, 320, CV_16UC1, cv::Scalar(1));
+  labels.rowRange(140, 240).setTo(0);
+  labels(cv::Rect(40, 90, 90, 80)).setTo(2);
+  labels(cv::Rect(170, 120, 50, 40)).setTo(3);
+  labels(cv::Rect(240, 100, 40, 60)).setTo(4);
+  return labels;
+}
+
 // The whole cnn_like preset on a room-like view that stays still: a CNN's errors on one view
 // recur in the next (persisting patches, blobs that drift, boundaries that wander back and
 // forth), so the error masks of consecutive frames overlap far more than those of two
 // independent runs of the same preset on the same frame — which still share the boundaries and
 // the confusable classes.
 TEST(SegmentationNoise, CnnLikeErrorsRecurInConsecutiveFrames) {
-  const ClassList room({{0, "floor", 1, 1, 1}, {1, "wall", 2, 2, 2}, {2, "furniture", 3, 3, 3},
-                        {3, "other_object", 4, 4, 4}, {4, "blue_object", 5, 5, 5}});
-  cv::Mat labels(240, 320, CV_16UC1, cv::Scalar(1));
-  labels.rowRange(140, 240).setTo(0);
-  labels(cv::Rect(40, 90, 90, 80)).setTo(2);
-  labels(cv::Rect(170, 120, 50, 40)).setTo(3);
-  labels(cv::Rect(240, 100, 40, 60)).setTo(4);
+  const ClassList room = RoomClasses();
+  const cv::Mat labels = RoomLikeView();
   const std::optional<SegmentationNoiseOptions> preset = SegmentationNoisePreset("cnn_like");
   ASSERT_TRUE(preset.has_value());
   SegmentationNoiseModel a(room, *preset), b(room, *preset);
@@ -244,13 +255,8 @@ TEST(SegmentationNoise, CnnLikeErrorsRecurInConsecutiveFrames) {
 // each class) and the random-class blobs (3 live discs of radius 8–30 px); the boundary band
 // sees the displacement field (σ = 3 px per axis) on top.
 TEST(SegmentationNoise, CnnLikeHasEachErrorSourceAtItsDocumentedSize) {
-  const ClassList room({{0, "floor", 1, 1, 1}, {1, "wall", 2, 2, 2}, {2, "furniture", 3, 3, 3},
-                        {3, "other_object", 4, 4, 4}, {4, "blue_object", 5, 5, 5}});
-  cv::Mat labels(240, 320, CV_16UC1, cv::Scalar(1));
-  labels.rowRange(140, 240).setTo(0);
-  labels(cv::Rect(40, 90, 90, 80)).setTo(2);
-  labels(cv::Rect(170, 120, 50, 40)).setTo(3);
-  labels(cv::Rect(240, 100, 40, 60)).setTo(4);
+  const ClassList room = RoomClasses();
+  const cv::Mat labels = RoomLikeView();
   // Distance of every pixel to the nearest pixel with a 4-neighbour of another class.
   cv::Mat not_boundary(labels.size(), CV_8U, cv::Scalar(255));
   for (int v = 0; v < labels.rows; ++v) {
