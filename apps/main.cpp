@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   reefmap::cli::RegisterInfoCommand(app, &exit_code);
   reefmap::cli::RegisterMapCommand(app, &exit_code);
   reefmap::cli::RegisterRunCommand(app, &exit_code);
+  reefmap::cli::RegisterEvaluateCommand(app, &exit_code);
   reefmap::cli::RegisterTableCommand(app, &exit_code);
   reefmap::cli::RegisterGenerateCommand(app, &exit_code);
   reefmap::cli::RegisterPreviewCommand(app, &exit_code);

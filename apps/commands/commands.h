@@ -14,6 +14,7 @@ inline constexpr int kExitUsage = 2;       // bad command line (CLI11 reports it
 void RegisterInfoCommand(CLI::App& app, int* exit_code);
 void RegisterMapCommand(CLI::App& app, int* exit_code);
 void RegisterRunCommand(CLI::App& app, int* exit_code);
+void RegisterEvaluateCommand(CLI::App& app, int* exit_code);
 void RegisterTableCommand(CLI::App& app, int* exit_code);
 void RegisterGenerateCommand(CLI::App& app, int* exit_code);
 void RegisterPreviewCommand(CLI::App& app, int* exit_code);

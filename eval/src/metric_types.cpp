@@ -37,6 +37,10 @@ constexpr std::array<std::pair<RpeDeltaUnit, const char*>, 2> kDeltaUnits{{
     {RpeDeltaUnit::kFrames, "frames"},
     {RpeDeltaUnit::kSeconds, "seconds"},
 }};
+constexpr std::array<std::pair<RpePairing, const char*>, 2> kPairings{{
+    {RpePairing::kAssociated, "associated"},
+    {RpePairing::kEvaluateRpe, "evaluate_rpe"},
+}};
 constexpr std::array<std::pair<MetricDirection, const char*>, 2> kDirections{{
     {MetricDirection::kLowerIsBetter, "lower_is_better"},
     {MetricDirection::kHigherIsBetter, "higher_is_better"},
@@ -53,6 +57,7 @@ const char* TrajectoryAlignmentName(TrajectoryAlignment alignment) {
   return NameOf(kAlignments, alignment);
 }
 const char* RpeDeltaUnitName(RpeDeltaUnit unit) { return NameOf(kDeltaUnits, unit); }
+const char* RpePairingName(RpePairing pairing) { return NameOf(kPairings, pairing); }
 const char* MetricDirectionName(MetricDirection direction) {
   return NameOf(kDirections, direction);
 }
@@ -63,6 +68,9 @@ Status ParseTrajectoryAlignment(const std::string& name, TrajectoryAlignment* al
 }
 Status ParseRpeDeltaUnit(const std::string& name, RpeDeltaUnit* unit) {
   return ParseName(kDeltaUnits, "RPE delta unit", name, unit);
+}
+Status ParseRpePairing(const std::string& name, RpePairing* pairing) {
+  return ParseName(kPairings, "RPE pairing", name, pairing);
 }
 Status ParseMetricDirection(const std::string& name, MetricDirection* direction) {
   return ParseName(kDirections, "metric direction", name, direction);

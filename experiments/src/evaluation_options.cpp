@@ -2,6 +2,7 @@
 
 #include "reefmap/core/status.h"
 #include "reefmap/experiments/options_binding.h"
+#include "options/option_bindings.h"
 #include "yaml_where.h"
 
 namespace reefmap {
@@ -49,6 +50,16 @@ void Bind(FieldBinder& b, EvaluationOptions& o) {
     c.Field("max_disc_radius_m", o.class_area.max_disc_radius_m);
     c.Nested("sampling", [&](FieldBinder& s) { Bind(s, o.class_area.sampling); });
   });
+  b.Nested("trajectory", [&](FieldBinder& t) {
+    BindEnum(t, "alignment", o.ate.alignment, TrajectoryAlignmentName, ParseTrajectoryAlignment);
+    t.Field("max_time_difference_s", o.ate.max_time_difference_s);
+    t.Nested("rpe", [&](FieldBinder& r) {
+      BindEnum(r, "pairing", o.rpe.pairing, RpePairingName, ParseRpePairing);
+      r.Field("delta", o.rpe.delta);
+      BindEnum(r, "delta_unit", o.rpe.delta_unit, RpeDeltaUnitName, ParseRpeDeltaUnit);
+      r.Field("max_delta_deviation_s", o.rpe.max_delta_deviation_s);
+    });
+  });
 }
 
 }  // namespace
@@ -65,6 +76,9 @@ EvaluationOptions ReadEvaluationOptions(const YAML::Node& block, const std::file
   ThrowIfInvalid(o.geometry.Validate(), file, sub("geometry"), "evaluation.geometry.");
   ThrowIfInvalid(o.semantics.Validate(), file, sub("semantics"), "evaluation.semantics.");
   ThrowIfInvalid(o.class_area.Validate(), file, sub("class_area"), "evaluation.class_area.");
+  o.rpe.max_time_difference_s = o.ate.max_time_difference_s;
+  ThrowIfInvalid(o.ate.Validate(), file, sub("trajectory"), "evaluation.trajectory.");
+  ThrowIfInvalid(o.rpe.Validate(), file, sub("trajectory"), "evaluation.trajectory.rpe.");
   if (resolved) *resolved = r;
   return o;
 }

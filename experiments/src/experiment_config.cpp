@@ -235,6 +235,67 @@ std::vector<DatasetSpec> ParseDatasets(const YAML::Node& list, const fs::path& f
   return out;
 }
 
+// A path template of an external block: {dataset}, {seed} and {method} only; relative paths
+// are relative to the config's folder.
+std::string ExternalPath(const YAML::Node& node, const fs::path& file, const std::string& what,
+                         bool placeholders) {
+  const std::string text = As<std::string>(node, file, what);
+  if (text.empty()) Fail(file, node, what + " must not be empty");
+  for (std::size_t at = text.find('{'); at != std::string::npos; at = text.find('{', at + 1)) {
+    const std::size_t end = text.find('}', at);
+    const std::string name = end == std::string::npos ? text.substr(at) : text.substr(at, end - at + 1);
+    if (!placeholders || (name != "{dataset}" && name != "{seed}" && name != "{method}")) {
+      Fail(file, node, what + ": unknown placeholder '" + name + "'" +
+                           (placeholders ? " (use {dataset}, {seed}, {method})" : " (a fixed file)"));
+    }
+  }
+  const fs::path p(text);
+  return (p.is_absolute() ? p : fs::absolute(file.parent_path() / p)).lexically_normal().string();
+}
+
+MethodSpec ParseExternalMethod(const YAML::Node& m, const fs::path& file, const std::string& ctx) {
+  for (const char* k : {"mapper", "options", "semantics", "segmentation", "sweep"}) {
+    if (m[k]) Fail(file, m[k], ctx + k + ": an external method has no mapper, its files are scored");
+  }
+  if (!m["name"]) Fail(file, m, ctx + "name is required for an external method");
+  MethodSpec spec;
+  spec.name = FolderSafe(As<std::string>(m["name"], file, ctx + "name"));
+  spec.mapper = "external";
+  const YAML::Node e = m["external"];
+  const std::string ectx = ctx + "external.";
+  CheckKeys(e, {"map", "trajectory", "class_map", "label_field", "ignore_unmapped_ids",
+                "time_offset_s", "max_median_distance_m"},
+            file, ectx);
+  if (!e["map"]) Fail(file, e, ectx + "map (the map file, e.g. maps/{dataset}/{seed}.ply) is required");
+  ExternalSpec& x = spec.external;
+  x.map = ExternalPath(e["map"], file, ectx + "map", true);
+  if (e["trajectory"]) x.trajectory = ExternalPath(e["trajectory"], file, ectx + "trajectory", true);
+  if (e["class_map"]) {
+    x.class_map = ExternalPath(e["class_map"], file, ectx + "class_map", false);
+    if (!fs::is_regular_file(x.class_map)) {
+      Fail(file, e["class_map"], ectx + "class_map: " + x.class_map + " not found");
+    }
+  }
+  if (e["label_field"]) x.label_field = As<std::string>(e["label_field"], file, ectx + "label_field");
+  if (e["ignore_unmapped_ids"]) {
+    x.ignore_unmapped_ids = As<bool>(e["ignore_unmapped_ids"], file, ectx + "ignore_unmapped_ids");
+  }
+  if (e["time_offset_s"]) {
+    x.time_offset_s = As<double>(e["time_offset_s"], file, ectx + "time_offset_s");
+    if (!std::isfinite(x.time_offset_s)) Fail(file, e["time_offset_s"], ectx + "time_offset_s must be finite");
+  }
+  if (e["max_median_distance_m"]) {
+    x.max_median_distance_m = As<double>(e["max_median_distance_m"], file, ectx + "max_median_distance_m");
+    if (!(x.max_median_distance_m >= 0.0)) {
+      Fail(file, e["max_median_distance_m"], ectx + "max_median_distance_m must be ≥ 0 (0: no limit)");
+    }
+  }
+  spec.options = YAML::Node(YAML::NodeType::Map);
+  spec.semantics = YAML::Node(YAML::NodeType::Map);
+  spec.segmentation = YAML::Node(YAML::NodeType::Map);
+  return spec;
+}
+
 std::vector<MethodSpec> ParseMethods(const YAML::Node& list, const fs::path& file,
                                      const std::vector<std::string>& known_mappers) {
   if (!list || !list.IsSequence() || list.size() == 0) {
@@ -244,9 +305,14 @@ std::vector<MethodSpec> ParseMethods(const YAML::Node& list, const fs::path& fil
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node m = list[i];
     const std::string ctx = "methods[" + std::to_string(i) + "].";
-    CheckKeys(m, {"name", "mapper", "options", "semantics", "segmentation", "sweep"}, file, ctx);
+    CheckKeys(m, {"name", "mapper", "options", "semantics", "segmentation", "sweep", "external"},
+              file, ctx);
+    if (m["external"]) {
+      out.push_back(ParseExternalMethod(m, file, ctx));
+      continue;
+    }
     MethodSpec base;
-    if (!m["mapper"]) Fail(file, m, ctx + "mapper is required");
+    if (!m["mapper"]) Fail(file, m, ctx + "mapper (or external) is required");
     base.mapper = As<std::string>(m["mapper"], file, ctx + "mapper");
     if (std::find(known_mappers.begin(), known_mappers.end(), base.mapper) == known_mappers.end()) {
       std::string list_text;
@@ -386,6 +452,18 @@ YAML::Node RunSpec::Resolved() const {
   if (method.segmentation && method.segmentation.IsMap() && method.segmentation.size() > 0) {
     m["segmentation"] = method.segmentation;
   }
+  if (method.external.enabled()) {
+    YAML::Node x;
+    x["map"] = ExternalMap().string();
+    if (!method.external.trajectory.empty()) x["trajectory"] = ExternalTrajectory().string();
+    if (!method.external.class_map.empty()) x["class_map"] = method.external.class_map;
+    x["label_field"] = method.external.label_field;
+    x["ignore_unmapped_ids"] = method.external.ignore_unmapped_ids;
+    x["time_offset_s"] = method.external.time_offset_s;
+    x["max_median_distance_m"] = method.external.max_median_distance_m;
+    if (!method.external.inputs_hash.empty()) x["inputs_hash"] = method.external.inputs_hash;
+    m["external"] = x;
+  }
   n["method"] = m;
   n["seed"] = seed;
   YAML::Node metric_list(YAML::NodeType::Sequence);
@@ -410,6 +488,29 @@ std::string RunSpec::Hash() const { return StableHash(Resolved()); }
 
 fs::path RunSpec::RelativeFolder() const {
   return fs::path(experiment) / dataset.name / method.name / std::to_string(seed);
+}
+
+std::string ExternalSpec::Substitute(const std::string& path_template, const std::string& dataset,
+                                     std::uint64_t seed, const std::string& method) {
+  std::string out = path_template;
+  const auto replace = [&out](const std::string& key, const std::string& value) {
+    for (std::size_t at = out.find(key); at != std::string::npos; at = out.find(key, at + value.size())) {
+      out.replace(at, key.size(), value);
+    }
+  };
+  replace("{dataset}", dataset);
+  replace("{seed}", std::to_string(seed));
+  replace("{method}", method);
+  return out;
+}
+
+fs::path RunSpec::ExternalMap() const {
+  return ExternalSpec::Substitute(method.external.map, dataset.name, seed, method.name);
+}
+
+fs::path RunSpec::ExternalTrajectory() const {
+  if (method.external.trajectory.empty()) return {};
+  return ExternalSpec::Substitute(method.external.trajectory, dataset.name, seed, method.name);
 }
 
 std::vector<RunSpec> ExperimentConfig::Runs() const {

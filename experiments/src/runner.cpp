@@ -12,6 +12,7 @@
 
 #include "reefmap/core/mapping/surfel_mapper.h"
 #include "reefmap/core/parallelism.h"
+#include "reefmap/datasets/map_io/ply_io.h"
 #include "reefmap/datasets/sequence_reader.h"
 #include "reefmap/eval/geometry/geometry_metrics.h"
 #include "reefmap/eval/geometry/ground_truth_surface.h"
@@ -29,7 +30,9 @@
 #include "reefmap/experiments/map_outputs.h"
 #include "reefmap/experiments/map_sequence.h"
 #include "reefmap/experiments/mapper_registry.h"
+#include "reefmap/experiments/map_input.h"
 #include "reefmap/experiments/progress.h"
+#include "reefmap/experiments/score_map.h"
 #include "reefmap/experiments/segmentation_source.h"
 
 namespace reefmap {
@@ -41,20 +44,27 @@ bool Wants(const RunSpec& run, const std::string& group) {
   return std::find(run.metrics.begin(), run.metrics.end(), group) != run.metrics.end();
 }
 
-// Keyframe trajectory of a surfel run against ground truth (after pose-graph optimisation).
-void AddTrajectoryMetrics(const Mapper& mapper, MetricsReport* report) {
+ScoringRequest ScoringOf(const RunSpec& run) {
+  ScoringRequest request;
+  request.metrics = run.metrics;
+  request.evaluation = run.evaluation;
+  request.seed = run.seed;
+  return request;
+}
+
+// Keyframe trajectory of a surfel run against ground truth (after pose-graph optimisation), as
+// trajectory.tum holds it (the pose through its quaternion), so that re-scoring the file gives
+// the same numbers.
+TrajectoryEstimate KeyframeTrajectory(const Mapper& mapper) {
+  TrajectoryEstimate trajectory;
   const auto* surfel = dynamic_cast<const SurfelMapper*>(&mapper);
-  if (surfel == nullptr) return;
-  std::vector<StampedPose> estimate, truth;
+  if (surfel == nullptr) return trajectory;
   for (const Keyframe& k : surfel->keyframe_graph().keyframes()) {
     if (!k.T_W_K_gt) continue;
-    estimate.push_back({k.stamp, k.T_W_K});
-    truth.push_back({k.stamp, *k.T_W_K_gt});
+    trajectory.estimate.push_back({k.stamp, FromTum(ToTum(k.T_W_K))});
+    trajectory.ground_truth.push_back({k.stamp, *k.T_W_K_gt});
   }
-  if (estimate.size() < 3) return;
-  report->ate = ComputeAte(truth, estimate, AteOptions{});
-  RpeOptions rpe;
-  report->rpe = ComputeRpe(truth, estimate, rpe);
+  return trajectory;
 }
 
 void WriteText(const fs::path& path, const std::string& text) {
@@ -108,12 +118,21 @@ fs::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t seed, const fs
   return folder;
 }
 
-void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& runs_root,
-                bool replace_existing, std::vector<std::string>* notes_out) {
+namespace {
+
+// The sequence of a run, read as its dataset says.
+std::unique_ptr<SequenceReader> OpenRunSequence(const RunSpec& run, const fs::path& sequence) {
   SequenceReadOptions read_options;
   read_options.format = ParseSequenceFormat(run.dataset.format);
   read_options.camera_preset = run.dataset.camera;
-  auto reader = OpenSequence(sequence, read_options);
+  return OpenSequence(sequence, read_options);
+}
+
+}  // namespace
+
+void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& runs_root,
+                bool replace_existing, std::vector<std::string>* notes_out) {
+  auto reader = OpenRunSequence(run, sequence);
   const SequenceInfo& info = reader->info();
   const OptionsSource source{run.dataset.generate.empty() ? sequence : run.dataset.generate,
                              "methods[" + run.method.name + "]."};
@@ -154,30 +173,16 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
     report.runtime = SummariseRuntime(timings, created.mapper->Stats(), ReadPeakRssBytes());
   }
   const MapCloud cloud = created.mapper->ExportCloud();
-  const bool has_mesh = !info.scene_mesh.empty();
-  if (has_mesh && (Wants(run, "geometry") || Wants(run, "semantics") || Wants(run, "class_area"))) {
-    // The observed part of the scene: accuracy against it, completeness of it.
-    const Scene observed = LoadObservedSurface(sequence);
-    const GroundTruthSurface truth(observed.mesh, {});
-    const EvaluationOptions scoring = ReadEvaluationOptions(run.evaluation, "evaluation");
-    // One generator per metric: class areas must not change when geometry is (not) evaluated.
-    if (Wants(run, "geometry")) {
-      std::mt19937_64 rng(run.seed);
-      report.geometry = EvaluateGeometry(cloud, truth, scoring.geometry, rng);
-    }
-    if (info.classes.size() >= 2 && Wants(run, "semantics")) {
-      report.map_semantics = EvaluateMapSemantics(cloud, truth, info.classes, scoring.semantics);
-    }
-    if (info.classes.size() >= 2 && Wants(run, "class_area")) {
-      std::mt19937_64 rng(run.seed ^ 0xC1A55A4EA0000000ull);
-      report.class_area = EvaluateClassArea(cloud, truth, info.classes, scoring.class_area, rng);
-    }
-  }
+  const TrajectoryEstimate keyframes = KeyframeTrajectory(*created.mapper);
+  const std::vector<std::string> warnings =
+      ScoreMap(cloud, keyframes, sequence, info, ScoringOf(run), &report);
   if (evaluate_segmentation) report.frame_segmentation = segmentation.Result();
-  if (Wants(run, "trajectory")) AddTrajectoryMetrics(*created.mapper, &report);
 
   WriteMetricsJson(staging.folder() / "metrics.json", report);
   WriteTimingsCsv(staging.folder() / "timings.csv", timings);
+  if (!keyframes.estimate.empty()) {
+    WriteTumTrajectory(staging.folder() / "trajectory.tum", keyframes.estimate, true);
+  }
   MapOutputOptions outputs;
   outputs.pcd = false;
   outputs.mesh = false;
@@ -188,17 +193,97 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
       << result.wall_time_s << " s\n";
   const std::vector<std::string> notes = RunNotes(run, info);
   for (const std::string& n : notes) log << "note: " << n << "\n";
+  for (const std::string& w : warnings) log << "warning: " << w << "\n";
   for (const std::string& p : result.problems) log << p << "\n";
   WriteText(staging.folder() / "log.txt", log.str());
   if (notes_out) notes_out->insert(notes_out->end(), notes.begin(), notes.end());
   staging.Commit();
 }
 
+void ExecuteExternalRun(const RunSpec& run, const fs::path& sequence, const fs::path& runs_root,
+                        bool replace_existing, std::vector<std::string>* notes_out) {
+  auto reader = OpenRunSequence(run, sequence);
+  const SequenceInfo& info = reader->info();
+
+  RunStaging staging(runs_root, run, replace_existing);
+  YAML::Node resolved = run.Resolved();
+  resolved["dataset"]["sequence_folder"] = sequence.string();
+  WriteText(staging.folder() / "config.resolved.yaml", YAML::Dump(resolved) + "\n");
+
+  MapFiles files;
+  files.map = run.ExternalMap();
+  files.trajectory = run.ExternalTrajectory();
+  files.time_offset_s = run.method.external.time_offset_s;
+  files.options.label_field = run.method.external.label_field;
+  files.options.class_map = run.method.external.class_map;
+  files.options.ignore_unmapped_ids = run.method.external.ignore_unmapped_ids;
+  files.options.max_median_distance_m = run.method.external.max_median_distance_m;
+  const FileScoring scored = ScoreMapFiles(files, sequence, info, ScoringOf(run));
+
+  WriteMetricsJson(staging.folder() / "metrics.json", scored.report);
+  WriteCloudPly(staging.folder() / "map.ply", scored.cloud);
+  if (!scored.trajectory.estimate.empty()) {
+    WriteTumTrajectory(staging.folder() / "trajectory.tum", scored.trajectory.estimate, true);
+  }
+  std::vector<std::string> notes = RunNotes(run, info);
+  if (const std::string skipped = RequestedGroups(run, {"runtime", "memory"}); !skipped.empty()) {
+    notes.push_back("method " + run.method.name + " is external (its files are scored, nothing "
+                    "is mapped here); not measured: " + skipped);
+  }
+  const InputReport& input = *scored.report.input;
+  std::ostringstream log;
+  log << "sequence " << sequence.string() << "\nmap " << input.map_file << " (" << input.map_format
+      << ", " << input.num_file_elements << " " << input.map_kind << " elements, "
+      << input.num_elements << " scored)\n";
+  if (!input.trajectory_file.empty()) {
+    log << "trajectory " << input.trajectory_file << " (" << input.num_trajectory_poses << " poses)\n";
+  }
+  for (const std::string& n : notes) log << "note: " << n << "\n";
+  for (const std::string& w : input.warnings) log << "warning: " << w << "\n";
+  WriteText(staging.folder() / "log.txt", log.str());
+  if (notes_out) {
+    notes_out->insert(notes_out->end(), notes.begin(), notes.end());
+    for (const std::string& w : input.warnings) notes_out->push_back(run.method.name + ": " + w);
+  }
+  staging.Commit();
+}
+
+void PrepareExternalInputs(std::vector<RunSpec>* runs) {
+  std::map<std::string, std::vector<std::string>> missing;  // file → the runs that need it
+  for (RunSpec& run : *runs) {
+    if (!run.method.external.enabled()) continue;
+    std::vector<fs::path> files = {run.ExternalMap()};
+    if (!run.method.external.trajectory.empty()) files.push_back(run.ExternalTrajectory());
+    if (!run.method.external.class_map.empty()) files.push_back(run.method.external.class_map);
+    std::string fingerprint;
+    for (const fs::path& f : files) {
+      if (!fs::is_regular_file(f)) {
+        missing[f.string()].push_back(run.RelativeFolder().generic_string());
+        continue;
+      }
+      std::ifstream in(f, std::ios::binary);
+      YAML::Node content;
+      content = std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      fingerprint += StableHash(content);
+    }
+    run.method.external.inputs_hash = fingerprint;
+  }
+  if (missing.empty()) return;
+  std::string text = std::to_string(missing.size()) + " file(s) of external methods not found:";
+  for (const auto& [file, ids] : missing) {
+    text += "\n  " + file + " (run" + (ids.size() > 1 ? "s " : " ");
+    for (std::size_t i = 0; i < ids.size(); ++i) text += (i ? ", " : "") + ids[i];
+    text += ")";
+  }
+  throw InputError(text);
+}
+
 RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   RunnerSummary summary;
-  const std::vector<RunSpec> runs = SelectShard(config.Runs(), options.shard);
+  std::vector<RunSpec> runs = SelectShard(config.Runs(), options.shard);
   summary.total = runs.size();
+  PrepareExternalInputs(&runs);
 
   // Decide everything before running anything: a stale run folder is an error up front.
   std::vector<const RunSpec*> pending;
@@ -243,8 +328,9 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
       const RunSpec& run = *pending[i];
       try {
         std::vector<std::string> notes;
-        ExecuteRun(run, sequences.at(run.dataset.name + "#" + std::to_string(run.seed)),
-                   options.runs_root, options.replace_changed, &notes);
+        const auto execute = run.method.external.enabled() ? ExecuteExternalRun : ExecuteRun;
+        execute(run, sequences.at(run.dataset.name + "#" + std::to_string(run.seed)),
+                options.runs_root, options.replace_changed, &notes);
         std::lock_guard<std::mutex> lock(mutex);
         ++summary.completed;
         for (const std::string& n : notes) summary.notes.insert("dataset " + run.dataset.name + ": " + n);

@@ -155,5 +155,79 @@ TEST(Rpe, InvalidDeltaNamesTheField) {
   testing::ExpectInputError([&] { ComputeRpe(gt, gt, options); }, {"RPE", "no pose pair"});
 }
 
+// Hand-computed: a unit square of four gt positions; the estimate is the square at twice the
+// size, moved by 5 m, stamps 10 ms late. The SE(3) fit leaves each corner off by its distance to
+// the centre: |2c − c| = |c| = √0.5 m; Sim(3) removes it with scale 1/2.
+TEST(Ate, HandComputedSquareWithOffsetAndScale) {
+  std::vector<StampedPose> gt, est;
+  const Eigen::Vector3d corners[4] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  for (int k = 0; k < 4; ++k) {
+    gt.push_back({static_cast<double>(k), MakeSE3(Eigen::Matrix3d::Identity(), corners[k])});
+    est.push_back({k + 0.01, MakeSE3(Eigen::Matrix3d::Identity(),
+                                     2.0 * corners[k] + Eigen::Vector3d(5, 0, 0))});
+  }
+  AteOptions options;
+  const AteResult se3 = ComputeAte(gt, est, options);
+  EXPECT_EQ(se3.num_pairs, 4u);
+  EXPECT_NEAR(se3.translation_error_m.rmse, std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(se3.translation_error_m.max, std::sqrt(0.5), 1e-12);
+  EXPECT_DOUBLE_EQ(se3.scale, 1.0);
+  options.alignment = TrajectoryAlignment::kSim3;
+  const AteResult sim3 = ComputeAte(gt, est, options);
+  EXPECT_NEAR(sim3.translation_error_m.rmse, 0.0, 1e-12);
+  EXPECT_NEAR(sim3.scale, 0.5, 1e-12);
+  // associate.py's window is strict: a difference of exactly 0.02 s is no match.
+  for (auto& p : est) p.stamp += 0.01;
+  testing::ExpectInputError([&] { ComputeAte(gt, est, options); }, {"0 associated poses"});
+}
+
+// Hand-computed RPE: ground truth Q_k moves 1 m along x per second; the estimate P_k has the
+// same positions and turns by θ = 60° per step, P_k = (Rz(kθ), (k, 0, 0)). Per step
+// D_Q = (I, e1) and D_P = (Rz(θ), Rz(−kθ) e1):
+//   associated pairing, E = D_Q⁻¹ D_P: ‖t‖ = ‖Rz(−kθ) e1 − e1‖ = 2 sin(kθ/2) → 0, 1, √3 for
+//     the pairs (0,1), (1,2), (2,3);
+//   evaluate_rpe, E = D_P D_Q⁻¹: ‖t‖ = ‖Rz(−kθ) e1 − Rz(θ) e1‖ = 2 sin((k+1)θ/2) → 1, √3, and
+//     the pair (2,3) is dropped because it ends on the last pose.
+// Both rotate by θ.
+TEST(Rpe, HandComputedPairingsOfTheBenchmarkAndOfTheScript) {
+  const double theta = M_PI / 3.0;
+  std::vector<StampedPose> gt, est;
+  for (int k = 0; k < 4; ++k) {
+    gt.push_back({static_cast<double>(k), MakeSE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(k, 0, 0))});
+    est.push_back({static_cast<double>(k),
+                   MakeSE3(Eigen::AngleAxisd(k * theta, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+                           Eigen::Vector3d(k, 0, 0))});
+  }
+  const RpeResult associated = ComputeRpe(gt, est, RpeOptions{});
+  EXPECT_EQ(associated.num_pairs, 3u);
+  EXPECT_NEAR(associated.translation_error_m.rmse, std::sqrt(4.0 / 3.0), 1e-12);
+  EXPECT_NEAR(associated.translation_error_m.min, 0.0, 1e-12);
+  EXPECT_NEAR(associated.rotation_error_deg.mean, 60.0, 1e-9);
+
+  RpeOptions script;
+  script.pairing = RpePairing::kEvaluateRpe;
+  const RpeResult tum = ComputeRpe(gt, est, script);
+  EXPECT_EQ(tum.num_pairs, 2u);
+  EXPECT_NEAR(tum.translation_error_m.rmse, std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(tum.translation_error_m.min, 1.0, 1e-12);
+  EXPECT_NEAR(tum.translation_error_m.max, std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(tum.rotation_error_deg.max, 60.0, 1e-9);
+  // Seconds select the same pairs here (stamps 1 s apart).
+  script.delta_unit = RpeDeltaUnit::kSeconds;
+  EXPECT_NEAR(ComputeRpe(gt, est, script).translation_error_m.rmse, std::sqrt(2.0), 1e-12);
+
+  // The script matches each end to the closest ground-truth stamp: a ground truth at 10 Hz
+  // gives the same pairs, and one 5 s away (beyond twice its median interval) none.
+  std::vector<StampedPose> dense;
+  for (int k = 0; k <= 30; ++k) {
+    dense.push_back({0.1 * k, MakeSE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.1 * k, 0, 0))});
+  }
+  script.delta_unit = RpeDeltaUnit::kFrames;
+  EXPECT_NEAR(ComputeRpe(dense, est, script).translation_error_m.rmse, std::sqrt(2.0), 1e-9);
+  std::vector<StampedPose> late = gt;
+  for (auto& p : late) p.stamp += 5.0;
+  testing::ExpectInputError([&] { ComputeRpe(late, est, script); }, {"RPE"});
+}
+
 }  // namespace
 }  // namespace reefmap

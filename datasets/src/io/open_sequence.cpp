@@ -168,6 +168,7 @@ std::unique_ptr<SequenceReader> OpenReefmap(const fs::path& folder, const Sequen
   }
   const fs::path gt = folder / "groundtruth.txt";
   const fs::path odom = folder / "odometry.txt";
+  if (fs::exists(gt)) info.ground_truth_file = gt;
   if (o.pose_source == PoseSource::kOdometry) {
     if (!fs::exists(odom)) {
       throw InputError(odom.string() + ": pose source 'odometry' needs this file");
@@ -211,6 +212,7 @@ std::unique_ptr<SequenceReader> OpenTum(const fs::path& folder, const SequenceRe
   if (fs::exists(folder / "groundtruth.txt")) {
     AttachPoses(&frames, folder / "groundtruth.txt", o.pose_interpolation, false);
     info.has_trajectory = true;
+    info.ground_truth_file = folder / "groundtruth.txt";
   }
   return std::make_unique<FrameListReader>(std::move(info), std::move(frames),
                                            DepthEncoding::kPng16, 1.0);
@@ -265,6 +267,7 @@ std::unique_ptr<SequenceReader> OpenIclTum(const fs::path& folder, const Sequenc
   if (!gt.empty()) {
     AttachPoses(&frames, gt, o.pose_interpolation, false);
     info.has_trajectory = true;
+    info.ground_truth_file = gt;
   }
   return std::make_unique<FrameListReader>(std::move(info), std::move(frames),
                                            DepthEncoding::kPng16, 1.0);

@@ -127,12 +127,15 @@ void WriteFileAtomically(const std::filesystem::path& path, const std::string& t
   std::filesystem::rename(tmp, path);
 }
 
-void WriteTumTrajectory(const std::filesystem::path& file, const std::vector<StampedPose>& poses) {
+void WriteTumTrajectory(const std::filesystem::path& file, const std::vector<StampedPose>& poses,
+                        bool full_precision) {
   std::ostringstream out;
-  out << "# timestamp tx ty tz qx qy qz qw\n" << std::fixed;
+  out << "# timestamp tx ty tz qx qy qz qw\n";
+  if (!full_precision) out << std::fixed;
   for (const StampedPose& p : poses) {
     const auto t = ToTum(p.T);
-    out << std::setprecision(6) << p.stamp << std::setprecision(9);
+    out << std::setprecision(full_precision ? 17 : 6) << p.stamp
+        << std::setprecision(full_precision ? 17 : 9);
     for (double x : t) out << ' ' << x;
     out << '\n';
   }

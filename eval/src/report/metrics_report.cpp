@@ -141,6 +141,36 @@ json ToJson(const RpeResult& r) {
           {"rotation_error_deg", ToJson(r.rotation_error_deg)}};
 }
 
+json ToJson(const InputReport& r) {
+  json map = {{"file", r.map_file},
+              {"format", r.map_format},
+              {"kind", r.map_kind},
+              {"num_file_elements", r.num_file_elements},
+              {"num_elements", r.num_elements},
+              {"fields_found", r.fields_found},
+              {"fields_ignored", r.fields_ignored},
+              {"median_distance_m", r.median_distance_m}};
+  if (r.map_kind == "mesh") {
+    map["num_faces"] = r.num_faces;
+    map["area_m2"] = r.mesh_area_m2;
+    map["sample_density_per_m2"] = r.mesh_sample_density_per_m2;
+  }
+  if (r.point_area_m2 > 0.0) map["point_area_m2"] = r.point_area_m2;
+  json labels = {{"field", r.label_field},
+                 {"on", r.labels_on},
+                 {"class_map", r.class_map},
+                 {"num_labelled", r.num_labelled},
+                 {"num_ignored", r.num_ignored_labels},
+                 {"num_unmapped", r.num_unmapped_labels}};
+  json j = {{"map", map}, {"labels", labels}, {"warnings", r.warnings}};
+  if (!r.trajectory_file.empty()) {
+    j["trajectory"] = {{"file", r.trajectory_file},
+                       {"num_poses", r.num_trajectory_poses},
+                       {"time_offset_s", r.trajectory_time_offset_s}};
+  }
+  return j;
+}
+
 json ToJson(const TrackingErrorResult& r) {
   return {{"num_samples", r.num_samples},
           {"rmse_m", r.rmse_m},
@@ -203,6 +233,7 @@ std::string MetricsToJson(const MetricsReport& report) {
   if (report.ate) j["ate"] = ToJson(*report.ate);
   if (report.rpe) j["rpe"] = ToJson(*report.rpe);
   if (report.navigation) j["navigation"] = ToJson(*report.navigation);
+  if (report.input) j["input"] = ToJson(*report.input);
   return j.dump(2) + "\n";
 }
 

@@ -72,13 +72,13 @@ TEST(MapIo, PlyRoundTripsEveryField) {
   WriteCloudPly(path, cloud);
   ExpectSameCloud(cloud, ReadCloudPly(path));
   EXPECT_FALSE(std::filesystem::exists(path.string() + ".tmp"));
-  // Exactly the documented layout: 7 floats, ushort, 3 floats, 3 uchar = 45 bytes per vertex.
+  // Exactly the documented layout: 8 floats, ushort, 3 floats, 3 uchar = 49 bytes per vertex.
   const std::string header = Header(path);
   EXPECT_NE(header.find("format binary_little_endian 1.0"), std::string::npos);
   EXPECT_NE(header.find("element vertex 500"), std::string::npos);
-  EXPECT_NE(header.find("property float radius\nproperty ushort label\nproperty float confidence"),
+  EXPECT_NE(header.find("property float radius\nproperty float area\nproperty ushort label\nproperty float confidence"),
             std::string::npos);
-  EXPECT_EQ(std::filesystem::file_size(path), header.size() + 500 * 45);
+  EXPECT_EQ(std::filesystem::file_size(path), header.size() + 500 * 49);
 }
 
 TEST(MapIo, PlyReaderFindsPropertiesByNameAndType) {
@@ -113,10 +113,15 @@ TEST(MapIo, PlyReaderRejectsBadFilesNamingThem) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("missing.ply"), std::string::npos);
   }
+  // ascii PLY is read (ply_reader.h); a file without a vertex element is not.
   const auto ascii = dir / "ascii.ply";
   testing::WriteTextFile(
       ascii, "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n");
-  EXPECT_THROW(ReadCloudPly(ascii), InputError);
+  EXPECT_EQ(ReadCloudPly(ascii).elements.at(0).p_W.x(), 1.0f);
+  const auto no_vertex = dir / "faces.ply";
+  testing::WriteTextFile(
+      no_vertex, "ply\nformat ascii 1.0\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n");
+  EXPECT_THROW(ReadCloudPly(no_vertex), InputError);
   const auto truncated = dir / "truncated.ply";
   WriteCloudPly(truncated, RandomCloud(10, 2));
   std::filesystem::resize_file(truncated, std::filesystem::file_size(truncated) - 3);

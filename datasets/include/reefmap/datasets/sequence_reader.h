@@ -61,6 +61,9 @@ struct SequenceInfo {
   bool has_gt_labels = false;
   bool has_trajectory = false;
   std::filesystem::path scene_mesh;  // absolute, or empty
+  // The ground-truth trajectory file (TUM format; absolute), or empty (none, or ICL-NUIM raw
+  // with one pose file per frame).
+  std::filesystem::path ground_truth_file;
   std::map<std::string, std::string> provenance;
   std::size_t unmatched_rgb = 0;     // rgb images without a depth partner
   std::size_t unmatched_depth = 0;   // depth images without an rgb partner

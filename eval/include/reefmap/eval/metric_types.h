@@ -4,6 +4,7 @@
 // Every enum ↔ string pair of eval/ lives here and only here, so configs never hand-parse names:
 //   TrajectoryAlignment  none | se3 | sim3
 //   RpeDeltaUnit         frames | seconds
+//   RpePairing           associated | evaluate_rpe
 //   MetricDirection      lower_is_better | higher_is_better
 //   TableFormat          md | tex | csv
 
@@ -26,6 +27,12 @@ enum class RpeDeltaUnit {
   kSeconds,  // "seconds": pairs whose stamps are delta seconds apart (evaluate_rpe.py's "s")
 };
 
+// How RPE pairs are formed and the error composed (trajectory_metrics.h).
+enum class RpePairing {
+  kAssociated,   // "associated": pairs of associated poses, E = (Q_i⁻¹Q_j)⁻¹(P_i⁻¹P_j)
+  kEvaluateRpe,  // "evaluate_rpe": evaluate_rpe.py --fixed_delta, E = (P_i⁻¹P_j)(Q_i⁻¹Q_j)⁻¹
+};
+
 // Which way a table column improves; the best value per column is printed in bold.
 enum class MetricDirection {
   kLowerIsBetter,   // "lower_is_better": errors, times, memory
@@ -41,12 +48,14 @@ enum class TableFormat {
 
 const char* TrajectoryAlignmentName(TrajectoryAlignment alignment);
 const char* RpeDeltaUnitName(RpeDeltaUnit unit);
+const char* RpePairingName(RpePairing pairing);
 const char* MetricDirectionName(MetricDirection direction);
 const char* TableFormatName(TableFormat format);
 
 // Parse a name; unknown names return an error listing the valid ones.
 Status ParseTrajectoryAlignment(const std::string& name, TrajectoryAlignment* alignment);
 Status ParseRpeDeltaUnit(const std::string& name, RpeDeltaUnit* unit);
+Status ParseRpePairing(const std::string& name, RpePairing* pairing);
 Status ParseMetricDirection(const std::string& name, MetricDirection* direction);
 Status ParseTableFormat(const std::string& name, TableFormat* format);
 

@@ -7,6 +7,10 @@
 //                max_disc_radius_m: 0.25, sampling: {density_per_m2: 5e4, max_samples: 4000000}}
 //     semantics: {match_distance_m: 0.05, add_element_radius: true, max_radius_m: 0.25}
 //     class_area: {method: coverage, coverage_threshold_m: 0.05, max_disc_radius_m: 0.25}  # or element_sum
+//     trajectory: {alignment: se3, max_time_difference_s: 0.02,                          # or sim3, none
+//                  rpe: {pairing: associated, delta: 1, delta_unit: frames,               # or evaluate_rpe; seconds
+//                        max_delta_deviation_s: 0.05}}
+//   (trajectory: how ATE and RPE are computed, eval/trajectory/trajectory_metrics.h)
 //
 // A non-empty block enters each run's resolved config (and hash): changing how runs are scored
 // re-runs them rather than mixing scores.
@@ -19,6 +23,7 @@
 #include "reefmap/eval/geometry/geometry_metrics.h"
 #include "reefmap/eval/semantics/class_area.h"
 #include "reefmap/eval/semantics/map_semantics.h"
+#include "reefmap/eval/trajectory/trajectory_metrics.h"
 
 namespace reefmap {
 
@@ -26,6 +31,8 @@ struct EvaluationOptions {
   GeometryOptions geometry;
   MapSemanticsOptions semantics;
   ClassAreaOptions class_area;
+  AteOptions ate;  // evaluation.trajectory
+  RpeOptions rpe;  // evaluation.trajectory.rpe (its max_time_difference_s is the ATE's)
 };
 
 // Reads (null = defaults) and validates the block; errors name the file, key and line.

@@ -18,6 +18,11 @@
 //       options: {resolution_m: 0.05}      # the mapper's options block
 //       sweep: {options.resolution_m: [0.02, 0.05]}
 //       segmentation: {source: colour_threshold, object_class: blue_object, background_class: floor}
+//     - name: their_mapper                 # a system reefmap does not contain: its files are scored
+//       external: {map: maps/{dataset}/{seed}.ply,   # required; {dataset} {seed} {method}
+//                  trajectory: maps/{dataset}/{seed}.tum, class_map: their_classes.yaml,
+//                  label_field: semantic, ignore_unmapped_ids: false, time_offset_s: 0,
+//                  max_median_distance_m: 0.5}          # map_input.h
 //   seeds: [1, 2, 3]                       # or repeats: 3 (seeds 1..3)
 //   metrics: [geometry, semantics, runtime]
 //   table:                             # optional; default: every standard column, per dataset
@@ -51,12 +56,34 @@ struct DatasetSpec {
   std::size_t max_frames = 0;        // 0 = all frames
 };
 
+// A method whose maps (and trajectories) another system made: nothing is mapped, the files of
+// each run are scored (map_input.h). Paths are absolute templates in which {dataset}, {seed}
+// and {method} stand for the run's dataset name, seed and method name.
+struct ExternalSpec {
+  std::string map;          // required
+  std::string trajectory;   // optional
+  std::string class_map;    // optional; no placeholders
+  std::string label_field;  // optional
+  bool ignore_unmapped_ids = false;
+  double time_offset_s = 0.0;
+  double max_median_distance_m = 0.5;
+  // Fingerprint of the run's input files (set by the runner before it inspects the run), so a
+  // changed file makes the complete run stale like a changed config.
+  std::string inputs_hash;
+
+  bool enabled() const { return !map.empty(); }
+  // A template with the run's values substituted.
+  static std::string Substitute(const std::string& path_template, const std::string& dataset,
+                                std::uint64_t seed, const std::string& method);
+};
+
 struct MethodSpec {
   std::string name;       // folder-safe, unique after expansion
-  std::string mapper;     // registry name
+  std::string mapper;     // registry name ("external" for external methods)
   YAML::Node options;     // the mapper's options block (may be null)
   YAML::Node semantics;   // the semantic fusion block (may be null)
   YAML::Node segmentation;  // where the labels come from (segmentation_source.h; may be null)
+  ExternalSpec external;    // enabled(): files of another system, no mapper
 };
 
 struct RunSpec {
@@ -73,6 +100,9 @@ struct RunSpec {
   std::string Hash() const;
   // runs/<experiment>/<dataset>/<method>/<seed>
   std::filesystem::path RelativeFolder() const;
+  // External methods: this run's map, trajectory (empty: none) and class map (empty: none).
+  std::filesystem::path ExternalMap() const;
+  std::filesystem::path ExternalTrajectory() const;
 };
 
 struct TableSpec {

@@ -50,6 +50,19 @@ void ExecuteRun(const RunSpec& run, const std::filesystem::path& sequence,
                 const std::filesystem::path& runs_root, bool replace_existing,
                 std::vector<std::string>* notes = nullptr);
 
+// Executes one run of an external method (MethodSpec::external): nothing is mapped; the run's
+// files are scored (map_input.h ScoreMapFiles) into the same layout: config.resolved.yaml,
+// metrics.json (with "input": what was read), map.ply (the elements as scored; a mesh's
+// surface samples), trajectory.tum (when given, as scored: with the time offset), log.txt.
+void ExecuteExternalRun(const RunSpec& run, const std::filesystem::path& sequence,
+                        const std::filesystem::path& runs_root, bool replace_existing,
+                        std::vector<std::string>* notes = nullptr);
+
+// Before anything runs: every external run's files must exist — an InputError lists each
+// missing file once, with the runs it belongs to — and each run gets the fingerprint of its
+// files (ExternalSpec::inputs_hash), so that a changed file makes its complete run stale.
+void PrepareExternalInputs(std::vector<RunSpec>* runs);
+
 // A results table over every complete run below the given folders, mean ± std over seeds: one
 // row per (dataset, method), best per dataset in bold; with spec.rows = "method" one row per
 // method whose value per seed is the mean over the datasets (AverageSeedsOverDatasets), so its

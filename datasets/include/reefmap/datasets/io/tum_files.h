@@ -45,8 +45,11 @@ struct TrajectoryReadOptions {
 std::vector<StampedPose> ReadTumTrajectory(const std::filesystem::path& file,
                                            const TrajectoryReadOptions& options = {});
 
-// Writes `stamp tx ty tz qx qy qz qw` lines (9 significant decimals) atomically.
-void WriteTumTrajectory(const std::filesystem::path& file, const std::vector<StampedPose>& poses);
+// Writes `stamp tx ty tz qx qy qz qw` lines atomically: stamps with 6 decimals and poses with 9,
+// or with `full_precision` every number with 17 significant digits (ReadTumTrajectory then
+// reproduces the stamps and ToTum(T) exactly).
+void WriteTumTrajectory(const std::filesystem::path& file, const std::vector<StampedPose>& poses,
+                        bool full_precision = false);
 
 // Writes `stamp path` lines atomically, with a comment header.
 void WriteTumIndex(const std::filesystem::path& file, const std::vector<StampedPath>& entries,
