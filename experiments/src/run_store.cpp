@@ -1,6 +1,7 @@
 #include "reefmap/experiments/run_store.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -38,19 +39,50 @@ RunState InspectRun(const fs::path& root, const RunSpec& run, std::string* hash_
 
 RunStaging::RunStaging(const fs::path& root, const RunSpec& run, bool replace_existing)
     : staging_(root / run.RelativeFolder(), replace_existing), hash_(run.Hash()) {
-  std::ofstream(staging_.path() / "config.resolved.yaml") << YAML::Dump(run.Resolved()) << "\n";
+  const fs::path file = staging_.path() / "config.resolved.yaml";
+  std::ofstream out(file);
+  out << YAML::Dump(run.Resolved()) << "\n";
+  out.flush();
+  if (!out) throw InputError(file.string() + ": write failed");
 }
 
-void RunStaging::Commit() {
+void RunStaging::Commit(const RunTiming* timing) {
   nlohmann::json j;
   j["config_hash"] = hash_;
   j["status"] = "complete";
+  if (timing != nullptr) {
+    j["wall_s"] = timing->wall_s;
+    j["threads"] = timing->threads;
+  }
   {
     std::ofstream out(staging_.path() / kRunFile);
     out << j.dump(2) << "\n";
+    out.flush();
     if (!out) throw InputError((staging_.path() / kRunFile).string() + ": write failed");
   }
   staging_.Commit();
+}
+
+namespace {
+
+fs::path RunLockFile(const fs::path& root, const RunSpec& run) {
+  const fs::path folder = root / run.RelativeFolder();
+  std::error_code ec;
+  fs::create_directories(folder.parent_path(), ec);
+  if (ec) {
+    throw InputError(folder.parent_path().string() + ": cannot create the run's folder: " + ec.message());
+  }
+  return folder.parent_path() / ("." + folder.filename().string() + ".lock");
+}
+
+}  // namespace
+
+std::optional<FileLock> TryLockRun(const fs::path& root, const RunSpec& run) {
+  return FileLock::TryAcquire(RunLockFile(root, run));
+}
+
+FileLock LockRun(const fs::path& root, const RunSpec& run) {
+  return FileLock::Acquire(RunLockFile(root, run));
 }
 
 Shard ParseShard(const std::string& text) {
@@ -71,6 +103,23 @@ std::vector<RunSpec> SelectShard(const std::vector<RunSpec>& runs, const Shard& 
     out.push_back(runs[k]);
   }
   return out;
+}
+
+bool ReadRunTiming(const fs::path& run_folder, RunTiming* timing) {
+  std::ifstream in(run_folder / kRunFile);
+  if (!in) return false;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (!j.contains("wall_s") || !j["wall_s"].is_number()) return false;
+    RunTiming t;
+    t.wall_s = j["wall_s"].get<double>();
+    t.threads = j.value("threads", 1);
+    if (!std::isfinite(t.wall_s) || t.wall_s < 0.0 || t.threads < 1) return false;
+    *timing = t;
+    return true;
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
 }
 
 std::vector<fs::path> FindCompleteRuns(const fs::path& root) {

@@ -58,9 +58,8 @@ std::vector<std::string> ScoreMap(const MapCloud& cloud, const TrajectoryEstimat
   const bool has_mesh = !info.scene_mesh.empty();
   if (has_mesh && (Wants(request, "geometry") || Wants(request, "semantics") ||
                    Wants(request, "class_area"))) {
-    // The observed part of the scene: accuracy against it, completeness of it.
-    const Scene observed = LoadObservedSurface(sequence);
-    const GroundTruthSurface truth(observed.mesh, {});
+    // Accuracy against the whole scene, completeness and class area of the part the cameras saw.
+    const GroundTruthSurface truth = LoadGroundTruthSurface(sequence, info.scene_mesh);
     // One generator per metric: class areas must not change when geometry is (not) evaluated.
     if (Wants(request, "geometry")) {
       std::mt19937_64 rng(request.seed);
@@ -126,7 +125,9 @@ MapFrameCheck CheckMapFrame(const MapCloud& cloud, const fs::path& scene_mesh,
       check.better_transform = name;
     }
   }
-  if (best < 0.25 * check.median_distance_m) {
+  // A map this close is in the scene's frame and units: shrinking it a thousandfold towards the
+  // origin can only look better by chance (a floor through the origin).
+  if (check.median_distance_m > kFrameCheckMinDistance_m && best < 0.25 * check.median_distance_m) {
     check.better_median_distance_m = best;
   } else {
     check.better_transform.clear();

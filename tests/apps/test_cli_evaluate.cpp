@@ -63,7 +63,7 @@ void WriteClassMap(const fs::path& path, const fs::path& sequence) {
   WriteTextFile(path, text);
 }
 
-std::string Run(const std::string& args, int expected_exit = 0) {
+std::string Cli(const std::string& args, int expected_exit = 0) {
   std::string out;
   EXPECT_EQ(RunCli(args, &out), expected_exit) << args << "\n" << out;
   return out;
@@ -72,12 +72,12 @@ std::string Run(const std::string& args, int expected_exit = 0) {
 TEST(CliEvaluate, ScoresAForeignMapAndReproducesARun) {
   TempDir dir;
   WriteTextFile(dir / "room.yaml", kRoom);
-  Run("generate " + (dir / "room.yaml").string() + " --out " + (dir / "seq").string());
-  Run("map " + (dir / "seq").string() + kVoxel + " --out " + (dir / "vox").string());
+  Cli("generate " + (dir / "room.yaml").string() + " --out " + (dir / "seq").string());
+  Cli("map " + (dir / "seq").string() + kVoxel + " --out " + (dir / "vox").string());
   WriteForeignPly(dir / "theirs.ply", ReadCloudPly(dir / "vox" / "map.ply"));
   WriteClassMap(dir / "their_classes.yaml", dir / "seq");
 
-  const std::string out = Run("evaluate " + (dir / "seq").string() + " --map " +
+  const std::string out = Cli("evaluate " + (dir / "seq").string() + " --map " +
                               (dir / "theirs.ply").string() + " --class-map " +
                               (dir / "their_classes.yaml").string() + " --out " + (dir / "ev").string());
   ExpectContains(out, "PLY ascii");
@@ -92,7 +92,7 @@ TEST(CliEvaluate, ScoresAForeignMapAndReproducesARun) {
   EXPECT_TRUE(fs::exists(dir / "ev" / "config.resolved.yaml"));
 
   // Without the class map their ids are not the sequence's: an error naming the file.
-  const std::string bad = Run("evaluate " + (dir / "seq").string() + " --map " +
+  const std::string bad = Cli("evaluate " + (dir / "seq").string() + " --map " +
                                   (dir / "theirs.ply").string() + " --out " + (dir / "ev_bad").string(),
                               1);
   ExpectContains(bad, "theirs.ply");
@@ -103,7 +103,7 @@ TEST(CliEvaluate, ScoresAForeignMapAndReproducesARun) {
   MapCloud mm = ReadCloudPly(dir / "vox" / "map.ply");
   for (MapElement& e : mm.elements) e.p_W *= 1000.0f;
   WriteCloudPly(dir / "mm.ply", mm);
-  const std::string far = Run("evaluate " + (dir / "seq").string() + " --map " + (dir / "mm.ply").string() +
+  const std::string far = Cli("evaluate " + (dir / "seq").string() + " --map " + (dir / "mm.ply").string() +
                                   " --out " + (dir / "ev_mm").string(),
                               1);
   ExpectContains(far, "mm.ply: median distance");
@@ -112,7 +112,7 @@ TEST(CliEvaluate, ScoresAForeignMapAndReproducesARun) {
 
   // A trajectory whose stamps do not overlap the ground truth's.
   WriteTextFile(dir / "late.tum", "1000 0 0 0 0 0 0 1\n1001 1 0 0 0 0 0 1\n1002 2 0 0 0 0 0 1\n");
-  const std::string late = Run("evaluate " + (dir / "seq").string() + " --map " +
+  const std::string late = Cli("evaluate " + (dir / "seq").string() + " --map " +
                                    (dir / "vox" / "map.ply").string() + " --trajectory " +
                                    (dir / "late.tum").string() + " --out " + (dir / "ev_t").string(),
                                1);
@@ -131,16 +131,21 @@ seeds: [2]
 metrics: [geometry, semantics, class_area, trajectory]
 evaluation: {geometry: {thresholds_m: [0.02, 0.05], sampling: {density_per_m2: 10000}}}
 )");
-  Run("run " + (dir / "exp.yaml").string() + " --runs " + (dir / "runs").string() + " --quiet");
+  Cli("run " + (dir / "exp.yaml").string() + " --runs " + (dir / "runs").string() + " --quiet");
   const fs::path run = dir / "runs" / "rt" / "room" / "surfel" / "2";
   const YAML::Node resolved = YAML::LoadFile((run / "config.resolved.yaml").string());
-  Run("evaluate " + resolved["dataset"]["sequence_folder"].as<std::string>() + " --map " +
+  Cli("evaluate " + resolved["dataset"]["sequence_folder"].as<std::string>() + " --map " +
       (run / "map.ply").string() + " --trajectory " + (run / "trajectory.tum").string() +
       " --config " + (run / "config.resolved.yaml").string() + " --out " + (dir / "ev").string());
   const auto values = [](const fs::path& file, const char* drop) {
     std::vector<std::pair<std::string, double>> out;
     for (const auto& kv : FlattenMetricsJson(ReadTextFile(file), file.string())) {
-      if (kv.first.rfind(drop, 0) != 0 && kv.first.rfind("/frame_segmentation", 0) != 0) out.push_back(kv);
+      bool keep = kv.first.rfind(drop, 0) != 0;
+      // Scored while mapping (the frames, the poses the mapper was given), not from the files.
+      for (const char* mapping : {"/frame_segmentation", "/fusion", "/ate_input"}) {
+        keep = keep && kv.first.rfind(mapping, 0) != 0;
+      }
+      if (keep) out.push_back(kv);
     }
     return out;
   };
@@ -160,8 +165,8 @@ TEST(CliRunExternal, ExternalMethodIsTabledBesideTheMappersAndMissingFilesAreLis
   // "Their" maps: another mapper's output per seed, rewritten in their dialect and class ids.
   for (int seed : {1, 2}) {
     const std::string s = std::to_string(seed);
-    Run("generate " + (dir / "room.yaml").string() + " --seed " + s + " --out " + (dir / ("seq" + s)).string());
-    Run("map " + (dir / ("seq" + s)).string() + " --method octomap --set options.resolution_m=0.05 --quiet --out " +
+    Cli("generate " + (dir / "room.yaml").string() + " --seed " + s + " --out " + (dir / ("seq" + s)).string());
+    Cli("map " + (dir / ("seq" + s)).string() + " --method octomap --set options.resolution_m=0.05 --quiet --out " +
         (dir / ("oct" + s)).string());
     fs::create_directories(dir / "theirs" / "room");
     WriteForeignPly(dir / "theirs" / "room" / (s + ".ply"), ReadCloudPly(dir / ("oct" + s) / "map.ply"));
@@ -172,13 +177,13 @@ datasets: [{name: room, generate: room.yaml}]
 methods:
   - {name: voxel, mapper: voxel, options: {voxel_size_m: 0.05}}
   - name: their_octomap
-    external: {map: theirs/{dataset}/{seed}.ply, class_map: their_classes.yaml}
+    external: {map: "theirs/{dataset}/{seed}.ply", class_map: their_classes.yaml}
 seeds: [1, 2]
 metrics: [geometry, semantics, runtime]
 table: {metrics: [accuracy, F@2cm, mIoU, frame time]}
 )";
   WriteTextFile(dir / "ext.yaml", config);
-  const std::string out = Run("run " + (dir / "ext.yaml").string() + " --runs " + (dir / "runs").string() + " --quiet");
+  const std::string out = Cli("run " + (dir / "ext.yaml").string() + " --runs " + (dir / "runs").string() + " --quiet");
   ExpectContains(out, "| room | their_octomap |");
   ExpectContains(out, "| room | voxel |");
   ExpectContains(out, "not measured: runtime");
@@ -192,19 +197,19 @@ table: {metrics: [accuracy, F@2cm, mIoU, frame time]}
   }
   ExpectContains(ReadTextFile(ext_run / "metrics.json"), "\"input\"");
   // Unchanged files: skipped; a changed file makes the run stale like a changed config.
-  ExpectContains(Run("run " + (dir / "ext.yaml").string() + " --runs " + (dir / "runs").string() + " --quiet"),
+  ExpectContains(Cli("run " + (dir / "ext.yaml").string() + " --runs " + (dir / "runs").string() + " --quiet"),
                  "0 run, 4 skipped");
   WriteForeignPly(dir / "theirs" / "room" / "2.ply", ReadCloudPly(dir / "oct1" / "map.ply"));
-  ExpectContains(Run("run " + (dir / "ext.yaml").string() + " --runs " + (dir / "runs").string() + " --quiet", 1),
+  ExpectContains(Cli("run " + (dir / "ext.yaml").string() + " --runs " + (dir / "runs").string() + " --quiet", 1),
                  "different config");
 
   // Missing files: listed once each, with their runs, before anything runs.
   WriteTextFile(dir / "missing.yaml",
                 "experiment: missing\ndatasets: [{name: room, generate: room.yaml}]\nmethods:\n"
                 "  - {name: voxel, mapper: voxel}\n  - name: theirs\n"
-                "    external: {map: theirs/{dataset}/{seed}.ply, trajectory: traj/{dataset}.tum}\n"
+                "    external: {map: 'theirs/{dataset}/{seed}.ply', trajectory: 'traj/{dataset}.tum'}\n"
                 "seeds: [1, 2, 3]\n");
-  const std::string missing = Run("run " + (dir / "missing.yaml").string() + " --runs " + (dir / "runs2").string() + " --quiet", 1);
+  const std::string missing = Cli("run " + (dir / "missing.yaml").string() + " --runs " + (dir / "runs2").string() + " --quiet", 1);
   ExpectContains(missing, "2 file(s) of external methods not found");
   ExpectContains(missing, "room/3.ply (run missing/room/theirs/3)");
   ExpectContains(missing, "traj/room.tum (runs missing/room/theirs/1, missing/room/theirs/2, missing/room/theirs/3)");

@@ -176,9 +176,13 @@ TEST(Ate, HandComputedSquareWithOffsetAndScale) {
   const AteResult sim3 = ComputeAte(gt, est, options);
   EXPECT_NEAR(sim3.translation_error_m.rmse, 0.0, 1e-12);
   EXPECT_NEAR(sim3.scale, 0.5, 1e-12);
-  // associate.py's window is strict: a difference of exactly 0.02 s is no match.
-  for (auto& p : est) p.stamp += 0.01;
+  // associate.py's window is strict: a difference of exactly the window is no match (0.25 s,
+  // exact in binary).
+  for (std::size_t k = 0; k < est.size(); ++k) est[k].stamp = gt[k].stamp + 0.25;
+  options.max_time_difference_s = 0.25;
   testing::ExpectInputError([&] { ComputeAte(gt, est, options); }, {"0 associated poses"});
+  options.max_time_difference_s = 0.2500001;
+  EXPECT_EQ(ComputeAte(gt, est, options).num_pairs, 4u);
 }
 
 // Hand-computed RPE: ground truth Q_k moves 1 m along x per second; the estimate P_k has the

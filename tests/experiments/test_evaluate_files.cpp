@@ -98,15 +98,38 @@ trajectory: {type: orbit, frames: 8, rate_hz: 10, centre_m: [0, 0, 0.3], radius_
     r.seed = 3;
     return r;
   }
-  // The observed surface as a perfect labelled map: its samples, labelled by their triangle.
+  // The triangles of the scene the cameras saw (some part of each), with their classes: the
+  // surface a perfect map covers.
+  static Scene ObservedScene() {
+    const Scene scene = ReadPlyMesh(Info().scene_mesh);
+    const GroundTruthSurface truth = LoadGroundTruthSurface(*sequence_, Info().scene_mesh);
+    Scene observed;
+    observed.classes = scene.classes;
+    observed.mesh.vertices = scene.mesh.vertices;
+    for (std::size_t t = 0; t < scene.mesh.num_triangles(); ++t) {
+      if (!truth.IsObserved(t)) continue;
+      observed.mesh.AddTriangle(scene.mesh.triangles[t], scene.mesh.class_ids[t],
+                                scene.mesh.instance_ids[t], scene.mesh.colors[t]);
+    }
+    return observed;
+  }
+  // The observed surface as a perfect labelled map: samples of the scene labelled by their
+  // triangle, those on a part the cameras saw.
   static MapCloud PerfectMap() {
-    const Scene observed = LoadObservedSurface(*sequence_);
+    const Scene scene = ReadPlyMesh(Info().scene_mesh);
+    const GroundTruthSurface truth = LoadGroundTruthSurface(*sequence_, Info().scene_mesh);
     MapMesh mesh;
-    mesh.vertices_W = observed.mesh.vertices;
-    mesh.triangles = observed.mesh.triangles;
+    mesh.vertices_W = scene.mesh.vertices;
+    mesh.triangles = scene.mesh.triangles;
     SurfaceSamplingOptions sampling;
     sampling.density_per_m2 = 2000;
-    return SampleMeshSurface(mesh, observed.mesh.class_ids, sampling, 5).cloud;
+    const MeshSurfaceCloud samples = SampleMeshSurface(mesh, scene.mesh.class_ids, sampling, 5);
+    MapCloud map;
+    for (std::size_t i = 0; i < samples.cloud.elements.size(); ++i) {
+      const MapElement& e = samples.cloud.elements[i];
+      if (truth.IsObservedAt(samples.triangle[i], e.p_W.cast<double>())) map.elements.push_back(e);
+    }
+    return map;
   }
 
   static TempDir* dir_;
@@ -132,7 +155,7 @@ TEST_F(EvaluateFiles, EveryMappersOwnOutputRescoresToItsRunsMetrics) {
     const FileScoring scored = ScoreMapFiles(files, *sequence_, info, request);
 
     const auto expected = Flatten(testing::ReadTextFile(run / "metrics.json"), "run",
-                                  {"/runtime", "/frame_segmentation"});
+                                  {"/runtime", "/frame_segmentation", "/fusion", "/ate_input"});
     const auto actual = Flatten(MetricsToJson(scored.report), "evaluate", {"/input"});
     ASSERT_GT(expected.size(), 50u);
     EXPECT_EQ(expected.count("/geometry/thresholds/0.02/fscore"), 1u);
@@ -225,8 +248,19 @@ TEST_F(EvaluateFiles, PcdWithLabelsUnderAnotherClassList) {
   ASSERT_TRUE(a.report.map_semantics && b.report.map_semantics);
   EXPECT_EQ(Flatten(MetricsToJson(a.report), "a", {"/input"}),
             Flatten(MetricsToJson(b.report), "b", {"/input"}));
-  // A perfect labelling of what was labelled: every matched, labelled element right.
-  EXPECT_GT(a.report.map_semantics->per_element.mean_iou, 0.99);
+  // A perfect labelling of what was labelled: the matched, labelled elements right (precision
+  // of each predicted class; short of 1 only where an object's face rests on the floor, two
+  // coincident surfaces of different classes), and the ignored tenth is "no prediction",
+  // against recall only.
+  const ClassificationScores& per_element = a.report.map_semantics->per_element;
+  for (const ClassScores& c : per_element.per_class) {
+    if (c.predicted > 0) EXPECT_GT(c.precision, 0.97);
+  }
+  double no_prediction = 0.0;
+  for (std::size_t c = 0; c < per_element.confusion.num_classes(); ++c) {
+    no_prediction += per_element.confusion.At(c, per_element.confusion.no_prediction());
+  }
+  EXPECT_NEAR(no_prediction / per_element.total, 0.1, 0.01);
   EXPECT_EQ(a.report.input->num_ignored_labels, (map.elements.size() + 9) / 10);
   EXPECT_EQ(a.report.input->label_field, "label");
   EXPECT_EQ(a.report.input->labels_on, "elements");
@@ -249,10 +283,17 @@ TEST_F(EvaluateFiles, PcdWithLabelsUnderAnotherClassList) {
 
 TEST_F(EvaluateFiles, MeshesAreScoredOnTheirSurface) {
   const SequenceInfo info = Info();
-  // The observed surface itself, as a PLY mesh with per-face classes: on the scene everywhere,
+  // The observed triangles, as a PLY mesh with per-face classes: on the scene everywhere,
   // covering what was observed, labelled right.
-  const Scene observed = LoadObservedSurface(*sequence_);
+  const Scene observed = ObservedScene();
   WritePlyMesh(observed, *dir_ / "observed_mesh.ply");
+  double area_m2 = 0.0;  // the mesh's area, triangle by triangle
+  for (const Eigen::Vector3i& t : observed.mesh.triangles) {
+    const Eigen::Vector3d a = observed.mesh.vertices[t[0]].cast<double>();
+    const Eigen::Vector3d b = observed.mesh.vertices[t[1]].cast<double>();
+    const Eigen::Vector3d c = observed.mesh.vertices[t[2]].cast<double>();
+    area_m2 += 0.5 * (b - a).cross(c - a).norm();
+  }
   MapFiles files;
   files.map = *dir_ / "observed_mesh.ply";
   files.options.label_field = "class_id";
@@ -261,13 +302,32 @@ TEST_F(EvaluateFiles, MeshesAreScoredOnTheirSurface) {
   EXPECT_EQ(in.map_kind, "mesh");
   EXPECT_EQ(in.num_faces, observed.mesh.num_triangles());
   EXPECT_EQ(in.labels_on, "faces");
-  EXPECT_NEAR(in.mesh_area_m2, scored.report.geometry->observed_area_m2, 1e-3 * in.mesh_area_m2);
+  EXPECT_NEAR(in.mesh_area_m2, area_m2, 1e-4 * area_m2);
+  EXPECT_LE(scored.report.geometry->observed_area_m2, in.mesh_area_m2 * (1 + 1e-6))
+      << "the observed surface is part of these triangles";
   EXPECT_NEAR(static_cast<double>(in.num_elements), in.mesh_area_m2 * 8000, in.num_faces);
   const GeometryResult& g = *scored.report.geometry;
-  EXPECT_LT(g.accuracy_m.max, 1e-4);
+  // Each sample is a disc of area 1/ρ on its face: only where it overhangs an edge of the
+  // mesh does it leave the scene, by at most its radius.
+  const double disc_radius_m = std::sqrt(1.0 / (M_PI * 8000.0));
+  EXPECT_LT(g.accuracy_m.max, disc_radius_m + 1e-4);
+  EXPECT_LT(g.accuracy_m.median, 1e-4);
   EXPECT_EQ(g.thresholds[0].precision, 1.0);
   EXPECT_GT(g.thresholds[0].completeness, 0.99);
-  EXPECT_GT(scored.report.map_semantics->area_weighted.mean_iou, 0.99);
+  // The face labels as read: the same scores as the mesh's own samples labelled by its classes
+  // (a triangle seen in part is labelled whole, and its unseen part is judged by the observed
+  // surface nearest to it, so the mIoU is high but not 1).
+  MapMesh direct;
+  direct.vertices_W = observed.mesh.vertices;
+  direct.triangles = observed.mesh.triangles;
+  const MapCloud samples =
+      SampleMeshSurface(direct, observed.mesh.class_ids, Scoring().geometry.sampling, 3).cloud;
+  MetricsReport expected;
+  expected.classes = info.classes;
+  ScoreMap(samples, {}, *sequence_, info, Request(), &expected);
+  EXPECT_EQ(Flatten(MetricsToJson(scored.report), "file", {"/input"}),
+            Flatten(MetricsToJson(expected), "direct", {}));
+  EXPECT_GT(scored.report.map_semantics->area_weighted.mean_iou, 0.9);
 
   // Moved by 2 cm along each axis, every axis-aligned surface (floor, walls, boxes) lies 2 cm off
   // its plane: few samples stay within 1 cm.
@@ -340,6 +400,23 @@ TEST(CheckMapFrame, NamesTheTransformThatFitsFarBetter) {
   ExpectContains(both.better_transform, "millimetres");
   ExpectContains(both.better_transform, "first camera's frame");
   EXPECT_LT(both.better_median_distance_m, 1e-5);
+  // A map 4 mm off a floor through the origin: a thousandfold shrink would put it on the floor
+  // too, but a map that close is in the right frame and units and gets no suggestion.
+  Scene floor;
+  floor.mesh.vertices = {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}};
+  floor.mesh.AddTriangle({0, 1, 2}, 0, kNoInstanceId, {1, 1, 1});
+  floor.mesh.AddTriangle({0, 2, 3}, 0, kNoInstanceId, {1, 1, 1});
+  floor.classes.Add({0, "floor", 1, 1, 1});
+  WritePlyMesh(floor, dir / "floor.ply");
+  MapCloud near_floor;
+  for (int i = 0; i < 100; ++i) {
+    MapElement e;
+    e.p_W = Eigen::Vector3f(-1.5f + 0.03f * i, 0.02f * i - 1.0f, 0.004f);
+    near_floor.elements.push_back(e);
+  }
+  const MapFrameCheck close = CheckMapFrame(near_floor, dir / "floor.ply", T_W_C0);
+  EXPECT_NEAR(close.median_distance_m, 0.004, 1e-6);
+  EXPECT_TRUE(close.better_transform.empty()) << close.better_transform;
   // Without a first pose the camera-frame transforms are not tried.
   EXPECT_EQ(CheckMapFrame(mm_camera, dir / "scene.ply", std::nullopt).better_transform.find("camera"),
             std::string::npos);
@@ -363,7 +440,7 @@ TEST_F(EvaluateFiles, TrajectoryWithOffsetAndScale) {
   ASSERT_TRUE(se3.report.ate);
   EXPECT_EQ(se3.report.ate->num_pairs, truth.size());
   EXPECT_GT(se3.report.ate->translation_error_m.rmse, 0.1);
-  ASSERT_EQ(se3.report.input->warnings.size(), 1u);
+  ASSERT_EQ(se3.report.input->warnings.size(), 1u) << ::testing::PrintToString(se3.report.input->warnings);
   ExpectContains(se3.report.input->warnings[0], "scale is off");
   ExpectContains(se3.report.input->warnings[0], "2.500×");
   ScoringRequest sim3 = Request();

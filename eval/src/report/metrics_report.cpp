@@ -31,21 +31,31 @@ json ToJson(const GeometryResult& r) {
   json thresholds = json::object();
   for (const ThresholdScores& t : r.thresholds) {
     thresholds[ThresholdKey(t.threshold_m)] = {
-        {"precision", t.precision}, {"completeness", t.completeness}, {"fscore", t.fscore}};
+        {"precision", t.precision},
+        {"completeness", t.completeness},
+        {"fscore", t.fscore},
+        {"precision_centres", t.precision_centres},
+        {"precision_extent", t.precision_extent},
+        {"fscore_centres", t.fscore_centres},
+        {"fscore_extent", t.fscore_extent}};
   }
   return {{"num_elements", r.num_elements},
           {"num_invalid_elements", r.num_invalid_elements},
+          {"precision_elements",
+           r.precision_elements == PrecisionElements::kExtent ? "extent" : "centres"},
           {"accuracy_m", ToJson(r.accuracy_m)},
+          {"accuracy_centres_m", ToJson(r.accuracy_centres_m)},
+          {"accuracy_extent_m", ToJson(r.accuracy_extent_m)},
           {"num_samples", r.num_samples},
           {"observed_area_m2", r.observed_area_m2},
           {"sample_density_per_m2", r.sample_density_per_m2},
           {"thresholds", thresholds}};
 }
 
-json ToJson(const ClassificationScores& s, const ClassList& classes) {
-  const bool named = classes.size() == s.per_class.size();
+json ToJson(const ClassificationScores& s, const std::vector<std::string>& names) {
+  const bool named = names.size() == s.per_class.size();
   const auto name = [&](std::size_t c) {
-    return named ? classes[c].name : "class_" + std::to_string(c);
+    return named ? names[c] : "class_" + std::to_string(c);
   };
   json per_class = json::object();
   json column_names = json::array();
@@ -70,6 +80,24 @@ json ToJson(const ClassificationScores& s, const ClassList& classes) {
           {"num_classes_in_gt", s.num_classes_in_gt},
           {"per_class", per_class},
           {"confusion", {{"columns", column_names}, {"rows", rows}}}};
+}
+
+json ToJson(const ClassificationScores& s, const ClassList& classes) {
+  std::vector<std::string> names;
+  for (const ClassInfo& c : classes.classes()) names.push_back(c.name);
+  return ToJson(s, names);
+}
+
+json ToJson(const FusionGainResult& r) {
+  return {{"num_frames", r.num_frames},
+          {"num_pixels", r.num_pixels},
+          {"num_truth_pixels", r.num_truth_pixels},
+          {"coverage", r.coverage},
+          {"frame_miou", r.frame.mean_iou},
+          {"map_miou", r.map.mean_iou},
+          {"gain", r.gain},
+          {"frame", ToJson(r.frame, r.class_names)},
+          {"map", ToJson(r.map, r.class_names)}};
 }
 
 json ToJson(const MapSemanticsResult& r, const ClassList& classes) {
@@ -228,8 +256,10 @@ std::string MetricsToJson(const MetricsReport& report) {
   if (report.frame_segmentation) {
     j["frame_segmentation"] = ToJson(*report.frame_segmentation, report.classes);
   }
+  if (report.fusion) j["fusion"] = ToJson(*report.fusion);
   if (report.class_area) j["class_area"] = ToJson(*report.class_area);
   if (report.runtime) j["runtime"] = ToJson(*report.runtime);
+  if (report.ate_input) j["ate_input"] = ToJson(*report.ate_input);
   if (report.ate) j["ate"] = ToJson(*report.ate);
   if (report.rpe) j["rpe"] = ToJson(*report.rpe);
   if (report.navigation) j["navigation"] = ToJson(*report.navigation);

@@ -18,11 +18,20 @@ std::vector<MetricColumnSpec> StandardMapColumns() {
       {{"completeness@2cm", "%", kHigher, 1}, "/geometry/thresholds/0.02/completeness", 100.0},
       {{"F@2cm", "%", kHigher, 1}, "/geometry/thresholds/0.02/fscore", 100.0},
       {{"mIoU", "%", kHigher, 1}, "/map_semantics/area_weighted/mean_iou", 100.0},
+      {{"fusion gain", "pp", kHigher, 1}, "/fusion/gain", 100.0},
       {{"class area error", "%", kLower, 1}, "/class_area/mean_relative_error", 100.0},
       {{"frame time", "ms", kLower, 1}, "/runtime/frame_ms/median", 1.0},
       {{"fps", "Hz", kHigher, 1}, "/runtime/frames_per_second", 1.0},
       {{"map", "MiB", kLower, 1}, "/runtime/map_bytes", kMiB},
       {{"peak RSS", "MiB", kLower, 0}, "/runtime/peak_rss_bytes", kMiB},
+  };
+}
+
+std::vector<MetricColumnSpec> StandardTrajectoryColumns() {
+  constexpr auto kLower = MetricDirection::kLowerIsBetter;
+  return {
+      {{"input ATE", "cm", kLower, 2}, "/ate_input/translation_error_m/rmse", 100.0},
+      {{"keyframe ATE", "cm", kLower, 2}, "/ate/translation_error_m/rmse", 100.0},
   };
 }
 

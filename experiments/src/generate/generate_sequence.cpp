@@ -2,14 +2,17 @@
 
 #include <chrono>
 #include <fstream>
+#include <optional>
 #include <random>
 
 #include "reefmap/core/status.h"
 #include "reefmap/core/version.h"
 #include "reefmap/datasets/mesh_io/ply_mesh.h"
+#include "reefmap/datasets/mesh_io/surface_visibility_io.h"
 #include "reefmap/datasets/render/renderer.h"
 #include "reefmap/datasets/sequence_writer.h"
 #include "reefmap/experiments/generate/observed_surface.h"
+#include "reefmap/experiments/interrupt.h"
 #include "reefmap/experiments/progress.h"
 
 namespace reefmap {
@@ -37,7 +40,8 @@ std::string FrameName(std::size_t index, double stamp) {
 void WriteText(const fs::path& path, const std::string& text) {
   std::ofstream f(path, std::ios::binary);
   f << text;
-  if (!f) throw InputError(path.string() + ": cannot write");
+  f.flush();
+  if (!f) throw InputError(path.string() + ": cannot write (is the disk full?)");
 }
 
 }  // namespace
@@ -56,8 +60,8 @@ GenerateSummary GenerateSequence(const GeneratorSpec& spec, const fs::path& out,
   render.render_rgb = true;
   render.render_normals = true;  // incidence angles for the depth noise
   render.render_instances = false;
-  render.record_seen = true;
   Renderer renderer(scene.mesh, render);
+  SurfaceVisibilityRecorder visibility(scene.mesh, VisibilityOptionsFor(spec.depth_noise));
 
   ClassList classes = scene.classes;
   if (spec.diver) {
@@ -79,6 +83,13 @@ GenerateSummary GenerateSequence(const GeneratorSpec& spec, const fs::path& out,
   std::mt19937_64 depth_rng(StreamSeed(spec.seed, 0));
   std::mt19937_64 segmentation_rng(StreamSeed(spec.seed, 1));
   std::mt19937_64 drift_rng(StreamSeed(spec.seed, 2));
+  std::mt19937_64 camera_rng(StreamSeed(spec.seed, 3));
+  std::optional<SegmentationNoiseModel> segmentation_noise;
+  try {
+    segmentation_noise.emplace(classes, spec.segmentation_noise);
+  } catch (const InputError& e) {
+    throw InputError(spec.file.string() + ": " + e.what());
+  }
   Trajectory odometry;
   if (spec.pose_drift) odometry = ApplyPoseDrift(ground_truth, *spec.pose_drift, drift_rng);
 
@@ -92,7 +103,7 @@ GenerateSummary GenerateSequence(const GeneratorSpec& spec, const fs::path& out,
                      {"spec", spec.file.string()},
                      {"seed", std::to_string(spec.seed)},
                      {"scene", summary.scene},
-                     {"observed_mesh", kObservedMeshFile},
+                     {"visible_surface", kVisibleSurfaceFile},
                      {"resolved_spec", kResolvedSpecFile}};
   SequenceWriterOptions writer_options;
   writer_options.overwrite = options.overwrite;
@@ -103,23 +114,24 @@ GenerateSummary GenerateSequence(const GeneratorSpec& spec, const fs::path& out,
   const Clock::time_point frames_start = Clock::now();
   double render_ms = 0.0;
   for (std::size_t i = 0; i < ground_truth.size(); ++i) {
+    ThrowIfInterrupted("while rendering frame " + std::to_string(i) + " of " + out.string());
     const StampedPose& pose = ground_truth[i];
     if (spec.diver) renderer.SetDynamicObjectPose(spec.diver->PoseAt(pose.stamp - ground_truth[0].stamp));
     RenderedFrame rendered;
     Frame frame;
     try {
       rendered = renderer.Render(spec.camera, pose.T);
+      visibility.AddFrame(spec.camera, pose.T, rendered.depth_m);
       frame.depth_m = ApplyDepthNoise(rendered.depth_m, rendered.normals_C, spec.camera,
                                       spec.depth_noise, depth_rng);
-      frame.labels = ApplySegmentationNoise(rendered.labels, classes, spec.segmentation_noise,
-                                            segmentation_rng);
+      frame.labels = segmentation_noise->Apply(rendered.labels, segmentation_rng);
+      frame.rgb = ApplyCameraNoise(rendered.rgb, spec.camera, spec.camera_noise, camera_rng);
     } catch (const InputError& e) {
       throw InputError(FrameName(i, pose.stamp) + ": " + e.what());
     }
     render_ms += rendered.stats.time_ms;
     frame.index = i;
     frame.stamp = pose.stamp;
-    frame.rgb = rendered.rgb;
     frame.gt_labels = rendered.labels;
     frame.has_pose = true;
     if (spec.pose_drift) {
@@ -133,14 +145,19 @@ GenerateSummary GenerateSequence(const GeneratorSpec& spec, const fs::path& out,
   }
   const double frames_s = Seconds(frames_start);
 
-  const std::vector<std::uint8_t> seen = renderer.SeenTriangles();
-  const Scene observed = ObservedSubset(scene, seen);
-  if (observed.mesh.empty()) {
-    throw InputError(spec.file.string() + ": the camera saw no part of the scene in any frame "
-                     "(check the trajectory)");
+  const SurfaceVisibility visible = visibility.Result();
+  for (std::size_t t = 0; t < visible.num_triangles(); ++t) {
+    if (!visible.AnyVisible(t)) continue;
+    ++summary.observed_triangles;
+    summary.visible_area_m2 += scene.mesh.TriangleArea(t) * visible.VisibleFraction(t);
   }
-  summary.observed_triangles = observed.mesh.num_triangles();
-  WritePlyMesh(observed, writer.staging_folder() / kObservedMeshFile);
+  if (summary.observed_triangles == 0) {
+    throw InputError(spec.file.string() + ": the camera saw no part of the scene within the depth "
+                     "range [" + std::to_string(spec.depth_noise.min_depth_m) + ", " +
+                     std::to_string(spec.depth_noise.max_depth_m) + "] m in any frame (check the "
+                     "trajectory and depth_noise)");
+  }
+  WriteSurfaceVisibility(visible, scene.mesh, writer.staging_folder() / kVisibleSurfaceFile);
   YAML::Emitter emitter;
   emitter.SetSeqFormat(YAML::Flow);
   emitter.SetDoublePrecision(15);  // round-trips every value a user can type, and stays readable

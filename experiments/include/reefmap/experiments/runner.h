@@ -28,27 +28,66 @@ struct RunnerSummary {
   std::size_t total = 0;      // runs in this shard
   std::size_t skipped = 0;    // complete with the same config
   std::size_t completed = 0;  // run now
+  std::size_t done_elsewhere = 0;  // completed by another process while this one ran
   std::vector<std::string> failures;  // "<run folder>: <reason>"
   // "dataset <name>: <note>" for what runs of that dataset could not score (e.g. a label-free
   // recording: no semantic metrics), each line once however many runs gave it.
   std::set<std::string> notes;
+  std::size_t datasets_generated = 0;  // rendered into runs/.cache/ by this process
+  std::size_t datasets_reused = 0;     // found there (or an existing sequence)
+  std::size_t stale_removed = 0;       // staging folders of dead processes deleted
+  bool interrupted = false;            // a stop was requested (interrupt.h)
+  std::vector<std::string> interrupted_work;  // what was in progress and removed
   double seconds = 0.0;
 };
 
-// Throws InputError before running anything when a complete run of a different config sits in
-// a run folder and replace_changed is off.
+// Runs the runs of options.shard that are not complete yet. Before anything runs it checks the
+// whole matrix (preflight.h) and throws InputError naming the config's file and line, and it
+// throws when a complete run of a different config sits in a run folder and replace_changed is
+// off. Two processes on one runs folder (two shards, or the same command twice) cooperate: a
+// dataset is rendered once, a run is computed by whichever process locks it first (the other
+// waits for it at the end and counts it done_elsewhere), and staging folders of dead processes
+// are deleted. A stop request (interrupt.h) ends the sweep after removing the run in progress;
+// complete runs stay and the next call resumes.
 RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions& options);
 
 // The sequence folder a run maps: the existing sequence, or the cached generated one (rendered
-// now if missing).
+// now if missing, under the cache entry's lock: a second process waits and reuses it).
+// `generated` (optional) tells whether this call rendered it.
 std::filesystem::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t seed,
-                                     const std::filesystem::path& runs_root, bool show_progress);
+                                     const std::filesystem::path& runs_root, bool show_progress,
+                                     bool* generated = nullptr);
 
 // Executes one run into its folder (staged and renamed). Its notes (metrics it could not score
-// on this sequence and why) go to log.txt and are appended to `notes` when given.
+// on this sequence and why) go to log.txt and are appended to `notes` when given; its run.json
+// records its wall time and `threads`, the threads its parallel regions were given.
 void ExecuteRun(const RunSpec& run, const std::filesystem::path& sequence,
                 const std::filesystem::path& runs_root, bool replace_existing,
-                std::vector<std::string>* notes = nullptr);
+                std::vector<std::string>* notes = nullptr, int threads = 1);
+
+// What a `reefmap run` is about to do, before it starts: the matrix, this shard's part of it,
+// and the CPU time of the runs still to do, estimated from the run.json timings of complete
+// runs already in the runs folder (an earlier sweep, another shard, a run of a changed config):
+// a run to do costs what its own folder's earlier run cost, else the mean of the same method on
+// the same dataset (other seeds), else the mean of the same method on any dataset; runs with
+// none of these are counted as untimed. CPU time is wall time × threads held, which is what a
+// scheduler charges an allocation.
+struct SweepPlan {
+  std::size_t matrix_runs = 0;  // the whole config
+  std::size_t shard_runs = 0;   // this shard
+  std::size_t complete = 0;     // of the shard's: complete with the same config (skipped)
+  std::size_t to_run = 0;       // of the shard's: missing, or changed and to be replaced
+  std::size_t timed = 0;        // of to_run: with an estimate
+  double estimated_cpu_s = 0.0; // sum of the estimates of the timed runs
+  std::size_t earlier_timings = 0;  // timed complete runs the estimate is drawn from
+};
+SweepPlan PlanSweep(const ExperimentConfig& config, const RunnerOptions& options);
+
+// One line for the terminal, e.g. "comparison: 351 runs; shard 2/8: 44 runs (12.5 %), 4
+// complete, 40 to run; estimated CPU time 3.1 h, from 40 earlier runs' timings" (with "for k of
+// them (m without an earlier timing)" when some runs have no estimate).
+std::string DescribeSweepPlan(const std::string& experiment, const Shard& shard,
+                              const SweepPlan& plan);
 
 // Executes one run of an external method (MethodSpec::external): nothing is mapped; the run's
 // files are scored (map_input.h ScoreMapFiles) into the same layout: config.resolved.yaml,
@@ -56,7 +95,7 @@ void ExecuteRun(const RunSpec& run, const std::filesystem::path& sequence,
 // surface samples), trajectory.tum (when given, as scored: with the time offset), log.txt.
 void ExecuteExternalRun(const RunSpec& run, const std::filesystem::path& sequence,
                         const std::filesystem::path& runs_root, bool replace_existing,
-                        std::vector<std::string>* notes = nullptr);
+                        std::vector<std::string>* notes = nullptr, int threads = 1);
 
 // Before anything runs: every external run's files must exist — an InputError lists each
 // missing file once, with the runs it belongs to — and each run gets the fingerprint of its

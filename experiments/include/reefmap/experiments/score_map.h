@@ -47,10 +47,12 @@ std::vector<std::string> ScoreMap(const MapCloud& cloud, const TrajectoryEstimat
                                   const ScoringRequest& request, MetricsReport* report);
 
 // Where a map lies relative to the scene (every scene.ply triangle).
+inline constexpr double kFrameCheckMinDistance_m = 0.05;
 struct MapFrameCheck {
   double median_distance_m = 0.0;  // element centres (up to 2000, spread evenly) → scene
   // The transform (among the common mistakes below) with the smallest median distance, and that
-  // distance; empty when none is at least 4× closer than the map as given.
+  // distance; empty when none is at least 4× closer than the map as given, or the map as given
+  // lies within kFrameCheckMinDistance_m (median) of the scene.
   std::string better_transform;
   double better_median_distance_m = 0.0;
 };
