@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands/commands.h"
+#include "reefmap/core/parallelism.h"
 #include "reefmap/datasets/io/output_path.h"
 #include "reefmap/datasets/io/staged_folder.h"
 #include "reefmap/datasets/io/yaml_load.h"
@@ -36,6 +37,7 @@ struct MapArgs {
   std::vector<std::string> set;
   std::size_t max_frames = 0;
   std::uint64_t seed = 1;
+  int threads = 0;
   std::string colour_by = "rgb";
   bool per_class = false;
   bool overwrite = false;
@@ -82,6 +84,7 @@ int RunMap(const MapArgs& a) {
   ProtectInputPath(a.sequence);
   if (!a.config.empty()) ProtectInputPath(a.config);
   if (!a.camera.empty() && std::filesystem::exists(a.camera)) ProtectInputPath(a.camera);
+  if (a.threads > 0) ConfigureParallelismForThisThread(a.threads);
   SequenceReadOptions read_options;
   read_options.format = ParseSequenceFormat(a.format);
   read_options.pose_source = ParsePoseSource(a.pose_source);
@@ -199,6 +202,11 @@ void RegisterMapCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--max-frames", a->max_frames, "Stop after N frames (0 = all)")
       ->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of the mapper's random choices")->capture_default_str();
+  cmd->add_option("--threads", a->threads,
+                  "Threads per parallel loop (0 = OMP_NUM_THREADS if set, else every core); "
+                  "the map does not depend on it")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--colour-by", a->colour_by, "Colours in the exported map")
       ->check(CLI::IsMember({"rgb", "label", "confidence", "entropy"}))
       ->capture_default_str();

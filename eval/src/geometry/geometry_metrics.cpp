@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "reefmap/core/parallelism.h"
 #include "reefmap/eval/geometry/point_hash_grid.h"
 
 namespace reefmap {
@@ -142,12 +143,10 @@ GeometryResult EvaluateGeometry(const MapCloud& map, const GroundTruthSurface& g
   std::vector<double> distances(positions.size());
   std::vector<double> extent_distances(positions.size() * K);
   const MeshDistanceQuery& query = ground_truth.query();
-#pragma omp parallel
-  {
-    std::vector<Eigen::Vector3d> points(K);  // this thread's extent samples
+  ParallelForChunks(0, static_cast<int>(positions.size()), 64, 0, [&](int first, int last) {
+    std::vector<Eigen::Vector3d> points(K);  // this chunk's extent samples
     std::vector<std::uint32_t> near;
-#pragma omp for schedule(dynamic, 64)
-    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(positions.size()); ++i) {
+    for (std::ptrdiff_t i = first; i < last; ++i) {
       const double d = query.Closest(positions[i]).distance_m;
       distances[i] = d;
       double* out = extent_distances.data() + i * K;
@@ -172,7 +171,7 @@ GeometryResult EvaluateGeometry(const MapCloud& map, const GroundTruthSurface& g
         out[k] = c.found ? c.distance_m : query.Closest(points[k]).distance_m;
       }
     }
-  }
+  });
 
   const SurfaceSamples samples = SampleObservedSurface(ground_truth, options.sampling, rng);
   result.num_samples = samples.points.size();
@@ -187,10 +186,9 @@ GeometryResult EvaluateGeometry(const MapCloud& map, const GroundTruthSurface& g
   const double max_threshold = options.thresholds_m.back();
   const PointHashGrid grid(positions, elements.normals, radii, max_threshold + max_radius);
   std::vector<double> sample_distances(samples.points.size());
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(samples.points.size()); ++i) {
+  ParallelFor(0, static_cast<int>(samples.points.size()), 256, 0, [&](int i) {
     sample_distances[i] = grid.NearestDistance(samples.points[i], max_threshold);
-  }
+  });
 
   const bool extent = options.precision_elements == PrecisionElements::kExtent;
   for (double tau : options.thresholds_m) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "reefmap/core/parallelism.h"
 #include "reefmap/eval/geometry/geometry_metrics.h"
 #include "reefmap/eval/geometry/point_hash_grid.h"
 #include "reefmap/eval/semantics/frame_segmentation.h"
@@ -100,8 +101,7 @@ FusionGainResult FusionGainEvaluator::Evaluate(const MapCloud& map) const {
     const int W = camera_.width, H = camera_.height;
     std::vector<std::int64_t> element(static_cast<std::size_t>(W) * H, -1);
     std::vector<int> truth(element.size(), -1);
-#pragma omp parallel for schedule(static)
-    for (int v = 0; v < H; ++v) {
+    ParallelFor(0, H, 8, 0, [&](int v) {
       const std::uint16_t* gt = k.gt_labels.ptr<std::uint16_t>(v);
       const float* depth = k.depth_m.ptr<float>(v);
       for (int u = 0; u < W; ++u) {
@@ -116,7 +116,7 @@ FusionGainResult FusionGainEvaluator::Evaluate(const MapCloud& map) const {
           element[i] = static_cast<std::int64_t>(discs.element[nearest]);
         }
       }
-    }
+    });
     for (int v = 0; v < H; ++v) {
       const std::uint16_t* input = k.input_labels.ptr<std::uint16_t>(v);
       for (int u = 0; u < W; ++u) {

@@ -35,7 +35,8 @@
 namespace reefmap {
 
 struct SurfelMapperOptions {
-  SlicOptions superpixels;             // superpixel extraction (eq. 4.2)
+  // Superpixel extraction (eq. 4.2); its num_threads also sets the threads of the association.
+  SlicOptions superpixels;
   SurfelFusionOptions fusion;          // association gates and eq. 4.3 weights
   SurfelPruningOptions pruning;        // unstable-surfel removal
   KeyframeSelectionOptions keyframes;  // when a frame becomes a keyframe
@@ -120,8 +121,8 @@ class SurfelMapper final : public Mapper {
 
  private:
   IntegrateResult Run(const Frame& frame, const SuperpixelImage& superpixels, StageTimings timings);
-  // Creates a keyframe for `frame` at T_W_C; returns the ms spent optimising + deforming.
-  double AddKeyframe(const Frame& frame, const SE3d& T_W_C);
+  // Creates a keyframe for `frame` at T_W_C; returns the time spent optimising + deforming.
+  StageLap AddKeyframe(const Frame& frame, const SE3d& T_W_C);
   void OptimizeAndDeform();
   void UpdateLocalMap();
 

@@ -44,7 +44,8 @@ struct SlicPlanes {
   std::vector<float> depth_m;            // z-depth, 0 where missing (see SlicOptions::min_depth_m)
   std::vector<float> u_feature;          // per column x: x · scales.spatial
   // R | G << 16 | B << 32 per pixel: one 64-bit addition adds all three channels, and 257
-  // pixels (257 · 255 < 2^16) add without carrying into the next channel.
+  // pixels (257 · 255 < 2^16) add without carrying into the next channel. Padded like the
+  // planes.
   std::vector<std::uint64_t> colour;
 };
 
@@ -83,14 +84,17 @@ struct SlicSeed {
 
 // Member pixels of every seed, grouped by seed (counting sort), with their depth. Seed k owns
 // [offsets[k], offsets[k+1]): first its num_valid[k] members with valid depth, then those without;
-// the order within each part is fixed (the same for every run) but not row-major. Every array has
-// kSlicPlanePadding extra entries at its end.
+// the order within each part is fixed (the same for every run and thread count) but not
+// row-major. Every array has kSlicPlanePadding extra entries at its end.
 struct SlicMembers {
   std::vector<std::int32_t> offsets;     // num_seeds + 1 entries
   std::vector<std::int32_t> num_valid;   // per seed
   std::vector<std::uint32_t> xy;         // pixel coordinates x | y << 16
   std::vector<float> depth_m;            // SlicPlanes::depth_m of the pixel (0 = missing)
   std::vector<std::int64_t> colour_sum;  // per seed Σ R, Σ G, Σ B of all members (3 entries)
+  // Scratch of GroupSlicMembers (per stripe of rows and seed), kept to reuse its buffers.
+  std::vector<std::int32_t> stripe_count, stripe_valid;
+  std::vector<std::int64_t> stripe_colour;
 };
 
 // Converts and validates the input into `planes`, reusing its buffers (fresh pages cost more
@@ -118,9 +122,10 @@ void AssignSlicPixels(const SlicPlanes& planes, const SlicGrid& grid,
                       const std::vector<SlicSeed>& seeds, const SlicOptions& options,
                       std::vector<std::int32_t>* assignment);
 
-// Fills `members` from `assignment`, reusing its buffers.
+// Fills `members` from `assignment`, reusing its buffers, on SlicThreadCount(options) threads.
 void GroupSlicMembers(const SlicPlanes& planes, const SlicGrid& grid,
-                      const std::vector<std::int32_t>& assignment, SlicMembers* members);
+                      const std::vector<std::int32_t>& assignment, const SlicOptions& options,
+                      SlicMembers* members);
 
 // Moves every seed to the mean position and intensity of its member pixels (those `assignment`
 // gives to it) and sets its depth to the Huber mean of the members' valid depths
@@ -156,7 +161,7 @@ std::vector<Superpixel> FitSuperpixels(const SlicMembers& members,
                                        const std::vector<SlicSeed>& seeds,
                                        const PinholeCamera& camera, const SlicOptions& options);
 
-// Threads an OpenMP region of this module uses for `options`.
+// Threads a parallel loop of this module uses for `options` (core/parallelism.h).
 int SlicThreadCount(const SlicOptions& options);
 
 }  // namespace reefmap

@@ -56,7 +56,7 @@ struct RenderOptions {
   // faces (winding: see triangle_mesh.h). 1 disables the check (e.g. for meshes with mixed winding).
   double max_backface_fraction = 0.5;
 
-  int num_threads = 0;  // render threads; 0 = OpenMP default
+  int num_threads = 0;  // render threads; 0 = MaxThreadsForThisThread() (core/parallelism.h)
 
   // True when a lamp, highlights or smooth shading need the per-pixel shading path.
   bool per_pixel_shading() const;

@@ -20,7 +20,8 @@ struct MetricColumnSpec {
 // (%), area-weighted mIoU (%), fusion gain (percentage points: the mIoU of the map's labels
 // rendered into the input frames minus that of the input labels, on the same pixels —
 // /fusion/gain, semantics/fusion_gain.h), mean class-area relative error (%), median frame time
-// (ms), frames per second, map size (MiB) and peak RSS (MiB).
+// (wall, ms), median frame CPU time (of the mapping thread(s), ms: the one to quote when the
+// machine was shared), frames per second, map size (MiB) and peak RSS (MiB).
 std::vector<MetricColumnSpec> StandardMapColumns();
 
 // The trajectory columns (cm, RMSE after SE(3) alignment, metrics.json's /ate_input and /ate):
