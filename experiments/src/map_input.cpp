@@ -1,5 +1,6 @@
 #include "reefmap/experiments/map_input.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -231,8 +232,24 @@ FileScoring ScoreMapFiles(const MapFiles& files, const fs::path& sequence, const
     input.num_trajectory_poses = out.trajectory.estimate.size();
     input.trajectory_time_offset_s = files.time_offset_s;
   }
+  // A map without labels has no semantics to score: mIoU 0 and a class-area error of 100 %
+  // would read as a result.
+  ScoringRequest scored_request = request;
+  if (input.labels_on == "none" && info.classes.size() >= 2) {
+    std::vector<std::string> skipped;
+    for (const char* group : {"semantics", "class_area"}) {
+      const auto at = std::find(scored_request.metrics.begin(), scored_request.metrics.end(), group);
+      if (at == scored_request.metrics.end()) continue;
+      scored_request.metrics.erase(at);
+      skipped.push_back(group);
+    }
+    if (!skipped.empty()) {
+      input.warnings.push_back("labels: the file has no label field; not scored: " + skipped[0] +
+                               (skipped.size() > 1 ? " and " + skipped[1] : ""));
+    }
+  }
   const std::vector<std::string> warnings =
-      ScoreMap(map.cloud, out.trajectory, sequence, info, request, &out.report);
+      ScoreMap(map.cloud, out.trajectory, sequence, info, scored_request, &out.report);
   input.warnings.insert(input.warnings.end(), warnings.begin(), warnings.end());
   out.cloud = std::move(map.cloud);
   return out;

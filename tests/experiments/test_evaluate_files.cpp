@@ -198,6 +198,15 @@ TEST_F(EvaluateFiles, OctoMapFilesGiveTheRunsCellsAsLeaves) {
     }
   }
   EXPECT_EQ(inside, voxels.elements.size());
+  // An .ot holds no labels: scored for geometry only, and the warning says so (not mIoU 0).
+  MapFiles files;
+  files.map = run / "map.ot";
+  const FileScoring scored = ScoreMapFiles(files, *sequence_, Info(), Request());
+  EXPECT_TRUE(scored.report.geometry.has_value());
+  EXPECT_FALSE(scored.report.map_semantics.has_value());
+  EXPECT_FALSE(scored.report.class_area.has_value());
+  ASSERT_EQ(scored.report.input->warnings.size(), 1u);
+  ExpectContains(scored.report.input->warnings[0], "not scored: semantics and class_area");
 }
 
 // Labels of another system: their ids through a class map give the same semantic scores as the

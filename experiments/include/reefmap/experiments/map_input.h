@@ -83,7 +83,9 @@ struct MapFiles {
 
 // Everything `reefmap evaluate` and an external method's run do with the files: reads them
 // (LoadMapInput, LoadTrajectoryInput), scores them with ScoreMap, and records what was read
-// and every warning in report.input. `cloud` is the map as scored (meshes: their samples).
+// and every warning in report.input. `cloud` is the map as scored (meshes: their samples). A
+// file without a label field on a sequence with classes is not scored for semantics and
+// class_area (a warning says so) rather than scored as all unknown.
 struct FileScoring {
   MetricsReport report;
   MapCloud cloud;
