@@ -255,6 +255,11 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   const MapSequenceResult result = MapSequence(*reader, *created.mapper, map_options);
   CheckFramePolicy(result, run.dataset.allow_bad_frames).WithContext(sequence.string() + ": ").ThrowIfError();
 
+  // Scoring a large map takes seconds: a stop requested meanwhile is honoured between stages.
+  const auto stop_point = [&](const char* before) {
+    ThrowIfInterrupted("before " + std::string(before) + " of " + run.RelativeFolder().generic_string());
+  };
+  stop_point("scoring");
   MetricsReport report;
   report.classes = info.classes;
   std::vector<StageTimings> timings;
@@ -270,9 +275,11 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   // the file gives the same numbers.
   TrajectoryEstimate scored_keyframes = keyframes;
   for (StampedPose& p : scored_keyframes.estimate) p.T = FromTum(ToTum(p.T));
+  stop_point("the map metrics");
   const std::vector<std::string> warnings =
       ScoreMap(cloud, scored_keyframes, sequence, info, ScoringOf(run), &report);
   if (evaluate_segmentation) {
+    stop_point("the fusion gain");
     report.frame_segmentation = segmentation.Result();
     report.fusion = fusion->Evaluate(cloud);
   }
@@ -283,6 +290,7 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   const double evaluation_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - evaluation_start).count();
 
+  stop_point("writing the outputs");
   WriteMetricsJson(staging.folder() / "metrics.json", report);
   WriteTimingsCsv(staging.folder() / "timings.csv", timings);
   if (!keyframes.estimate.empty()) {
@@ -540,7 +548,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
                                         options.show_progress, &generated);
       } catch (const InterruptedError&) {
         summary.interrupted = true;
-        summary.interrupted_work.push_back("the dataset " + run->dataset.name + " (seed " +
+        summary.interrupted_work.push_back("dataset " + run->dataset.name + " (seed " +
                                            std::to_string(run->seed) + ")");
         return summary;
       }
@@ -594,7 +602,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
     } catch (const InterruptedError&) {
       std::lock_guard<std::mutex> guard(mutex);
       summary.interrupted = true;
-      summary.interrupted_work.push_back("the run " + run.RelativeFolder().generic_string());
+      summary.interrupted_work.push_back("run " + run.RelativeFolder().generic_string());
     } catch (const std::bad_alloc&) {
       std::lock_guard<std::mutex> guard(mutex);
       summary.failures.push_back(run.RelativeFolder().string() +

@@ -11,6 +11,7 @@
 #include "map_io/atomic_write.h"
 #include "reefmap/datasets/map_io/ply_reader.h"
 #include "reefmap/core/status.h"
+#include "reefmap/datasets/io/quoted_bytes.h"
 
 namespace reefmap {
 namespace {

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "reefmap/core/status.h"
+#include "reefmap/datasets/io/quoted_bytes.h"
 
 namespace reefmap {
 namespace {
@@ -188,7 +189,7 @@ PlyFile ReadPlyFile(const std::filesystem::path& path) {
       ls >> ply.format;
       if (ply.format != "ascii" && ply.format != "binary_little_endian" &&
           ply.format != "binary_big_endian") {
-        throw InputError(at + ": unknown format '" + ply.format +
+        throw InputError(at + ": unknown format '" + QuoteBytes(ply.format) +
                          "' (ascii, binary_little_endian, binary_big_endian)");
       }
     } else if (word == "comment") {
@@ -196,7 +197,7 @@ PlyFile ReadPlyFile(const std::filesystem::path& path) {
     } else if (word == "element") {
       PlyElement e;
       long long count = -1;
-      if (!(ls >> e.name >> count) || count < 0) throw InputError(at + ": malformed element line '" + line + "'");
+      if (!(ls >> e.name >> count) || count < 0) throw InputError(at + ": bad element line '" + QuoteBytes(line) + "'");
       e.count = static_cast<std::size_t>(count);
       ply.elements.push_back(std::move(e));
       layouts.emplace_back();
@@ -217,7 +218,7 @@ PlyFile ReadPlyFile(const std::filesystem::path& path) {
         p.type = type;
       }
       ls >> p.name;
-      if (!ParseType(p.type, &l.value)) throw InputError(at + ": unknown property type in '" + line + "'");
+      if (!ParseType(p.type, &l.value)) throw InputError(at + ": unknown property type in '" + QuoteBytes(line) + "'");
       if (p.name.empty()) throw InputError(at + ": property without a name");
       if (ply.elements.back().Find(p.name) != nullptr) {
         throw InputError(at + ": property '" + p.name + "' appears twice in element '" +
@@ -226,7 +227,7 @@ PlyFile ReadPlyFile(const std::filesystem::path& path) {
       ply.elements.back().properties.push_back(std::move(p));
       layouts.back().push_back(l);
     } else if (word != "obj_info" && !word.empty()) {
-      throw InputError(at + ": unexpected '" + word + "'");
+      throw InputError(at + ": unexpected '" + QuoteBytes(word) + "'");
     }
   }
   if (ply.format.empty()) throw InputError(where + ": the header has no format line");
