@@ -22,6 +22,7 @@ void AddLimitOption(CLI::App* cmd, std::vector<std::string>* settings);
 void RegisterInfoCommand(CLI::App& app, int* exit_code);
 void RegisterMapCommand(CLI::App& app, int* exit_code);
 void RegisterRunCommand(CLI::App& app, int* exit_code);
+void RegisterEvaluateCommand(CLI::App& app, int* exit_code);
 void RegisterTableCommand(CLI::App& app, int* exit_code);
 void RegisterGenerateCommand(CLI::App& app, int* exit_code);
 void RegisterPreviewCommand(CLI::App& app, int* exit_code);

@@ -2,6 +2,7 @@
 
 #include "reefmap/core/status.h"
 #include "reefmap/experiments/options_binding.h"
+#include "options/option_bindings.h"
 #include "yaml_where.h"
 
 namespace reefmap {
@@ -37,6 +38,16 @@ void Bind(FieldBinder& b, EvaluationOptions& o) {
     f.Field("match_distance_m", o.fusion.match_distance_m);
     f.Field("max_disc_radius_m", o.fusion.max_disc_radius_m);
   });
+  b.Nested("trajectory", [&](FieldBinder& t) {
+    t.Enum("alignment", o.ate.alignment);
+    t.Field("max_time_difference_s", o.ate.max_time_difference_s);
+    t.Nested("rpe", [&](FieldBinder& r) {
+      r.Enum("pairing", o.rpe.pairing);
+      r.Field("delta", o.rpe.delta);
+      r.Enum("delta_unit", o.rpe.delta_unit);
+      r.Field("max_delta_deviation_s", o.rpe.max_delta_deviation_s);
+    });
+  });
 }
 
 }  // namespace
@@ -53,6 +64,9 @@ EvaluationOptions ReadEvaluationOptions(const YAML::Node& block, const std::file
   ThrowIfInvalid(o.geometry.Validate(), file, sub("geometry"), "evaluation.geometry.");
   ThrowIfInvalid(o.semantics.Validate(), file, sub("semantics"), "evaluation.semantics.");
   ThrowIfInvalid(o.class_area.Validate(), file, sub("class_area"), "evaluation.class_area.");
+  o.rpe.max_time_difference_s = o.ate.max_time_difference_s;
+  ThrowIfInvalid(o.ate.Validate(), file, sub("trajectory"), "evaluation.trajectory.");
+  ThrowIfInvalid(o.rpe.Validate(), file, sub("trajectory"), "evaluation.trajectory.rpe.");
   ThrowIfInvalid(o.fusion.Validate(), file, sub("fusion"), "evaluation.fusion.");
   if (resolved) *resolved = r;
   return o;

@@ -196,6 +196,7 @@ void PreflightExperiment(const ExperimentConfig& config) {
                                                 : RegionOfSpec(LoadDatasetSpec(config, d, seed)));
   }
   for (const MethodSpec& m : config.methods) {
+    if (m.external.enabled()) continue;  // its files are scored: nothing is mapped
     const OptionsSource source{config.file, "methods[" + m.name + "]."};
     const YAML::Node options = ResolveMapperOptions(m.mapper, m.options, source, m.source_where);
     for (const auto& [d, region] : regions) {
@@ -218,6 +219,7 @@ void PreflightMappers(const ExperimentConfig& config, const std::vector<RunSpec>
                       const std::map<std::string, fs::path>& sequences) {
   std::set<std::pair<std::string, std::string>> done;  // a dataset's seeds share camera and classes
   for (const RunSpec& run : runs) {
+    if (run.method.external.enabled()) continue;
     const std::string key = run.dataset.name + "#" + std::to_string(run.seed);
     if (!done.insert({run.dataset.name, run.method.name}).second) continue;
     const auto found = sequences.find(key);

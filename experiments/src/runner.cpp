@@ -15,6 +15,7 @@
 #include "reefmap/core/baselines/pixel_surfel_mapper.h"
 #include "reefmap/core/mapping/surfel_mapper.h"
 #include "reefmap/core/parallelism.h"
+#include "reefmap/datasets/map_io/ply_io.h"
 #include "reefmap/datasets/sequence_reader.h"
 #include "reefmap/eval/geometry/geometry_metrics.h"
 #include "reefmap/eval/geometry/ground_truth_surface.h"
@@ -36,7 +37,9 @@
 #include "reefmap/experiments/map_outputs.h"
 #include "reefmap/experiments/map_sequence.h"
 #include "reefmap/experiments/mapper_registry.h"
+#include "reefmap/experiments/map_input.h"
 #include "reefmap/experiments/progress.h"
+#include "reefmap/experiments/score_map.h"
 #include "reefmap/experiments/segmentation_source.h"
 
 namespace reefmap {
@@ -48,6 +51,14 @@ bool Wants(const RunSpec& run, const std::string& group) {
   return std::find(run.metrics.begin(), run.metrics.end(), group) != run.metrics.end();
 }
 
+ScoringRequest ScoringOf(const RunSpec& run) {
+  ScoringRequest request;
+  request.metrics = run.metrics;
+  request.evaluation = run.evaluation;
+  request.seed = run.seed;
+  return request;
+}
+
 // The keyframe graph of a pose-graph mapper (surfel, pixel_surfel), or null.
 const KeyframeGraph* KeyframeGraphOf(const Mapper& mapper) {
   if (const auto* surfel = dynamic_cast<const SurfelMapper*>(&mapper)) return &surfel->keyframe_graph();
@@ -57,24 +68,26 @@ const KeyframeGraph* KeyframeGraphOf(const Mapper& mapper) {
   return nullptr;
 }
 
-// /ate_input: the poses the mapper was given against ground truth (every integrated frame);
-// /ate, /rpe: a pose-graph mapper's keyframes after its last optimisation. Mappers without a
-// keyframe graph get no /ate: they map with the input poses, whose error /ate_input is.
-void AddTrajectoryMetrics(const Mapper& mapper, const std::vector<StampedPose>& input_truth,
-                          const std::vector<StampedPose>& input_estimate, MetricsReport* report) {
-  if (input_estimate.size() >= 3) report->ate_input = ComputeAte(input_truth, input_estimate, AteOptions{});
+// A pose-graph mapper's keyframes after its last optimisation (the poses trajectory.tum is
+// written from), against the sequence's ground-truth file as it holds it
+// (associated by stamp, as the TUM tools and an external trajectory are), so that re-scoring
+// the files gives the same numbers; a sequence without that file: the keyframes' own ground
+// truth. Mappers without a keyframe graph have none: they map with the input poses, whose
+// error /ate_input is.
+TrajectoryEstimate KeyframeTrajectory(const Mapper& mapper, const SequenceInfo& info) {
+  TrajectoryEstimate trajectory;
   const KeyframeGraph* graph = KeyframeGraphOf(mapper);
-  if (graph == nullptr) return;
-  std::vector<StampedPose> estimate, truth;
+  if (graph == nullptr) return trajectory;
   for (const Keyframe& k : graph->keyframes()) {
     if (!k.T_W_K_gt) continue;
-    estimate.push_back({k.stamp, k.T_W_K});
-    truth.push_back({k.stamp, *k.T_W_K_gt});
+    trajectory.estimate.push_back({k.stamp, k.T_W_K});
+    trajectory.ground_truth.push_back({k.stamp, *k.T_W_K_gt});
   }
-  if (estimate.size() < 3) return;
-  report->ate = ComputeAte(truth, estimate, AteOptions{});
-  RpeOptions rpe;
-  report->rpe = ComputeRpe(truth, estimate, rpe);
+  if (!trajectory.estimate.empty()) {
+    std::vector<StampedPose> file_truth = ReadGroundTruthTrajectory(info);
+    if (!file_truth.empty()) trajectory.ground_truth = std::move(file_truth);
+  }
+  return trajectory;
 }
 
 // The lock of one cache entry (<entry>.lock beside it), held while it is rendered.
@@ -178,10 +191,19 @@ fs::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t seed, const fs
   return folder;
 }
 
+namespace {
+
+// The sequence of a run, read as its dataset says.
+std::unique_ptr<SequenceReader> OpenRunSequence(const RunSpec& run, const fs::path& sequence) {
+  return OpenSequence(sequence, DatasetReadOptions(run.dataset));
+}
+
+}  // namespace
+
 void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& runs_root,
                 bool replace_existing, std::vector<std::string>* notes_out, int threads) {
   const auto start = std::chrono::steady_clock::now();
-  auto reader = OpenSequence(sequence, DatasetReadOptions(run.dataset));
+  auto reader = OpenRunSequence(run, sequence);
   const SequenceInfo& info = reader->info();
   const OptionsSource source{run.dataset.generate.empty() ? sequence : run.dataset.generate,
                              "methods[" + run.method.name + "]."};
@@ -248,33 +270,22 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   const auto evaluation_start = std::chrono::steady_clock::now();
   const MapCloud cloud = created.mapper->ExportCloud();
   CheckMapNotEmpty(cloud);
-  const bool has_mesh = !info.scene_mesh.empty();
-  if (has_mesh && (Wants(run, "geometry") || Wants(run, "semantics") || Wants(run, "class_area"))) {
-    // Accuracy against the whole scene, completeness and class area of the part the cameras saw.
-    const GroundTruthSurface truth = LoadGroundTruthSurface(sequence, info.scene_mesh);
-    // One generator per metric: class areas must not change when geometry is (not) evaluated.
-    if (Wants(run, "geometry")) {
-      stop_point("the geometry metrics");
-      std::mt19937_64 rng(run.seed);
-      report.geometry = EvaluateGeometry(cloud, truth, scoring.geometry, rng);
-    }
-    if (info.classes.size() >= 2 && Wants(run, "semantics")) {
-      stop_point("the map semantics");
-      report.map_semantics = EvaluateMapSemantics(cloud, truth, info.classes, scoring.semantics);
-    }
-    if (info.classes.size() >= 2 && Wants(run, "class_area")) {
-      stop_point("the class areas");
-      std::mt19937_64 rng(run.seed ^ 0xC1A55A4EA0000000ull);
-      report.class_area = EvaluateClassArea(cloud, truth, info.classes, scoring.class_area, rng);
-    }
-  }
+  const TrajectoryEstimate keyframes = KeyframeTrajectory(*created.mapper, info);
+  // Scored as trajectory.tum holds them (each pose through its quaternion), so that re-scoring
+  // the file gives the same numbers.
+  TrajectoryEstimate scored_keyframes = keyframes;
+  for (StampedPose& p : scored_keyframes.estimate) p.T = FromTum(ToTum(p.T));
+  stop_point("the map metrics");
+  const std::vector<std::string> warnings =
+      ScoreMap(cloud, scored_keyframes, sequence, info, ScoringOf(run), &report);
   if (evaluate_segmentation) {
     stop_point("the fusion gain");
     report.frame_segmentation = segmentation.Result();
     report.fusion = fusion->Evaluate(cloud);
   }
-  if (Wants(run, "trajectory")) {
-    AddTrajectoryMetrics(*created.mapper, input_truth, input_estimate, &report);
+  // /ate_input: the poses the mapper was given against ground truth (every integrated frame).
+  if (Wants(run, "trajectory") && input_estimate.size() >= 3) {
+    report.ate_input = ComputeAte(input_truth, input_estimate, AteOptions{});
   }
   const double evaluation_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - evaluation_start).count();
@@ -282,6 +293,9 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   stop_point("writing the outputs");
   WriteMetricsJson(staging.folder() / "metrics.json", report);
   WriteTimingsCsv(staging.folder() / "timings.csv", timings);
+  if (!keyframes.estimate.empty()) {
+    WriteTumTrajectory(staging.folder() / "trajectory.tum", keyframes.estimate, true);
+  }
   MapOutputOptions outputs;
   outputs.pcd = false;
   outputs.mesh = false;
@@ -292,6 +306,7 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
       << result.wall_time_s << " s\nevaluation time " << evaluation_s << " s\n";
   const std::vector<std::string> notes = RunNotes(run, info);
   for (const std::string& n : notes) log << "note: " << n << "\n";
+  for (const std::string& w : warnings) log << "warning: " << w << "\n";
   for (const std::string& p : result.problems) log << p << "\n";
   for (const std::string& w : result.warnings) log << w << "\n";
   WriteText(staging.folder() / "log.txt", log.str());
@@ -400,6 +415,88 @@ std::string DescribeSweepPlan(const std::string& experiment, const Shard& shard,
   return out.str();
 }
 
+void ExecuteExternalRun(const RunSpec& run, const fs::path& sequence, const fs::path& runs_root,
+                        bool replace_existing, std::vector<std::string>* notes_out, int threads) {
+  const auto start = std::chrono::steady_clock::now();
+  auto reader = OpenRunSequence(run, sequence);
+  const SequenceInfo& info = reader->info();
+
+  RunStaging staging(runs_root, run, replace_existing);
+  YAML::Node resolved = run.Resolved();
+  resolved["dataset"]["sequence_folder"] = sequence.string();
+  WriteText(staging.folder() / "config.resolved.yaml", YAML::Dump(resolved) + "\n");
+
+  MapFiles files;
+  files.map = run.ExternalMap();
+  files.trajectory = run.ExternalTrajectory();
+  files.time_offset_s = run.method.external.time_offset_s;
+  files.options.label_field = run.method.external.label_field;
+  files.options.class_map = run.method.external.class_map;
+  files.options.ignore_unmapped_ids = run.method.external.ignore_unmapped_ids;
+  files.options.max_median_distance_m = run.method.external.max_median_distance_m;
+  const FileScoring scored = ScoreMapFiles(files, sequence, info, ScoringOf(run));
+
+  WriteMetricsJson(staging.folder() / "metrics.json", scored.report);
+  WriteCloudPly(staging.folder() / "map.ply", scored.cloud);
+  if (!scored.trajectory.estimate.empty()) {
+    WriteTumTrajectory(staging.folder() / "trajectory.tum", scored.trajectory.estimate, true);
+  }
+  std::vector<std::string> notes = RunNotes(run, info);
+  if (const std::string skipped = RequestedGroups(run, {"runtime", "memory"}); !skipped.empty()) {
+    notes.push_back("method " + run.method.name + " is external (its files are scored, nothing "
+                    "is mapped here); not measured: " + skipped);
+  }
+  const InputReport& input = *scored.report.input;
+  std::ostringstream log;
+  log << "sequence " << sequence.string() << "\nmap " << input.map_file << " (" << input.map_format
+      << ", " << input.num_file_elements << " " << input.map_kind << " elements, "
+      << input.num_elements << " scored)\n";
+  if (!input.trajectory_file.empty()) {
+    log << "trajectory " << input.trajectory_file << " (" << input.num_trajectory_poses << " poses)\n";
+  }
+  for (const std::string& n : notes) log << "note: " << n << "\n";
+  for (const std::string& w : input.warnings) log << "warning: " << w << "\n";
+  WriteText(staging.folder() / "log.txt", log.str());
+  if (notes_out) {
+    notes_out->insert(notes_out->end(), notes.begin(), notes.end());
+    for (const std::string& w : input.warnings) notes_out->push_back(run.method.name + ": " + w);
+  }
+  RunTiming timing;
+  timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  timing.threads = std::max(1, threads);
+  staging.Commit(&timing);
+}
+
+void PrepareExternalInputs(std::vector<RunSpec>* runs) {
+  std::map<std::string, std::vector<std::string>> missing;  // file → the runs that need it
+  for (RunSpec& run : *runs) {
+    if (!run.method.external.enabled()) continue;
+    std::vector<fs::path> files = {run.ExternalMap()};
+    if (!run.method.external.trajectory.empty()) files.push_back(run.ExternalTrajectory());
+    if (!run.method.external.class_map.empty()) files.push_back(run.method.external.class_map);
+    std::string fingerprint;
+    for (const fs::path& f : files) {
+      if (!fs::is_regular_file(f)) {
+        missing[f.string()].push_back(run.RelativeFolder().generic_string());
+        continue;
+      }
+      std::ifstream in(f, std::ios::binary);
+      YAML::Node content;
+      content = std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      fingerprint += StableHash(content);
+    }
+    run.method.external.inputs_hash = fingerprint;
+  }
+  if (missing.empty()) return;
+  std::string text = std::to_string(missing.size()) + " file(s) of external methods not found:";
+  for (const auto& [file, ids] : missing) {
+    text += "\n  " + file + " (run" + (ids.size() > 1 ? "s " : " ");
+    for (std::size_t i = 0; i < ids.size(); ++i) text += (i ? ", " : "") + ids[i];
+    text += ")";
+  }
+  throw InputError(text);
+}
+
 RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   RunnerSummary summary;
@@ -409,8 +506,9 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
   PreflightExperiment(config);
   PrepareRunsFolder(options.runs_root);
   summary.stale_removed = RemoveStaleStagingFolders(options.runs_root, true);
-  const std::vector<RunSpec> runs = SelectShard(config.Runs(), options.shard);
+  std::vector<RunSpec> runs = SelectShard(config.Runs(), options.shard);
   summary.total = runs.size();
+  PrepareExternalInputs(&runs);
 
   // Decide everything before running anything: a stale run folder is an error up front.
   std::vector<const RunSpec*> pending;
@@ -484,8 +582,9 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
       return;
     }
     std::vector<std::string> notes;
-    ExecuteRun(run, sequences.at(run.dataset.name + "#" + std::to_string(run.seed)),
-               options.runs_root, options.replace_changed, &notes, ThreadsPerJob(jobs));
+    const auto execute = run.method.external.enabled() ? ExecuteExternalRun : ExecuteRun;
+    execute(run, sequences.at(run.dataset.name + "#" + std::to_string(run.seed)),
+            options.runs_root, options.replace_changed, &notes, ThreadsPerJob(jobs));
     std::lock_guard<std::mutex> lock(mutex);
     ++summary.completed;
     for (const std::string& n : notes) summary.notes.insert("dataset " + run.dataset.name + ": " + n);

@@ -4,6 +4,7 @@
 // Each enum's name table follows it (EnumName / ParseEnum in reefmap/core/enum_names.h):
 //   TrajectoryAlignment  none | se3 | sim3
 //   RpeDeltaUnit         frames | seconds
+//   RpePairing           associated | evaluate_rpe
 //   MetricDirection      lower_is_better | higher_is_better
 //   TableFormat          md | tex | csv
 
@@ -38,6 +39,20 @@ struct EnumNames<RpeDeltaUnit> {
   static constexpr EnumNameEntry<RpeDeltaUnit> kTable[] = {
       {RpeDeltaUnit::kFrames, "frames"},
       {RpeDeltaUnit::kSeconds, "seconds"},
+  };
+};
+
+// How RPE pairs are formed and the error composed (trajectory_metrics.h).
+enum class RpePairing {
+  kAssociated,   // "associated": pairs of associated poses, E = (Q_i⁻¹Q_j)⁻¹(P_i⁻¹P_j)
+  kEvaluateRpe,  // "evaluate_rpe": evaluate_rpe.py --fixed_delta, E = (P_i⁻¹P_j)(Q_i⁻¹Q_j)⁻¹
+};
+template <>
+struct EnumNames<RpePairing> {
+  static constexpr const char* kWhat = "RPE pairing";
+  static constexpr EnumNameEntry<RpePairing> kTable[] = {
+      {RpePairing::kAssociated, "associated"},
+      {RpePairing::kEvaluateRpe, "evaluate_rpe"},
   };
 };
 
