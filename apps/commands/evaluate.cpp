@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands/commands.h"
+#include "reefmap/datasets/io/output_path.h"
 #include "reefmap/datasets/io/staged_folder.h"
 #include "reefmap/datasets/sequence_reader.h"
 #include "reefmap/experiments/experiment_config.h"
@@ -130,9 +131,13 @@ void PrintSummary(const MetricsReport& r) {
 }
 
 int RunEvaluate(const EvaluateArgs& a, bool seed_given) {
+  // --out --overwrite may never replace or contain what is read.
+  for (const std::string* input : {&a.sequence, &a.map, &a.trajectory, &a.config, &a.class_map}) {
+    if (!input->empty()) ProtectInputPath(*input);
+  }
   const ScoringRequest request = ReadScoring(a, seed_given);
   SequenceReadOptions read_options;
-  read_options.format = ParseSequenceFormat(a.format);
+  ParseEnum(a.format, &read_options.format).ThrowIfError();
   read_options.camera_preset = a.camera;
   auto reader = OpenSequence(a.sequence, read_options);
   const SequenceInfo& info = reader->info();
@@ -150,7 +155,7 @@ int RunEvaluate(const EvaluateArgs& a, bool seed_given) {
 
   YAML::Node resolved;
   resolved["sequence"] = std::filesystem::absolute(a.sequence).string();
-  resolved["format"] = ToString(info.format);
+  resolved["format"] = EnumName(info.format);
   resolved["map"] = scored.report.input->map_file;
   if (!a.trajectory.empty()) resolved["trajectory"] = scored.report.input->trajectory_file;
   resolved["label_field"] = a.label_field;

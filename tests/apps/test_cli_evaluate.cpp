@@ -120,6 +120,22 @@ TEST(CliEvaluate, ScoresAForeignMapAndReproducesARun) {
   ExpectContains(late, "no overlapping stamps");
 }
 
+TEST(CliEvaluate, OverwriteNeverReplacesWhatItReads) {
+  TempDir dir;
+  WriteTextFile(dir / "room.yaml", kRoom);
+  Cli("generate " + (dir / "room.yaml").string() + " --out " + (dir / "seq").string());
+  Cli("map " + (dir / "seq").string() + kVoxel + " --out " + (dir / "vox").string());
+  const std::string evaluate =
+      "evaluate " + (dir / "seq").string() + " --map " + (dir / "vox" / "map.ply").string();
+  // --out at the sequence, at the folder holding the map, or at their parent: refused, intact.
+  for (const fs::path& out : {dir / "seq", dir / "vox", dir.path()}) {
+    const std::string refused = Cli(evaluate + " --out " + out.string() + " --overwrite", 1);
+    ExpectContains(refused, "refusing to replace it");
+    EXPECT_TRUE(fs::exists(dir / "seq" / "sequence.yaml")) << out;
+    EXPECT_TRUE(fs::exists(dir / "vox" / "map.ply")) << out;
+  }
+}
+
 TEST(CliEvaluate, RunsMapRescoredWithItsResolvedConfigGivesItsMetrics) {
   TempDir dir;
   WriteTextFile(dir / "room.yaml", kRoom);
