@@ -62,7 +62,9 @@ run_config() {
   local name=$1 config=$2 experiment
   experiment=$(experiment_of "$config")
   echo "== $name: $config"
-  "$reefmap" run "$config" --runs "$runs" --jobs "$jobs" --quiet --format md > "$gen/table_$name.md"
+  # The runs folder belongs to this script: runs of an older config or binary are re-run.
+  "$reefmap" run "$config" --runs "$runs" --jobs "$jobs" --replace-changed --quiet --format md \
+    > "$gen/table_$name.md"
   "$reefmap" table "$runs/$experiment" --config "$config" --format tex --out "$gen/table_$name.tex"
   "$reefmap" table "$runs/$experiment" --config "$config" --format macros --name "$name" \
     --out "$gen/macros_$name.tex"
@@ -96,7 +98,7 @@ run_config published "$configs/thesis_as_published.yaml"
 sequence=$(sed -n 's/^ *sequence_folder: *//p' "$runs/thesis_fig45/room/surfel_binary/1/config.resolved.yaml" | head -n 1)
 [ -d "$sequence" ] || { echo "paper/build.sh: the room sequence $sequence is gone" >&2; exit 1; }
 frame=12
-panel() { "$reefmap" preview "$sequence" --frame "$frame" --scale 2 --out "$build/figures/frame_$1.png" --panel "$@" > /dev/null; }
+panel() { "$reefmap" preview "$sequence" --frame "$frame" --scale 2 --out "$build/figures/frame_$1.png" --overwrite --panel "$@" > /dev/null; }
 mkdir -p "$build/figures"
 panel rgb
 panel superpixels
