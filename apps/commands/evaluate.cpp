@@ -8,11 +8,13 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "commands/commands.h"
 #include "reefmap/datasets/io/output_path.h"
 #include "reefmap/datasets/io/staged_folder.h"
+#include "reefmap/datasets/io/yaml_load.h"
 #include "reefmap/datasets/sequence_reader.h"
 #include "reefmap/experiments/experiment_config.h"
 #include "reefmap/experiments/map_input.h"
@@ -46,22 +48,25 @@ ScoringRequest ReadScoring(const EvaluateArgs& a, bool seed_given) {
   request.metrics = {"geometry", "semantics", "class_area", "trajectory"};
   request.seed = a.seed;
   if (!a.config.empty()) {
-    if (!std::filesystem::is_regular_file(a.config)) throw InputError(a.config + ": file not found");
-    YAML::Node root;
-    try {
-      root = YAML::LoadFile(a.config);
-    } catch (const YAML::ParserException& e) {
-      throw InputError(a.config + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML (" +
-                       e.msg + ")");
-    }
+    YAML::Node root = LoadYamlFileStrict(a.config);
     request.evaluation_source = a.config;
     if (root.IsMap() && root["experiment"] && root["method"]) {  // a run's resolved config
       request.evaluation = root["evaluation"];
+      // A scalar's value, or an error naming the file, line and key.
+      const auto read = [&](const YAML::Node& node, const char* what, auto* value) {
+        try {
+          if (!node.IsScalar()) throw YAML::BadConversion(node.Mark());
+          *value = node.as<std::remove_pointer_t<decltype(value)>>();
+        } catch (const YAML::Exception&) {
+          throw InputError(a.config + ":" + std::to_string(node.Mark().line + 1) + ": expected " +
+                           what);
+        }
+      };
       if (const YAML::Node m = root["metrics"]; m && m.IsSequence()) {
         request.metrics.clear();
-        for (const auto& g : m) request.metrics.push_back(g.as<std::string>());
+        for (const auto& g : m) read(g, "metrics: a list of metric group names", &request.metrics.emplace_back());
       }
-      if (!seed_given && root["seed"]) request.seed = root["seed"].as<std::uint64_t>();
+      if (!seed_given && root["seed"]) read(root["seed"], "seed: a non-negative integer", &request.seed);
     } else if (root.IsMap() && root["evaluation"]) {
       if (root.size() != 1) {
         throw InputError(a.config + ": expected an evaluation block, or only the key 'evaluation'");

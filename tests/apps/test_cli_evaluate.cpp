@@ -120,6 +120,34 @@ TEST(CliEvaluate, ScoresAForeignMapAndReproducesARun) {
   ExpectContains(late, "no overlapping stamps");
 }
 
+TEST(CliEvaluate, BadConfigNamesTheFileAndLine) {
+  TempDir dir;
+  WriteTextFile(dir / "room.yaml", kRoom);
+  Cli("generate " + (dir / "room.yaml").string() + " --out " + (dir / "seq").string());
+  Cli("map " + (dir / "seq").string() + kVoxel + " --out " + (dir / "vox").string());
+  const std::string evaluate = "evaluate " + (dir / "seq").string() + " --map " +
+                               (dir / "vox" / "map.ply").string() + " --out " +
+                               (dir / "ev").string() + " --config ";
+  struct Case {
+    const char* name;
+    const char* text;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {"malformed.yaml", "evaluation: {geometry: [\n", "malformed.yaml:"},
+      {"duplicate.yaml", "geometry: {}\ngeometry: {}\n", "duplicate.yaml:2"},
+      {"seed.yaml", "experiment: e\nmethod: {name: m}\nseed: [1]\n", "seed.yaml:3: expected seed"},
+      {"metrics.yaml", "experiment: e\nmethod: {name: m}\nmetrics: [geometry, {a: 1}]\n",
+       "metrics.yaml:3: expected metrics"},
+  };
+  for (const Case& c : cases) {
+    WriteTextFile(dir / c.name, c.text);
+    ExpectContains(Cli(evaluate + (dir / c.name).string(), 1), c.expected);
+    EXPECT_FALSE(fs::exists(dir / "ev")) << c.name << ": no half-written result";
+  }
+  ExpectContains(Cli(evaluate + (dir / "missing.yaml").string(), 1), "missing.yaml");
+}
+
 TEST(CliEvaluate, OverwriteNeverReplacesWhatItReads) {
   TempDir dir;
   WriteTextFile(dir / "room.yaml", kRoom);
