@@ -8,6 +8,7 @@
 #include "reefmap/datasets/io/association.h"
 #include "reefmap/datasets/map_io/map_file.h"
 #include "reefmap/eval/geometry/mesh_cloud.h"
+#include "reefmap/experiments/generate/observed_surface.h"
 #include "reefmap/experiments/segmentation_files.h"
 
 namespace reefmap {
@@ -104,7 +105,8 @@ std::optional<SE3d> FirstCameraPose(const SequenceInfo& info) {
 }  // namespace
 
 MapInput LoadMapInput(const fs::path& file, const SequenceInfo& info,
-                      const EvaluationOptions& scoring, const MapInputOptions& options) {
+                      const EvaluationOptions& scoring, const MapInputOptions& options,
+                      const GroundTruthSurface* truth) {
   MapFileOptions read_options;
   read_options.label_field = options.label_field;
   const MapFile map = ReadMapFile(file, read_options);
@@ -162,7 +164,9 @@ MapInput LoadMapInput(const fs::path& file, const SequenceInfo& info,
   for (const MapElement& e : input.cloud.elements) r.num_labelled += e.label != kUnknownClassId;
 
   if (!info.scene_mesh.empty()) {
-    const MapFrameCheck check = CheckMapFrame(input.cloud, info.scene_mesh, FirstCameraPose(info));
+    const MapFrameCheck check =
+        truth ? CheckMapFrame(input.cloud, truth->query(), FirstCameraPose(info))
+              : CheckMapFrame(input.cloud, info.scene_mesh, FirstCameraPose(info));
     r.median_distance_m = check.median_distance_m;
     const std::string better =
         check.better_transform.empty()
@@ -221,7 +225,11 @@ FileScoring ScoreMapFiles(const MapFiles& files, const fs::path& sequence, const
       ReadEvaluationOptions(request.evaluation, request.evaluation_source);
   MapInputOptions options = files.options;
   options.seed = request.seed;
-  MapInput map = LoadMapInput(files.map, info, scoring, options);
+  // The scene is read and its distance query built once, for the frame check and the scoring.
+  std::optional<GroundTruthSurface> truth;
+  if (ScoresTheMap(request, info)) truth.emplace(LoadGroundTruthSurface(sequence, info.scene_mesh));
+  const GroundTruthSurface* shared = truth ? &*truth : nullptr;
+  MapInput map = LoadMapInput(files.map, info, scoring, options, shared);
   FileScoring out;
   out.report.classes = info.classes;
   out.report.input = std::move(map.report);
@@ -249,7 +257,7 @@ FileScoring ScoreMapFiles(const MapFiles& files, const fs::path& sequence, const
     }
   }
   const std::vector<std::string> warnings =
-      ScoreMap(map.cloud, out.trajectory, sequence, info, scored_request, &out.report);
+      ScoreMap(map.cloud, out.trajectory, sequence, info, scored_request, &out.report, shared);
   input.warnings.insert(input.warnings.end(), warnings.begin(), warnings.end());
   out.cloud = std::move(map.cloud);
   return out;

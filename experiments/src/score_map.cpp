@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <random>
 
 #include "reefmap/datasets/mesh_io/ply_mesh.h"
@@ -51,15 +52,16 @@ void CheckTrajectoryScale(const TrajectoryEstimate& trajectory, const AteOptions
 
 std::vector<std::string> ScoreMap(const MapCloud& cloud, const TrajectoryEstimate& trajectory,
                                   const fs::path& sequence, const SequenceInfo& info,
-                                  const ScoringRequest& request, MetricsReport* report) {
+                                  const ScoringRequest& request, MetricsReport* report,
+                                  const GroundTruthSurface* loaded_truth) {
   std::vector<std::string> warnings;
   const EvaluationOptions scoring =
       ReadEvaluationOptions(request.evaluation, request.evaluation_source);
-  const bool has_mesh = !info.scene_mesh.empty();
-  if (has_mesh && (Wants(request, "geometry") || Wants(request, "semantics") ||
-                   Wants(request, "class_area"))) {
+  if (ScoresTheMap(request, info)) {
     // Accuracy against the whole scene, completeness and class area of the part the cameras saw.
-    const GroundTruthSurface truth = LoadGroundTruthSurface(sequence, info.scene_mesh);
+    std::optional<GroundTruthSurface> own_truth;
+    if (!loaded_truth) own_truth.emplace(LoadGroundTruthSurface(sequence, info.scene_mesh));
+    const GroundTruthSurface& truth = loaded_truth ? *loaded_truth : *own_truth;
     // One generator per metric: class areas must not change when geometry is (not) evaluated.
     if (Wants(request, "geometry")) {
       std::mt19937_64 rng(request.seed);
@@ -81,10 +83,19 @@ std::vector<std::string> ScoreMap(const MapCloud& cloud, const TrajectoryEstimat
   return warnings;
 }
 
+bool ScoresTheMap(const ScoringRequest& request, const SequenceInfo& info) {
+  return !info.scene_mesh.empty() && (Wants(request, "geometry") || Wants(request, "semantics") ||
+                                      Wants(request, "class_area"));
+}
+
 MapFrameCheck CheckMapFrame(const MapCloud& cloud, const fs::path& scene_mesh,
                             const std::optional<SE3d>& T_W_C0) {
   const Scene scene = ReadPlyMesh(scene_mesh);
-  const MeshDistanceQuery query(scene.mesh);
+  return CheckMapFrame(cloud, MeshDistanceQuery(scene.mesh), T_W_C0);
+}
+
+MapFrameCheck CheckMapFrame(const MapCloud& cloud, const MeshDistanceQuery& query,
+                            const std::optional<SE3d>& T_W_C0) {
   std::vector<Eigen::Vector3d> points;
   const std::size_t n = cloud.elements.size();
   const std::size_t wanted = std::min<std::size_t>(n, 2000);

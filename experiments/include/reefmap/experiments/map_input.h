@@ -61,8 +61,11 @@ struct MapInput {
 // map whose median distance to the scene exceeds options.max_median_distance_m — with the
 // transform that would bring it closer, when one of CheckMapFrame's does. A transform that
 // brings a map within the limit 4× closer is a warning.
+// `truth`: the sequence's ground-truth surface when the caller has it (the frame check then
+// uses its mesh query instead of reading scene.ply again).
 MapInput LoadMapInput(const std::filesystem::path& file, const SequenceInfo& info,
-                      const EvaluationOptions& scoring, const MapInputOptions& options);
+                      const EvaluationOptions& scoring, const MapInputOptions& options,
+                      const GroundTruthSurface* truth = nullptr);
 
 // Reads a TUM trajectory of another system (T_W_C per line, as groundtruth.txt; a SLAM
 // system's keyframe trajectory is one too) and pairs it with the sequence's ground truth as

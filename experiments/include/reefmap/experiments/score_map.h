@@ -17,6 +17,8 @@
 #include "reefmap/core/mapping/mapper.h"
 #include "reefmap/datasets/io/tum_files.h"
 #include "reefmap/datasets/sequence_reader.h"
+#include "reefmap/eval/geometry/ground_truth_surface.h"
+#include "reefmap/eval/geometry/mesh_distance.h"
 #include "reefmap/eval/report/metrics_report.h"
 
 namespace reefmap {
@@ -42,9 +44,16 @@ struct TrajectoryEstimate {
 // Returns warnings: with SE(3) alignment, a trajectory that Sim(3) fits far better (its scale
 // is off: a monocular system or other units). Throws InputError for an invalid evaluation block,
 // a missing observed surface or a trajectory without associated poses.
+// `truth`: the sequence's ground-truth surface when the caller has loaded it already
+// (LoadGroundTruthSurface); null loads it here when a map metric is wanted.
 std::vector<std::string> ScoreMap(const MapCloud& cloud, const TrajectoryEstimate& trajectory,
                                   const std::filesystem::path& sequence, const SequenceInfo& info,
-                                  const ScoringRequest& request, MetricsReport* report);
+                                  const ScoringRequest& request, MetricsReport* report,
+                                  const GroundTruthSurface* truth = nullptr);
+
+// Whether ScoreMap scores the map itself for `request` on `info` (a scene mesh and one of the
+// geometry, semantics or class_area groups), and so needs the ground-truth surface.
+bool ScoresTheMap(const ScoringRequest& request, const SequenceInfo& info);
 
 // Where a map lies relative to the scene (every scene.ply triangle).
 inline constexpr double kFrameCheckMinDistance_m = 0.05;
@@ -61,6 +70,9 @@ struct MapFrameCheck {
 // the world frame (p_W = T_W_C0 · p), in millimetres instead of metres (p / 1000), with
 // ICL-NUIM's y axis flipped (y → −y), and their combinations. `T_W_C0` absent: the camera-frame
 // ones are skipped. Throws InputError when the scene mesh cannot be read.
+MapFrameCheck CheckMapFrame(const MapCloud& cloud, const MeshDistanceQuery& scene,
+                            const std::optional<SE3d>& T_W_C0);
+// The same against the scene mesh file (read here).
 MapFrameCheck CheckMapFrame(const MapCloud& cloud, const std::filesystem::path& scene_mesh,
                             const std::optional<SE3d>& T_W_C0);
 
