@@ -73,6 +73,15 @@ std::vector<fs::path> StagingFolders(const fs::path& root) {
 }
 
 bool AnyStagingUnder(const fs::path& root) { return !StagingFolders(root).empty(); }
+// A staging folder that holds its (locked) marker: work under way. Between creating a staging
+// folder and its marker there are a few microseconds in which a SIGKILL leaves an empty folder
+// that only ten minutes' age marks as stale (staged_folder.h); the kill points wait past them.
+bool AnyStagingWithMarkerUnder(const fs::path& root) {
+  for (const fs::path& folder : StagingFolders(root)) {
+    if (fs::exists(folder / kOutputMarkerFile)) return true;
+  }
+  return false;
+}
 
 std::vector<fs::path> CompleteRuns(const fs::path& root) {
   std::vector<fs::path> out;
@@ -138,10 +147,11 @@ TEST(RunStore, KillNineAtSeveralPointsThenResumeReproducesEveryResult) {
     std::function<bool()> reached;
   };
   const std::vector<KillPoint> points = {
-      {"while the dataset renders", [&] { return AnyStagingUnder(runs / ".cache"); }},
-      {"while a run maps", [&] { return AnyStagingUnder(runs / "store"); }},
+      {"while the dataset renders", [&] { return AnyStagingWithMarkerUnder(runs / ".cache"); }},
+      {"while a run maps", [&] { return AnyStagingWithMarkerUnder(runs / "store"); }},
       {"after a run completed", [&] { return CompleteRuns(runs).size() >= 1; }},
-      {"while the next run maps", [&] { return CompleteRuns(runs).size() >= 1 && AnyStagingUnder(runs / "store"); }},
+      {"while the next run maps",
+       [&] { return CompleteRuns(runs).size() >= 1 && AnyStagingWithMarkerUnder(runs / "store"); }},
   };
   int killed = 0;
   for (const KillPoint& point : points) {

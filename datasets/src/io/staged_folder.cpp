@@ -118,10 +118,12 @@ StagedFolder::StagedFolder(const fs::path& final_path, bool overwrite)
                      (ec ? ec.message() : std::string("it exists")));
   }
   try {
-    WriteOutputMarker(staging_);
+    // Lock the marker as it is created, then write it: a marker nobody holds means a dead
+    // process (IsStale), so it must never sit unlocked while this one writes it.
     std::optional<FileLock> lock = FileLock::TryAcquire(staging_ / kOutputMarkerFile);
     if (!lock) throw InputError(staging_.string() + ": staging folder locked by another process");
     lock_ = std::move(*lock);
+    WriteOutputMarker(staging_);
   } catch (...) {
     fs::remove_all(staging_, ec);
     throw;
