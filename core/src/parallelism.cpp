@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <deque>
+#include <exception>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -70,13 +71,27 @@ struct Job {
   bool withdrawn = false;  // the caller has no chunks left and waits for helpers_active == 0
   std::int64_t helper_cpu_ns = 0;
   std::condition_variable helpers_done;
+  // The first exception a chunk threw (on any thread); the caller rethrows it once every helper
+  // has left the job, since the body lives on the caller's stack.
+  std::mutex error_mutex;
+  std::exception_ptr error;
 
-  // Runs chunks until none is left.
+  // Runs chunks until none is left, or until a chunk throws: then no further chunk starts on any
+  // thread (chunks already running finish) and the exception is kept for the caller.
   void RunChunks() {
     for (;;) {
       const std::int64_t b = next.fetch_add(grain, std::memory_order_relaxed);
       if (b >= end) return;
-      fn(body, static_cast<int>(b), static_cast<int>(std::min<std::int64_t>(end, b + grain)));
+      try {
+        fn(body, static_cast<int>(b), static_cast<int>(std::min<std::int64_t>(end, b + grain)));
+      } catch (...) {
+        {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (!error) error = std::current_exception();
+        }
+        next.store(end, std::memory_order_relaxed);
+        return;
+      }
     }
   }
 };
@@ -133,6 +148,8 @@ class Pool {
       job->helpers_done.wait(lock, [job] { return job->helpers_active == 0; });
     }
     t_helper_cpu_ns += job->helper_cpu_ns;
+    lock.unlock();
+    if (job->error) std::rethrow_exception(job->error);
   }
 
  private:

@@ -2,7 +2,9 @@
 #include <cmath>
 #include <cstdint>
 #include <mutex>
+#include <new>
 #include <set>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -118,6 +120,77 @@ TEST(ParallelFor, ConcurrentAndNestedLoopsComplete) {
   for (auto& t : callers) t.join();
   for (int c = 0; c < kCallers; ++c) {
     for (const auto& v : visits[c]) ASSERT_EQ(v.load(), 20);
+  }
+}
+
+// An exception thrown by the body on a helper thread reaches the caller (it used to end the
+// process: an exception leaving a std::thread calls std::terminate), and the pool keeps working.
+TEST(ParallelFor, ExceptionOnAHelperReachesTheCaller) {
+  const std::thread::id caller = std::this_thread::get_id();
+  bool helper_threw = false;
+  for (int attempt = 0; attempt < 50 && !helper_threw; ++attempt) {
+    std::atomic<bool> thrown{false};
+    bool caught = false;
+    try {
+      ParallelFor(0, 64, 1, 2, [&](int) {
+        volatile double x = 0.0;
+        for (int k = 0; k < 20000; ++k) x += std::sqrt(static_cast<double>(k));
+        if (std::this_thread::get_id() != caller) {
+          thrown = true;
+          throw std::bad_alloc();
+        }
+      });
+    } catch (const std::bad_alloc&) {
+      caught = true;
+    }
+    // Thrown exactly when a helper ran a chunk; never swallowed, never invented.
+    ASSERT_EQ(caught, thrown.load()) << "attempt " << attempt;
+    helper_threw = caught;
+  }
+  EXPECT_TRUE(helper_threw) << "no helper took part in 50 loops of 64 chunks";
+  std::vector<std::atomic<int>> visits(1000);
+  ParallelFor(0, 1000, 3, 2, [&](int i) { ++visits[i]; });
+  for (const auto& v : visits) ASSERT_EQ(v.load(), 1);
+}
+
+// After a chunk throws, no further chunk starts on any thread: when a helper throws, the caller
+// stops at its next chunk instead of running the rest of a long loop. On one thread the body's
+// exception propagates directly.
+TEST(ParallelFor, ThrowStopsHandingOutChunks) {
+  std::atomic<int> visited{0};
+  EXPECT_THROW(ParallelFor(0, 10000, 1, 1,
+                           [&](int i) {
+                             ++visited;
+                             if (i == 3) throw std::runtime_error("fourth index");
+                           }),
+               std::runtime_error);
+  EXPECT_EQ(visited.load(), 4);
+
+  const std::thread::id caller = std::this_thread::get_id();
+  for (int threads : {2, 4}) {
+    bool helper_threw = false;
+    for (int attempt = 0; attempt < 50 && !helper_threw; ++attempt) {
+      std::atomic<int> visits{0};
+      std::atomic<int> visits_at_throw{-1};
+      try {
+        ParallelFor(0, 10000, 1, threads, [&](int) {
+          ++visits;
+          volatile double x = 0.0;
+          for (int k = 0; k < 2000; ++k) x += std::sqrt(static_cast<double>(k));
+          if (std::this_thread::get_id() != caller) {
+            int expected = -1;
+            if (visits_at_throw.compare_exchange_strong(expected, visits.load())) {
+              throw std::runtime_error("helper");
+            }
+          }
+        });
+      } catch (const std::runtime_error&) {
+        helper_threw = true;
+        // Only the chunks already running on each thread when the helper threw.
+        EXPECT_LE(visits.load() - visits_at_throw.load(), 2 * threads) << threads << " threads";
+      }
+    }
+    EXPECT_TRUE(helper_threw) << "no helper took part in 50 loops, " << threads << " threads";
   }
 }
 

@@ -51,8 +51,10 @@ void RunParallel(int begin, int end, int grain, int num_threads, ChunkFn fn, con
 
 // Calls body(chunk_begin, chunk_end) for consecutive chunks of `grain` indices (the last one may
 // be shorter) covering [begin, end), on up to `num_threads` threads (0 = MaxThreadsForThisThread();
-// 1 runs on the calling thread only). Returns when every chunk is done. Exceptions must not
-// leave the body.
+// 1 runs on the calling thread only). Returns when every chunk is done. When the body throws
+// (std::bad_alloc in a large map, say), no further chunk starts, the chunks already running on
+// other threads finish, and the first exception is rethrown on the calling thread; which indices
+// were processed before it is then unspecified.
 template <typename Body>
 void ParallelForChunks(int begin, int end, int grain, int num_threads, const Body& body) {
   if (end <= begin) return;
