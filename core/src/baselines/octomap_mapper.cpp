@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "reefmap/core/baselines/internal/octomap_scan_insertion.h"
 #include "reefmap/core/resource_limits.h"
 #include <string>
 #include <vector>
@@ -140,8 +141,9 @@ IntegrateResult OctoMapMapper::Integrate(const Frame& frame) {
 
   if (cloud.size() > 0) {
     const octomap::point3d origin(float(t_W_C.x()), float(t_W_C.y()), float(t_W_C.z()));
-    tree_->insertPointCloud(cloud, origin, options_.max_range_m, /*lazy_eval=*/false,
-                            options_.discretize);
+    // insertPointCloud's update, on reefmap's pool instead of octomap's OpenMP region.
+    octomap_internal::InsertScan(tree_.get(), cloud, origin, options_.max_range_m,
+                                 options_.discretize);
   }
   result.timings.Add("ray_insertion", watch.Lap());
 
