@@ -9,6 +9,7 @@
 
 #include "commands/commands.h"
 #include "reefmap/datasets/io/output_path.h"
+#include "reefmap/experiments/interrupt.h"
 #include "reefmap/experiments/limits.h"
 #include "reefmap/experiments/simulate/simulate.h"
 
@@ -27,6 +28,7 @@ struct SimulateArgs {
 
 int RunSimulate(const SimulateArgs& a) {
   SetLimitsFromCommandLine(a.limits);
+  InstallInterruptHandlers();
   ProtectInputPath(a.mission);
   const MissionConfig config = LoadMissionConfig(a.mission, a.seed);
   SimulateOptions options;

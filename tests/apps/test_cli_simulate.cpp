@@ -1,8 +1,13 @@
 // `reefmap simulate`: a short terrain-following flight with a recorded sequence, and exit codes.
 
+#include <csignal>
+#include <string>
+
 #include <gtest/gtest.h>
 
+#include "reefmap/datasets/io/staged_folder.h"
 #include "support/expect_error.h"
+#include "support/process.h"
 #include "support/temp_dir.h"
 
 namespace reefmap {
@@ -10,6 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::ExpectContains;
+using testing::CliOptions;
+using testing::CliProcess;
 using testing::RunCli;
 using testing::TempDir;
 using testing::WriteTextFile;
@@ -59,6 +66,40 @@ TEST(CliSimulate, FliesRecordsASequenceThatInfoReadsAndReportsMetrics) {
       << out;
   EXPECT_FALSE(fs::exists(dir / "out" / "sequence"));
   ExpectContains(testing::ReadTextFile(dir / "out" / "config.resolved.yaml"), "seed: 5");
+}
+
+// Whether `dir` holds a staging folder (an output under way, or one left behind).
+bool HasStagingFolder(const fs::path& dir) {
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.is_directory() && IsStagingFolderName(entry.path().filename().string())) return true;
+  }
+  return false;
+}
+
+// Ctrl-C and SIGTERM stop a mission between control steps: exit 130 with the step named, no
+// output folder and no staging folder left (the mission would fly for half an hour).
+TEST(CliSimulate, StopSignalEndsTheMissionAndLeavesNoOutput) {
+  for (const int signal_number : {SIGINT, SIGTERM}) {
+    SCOPED_TRACE(signal_number == SIGINT ? "SIGINT" : "SIGTERM");
+    TempDir dir;
+    std::string mission = kMission;
+    mission.replace(mission.find("duration_s: 12.0"), 16, "duration_s: 1900.0");
+    WriteTextFile(dir / "long.yaml", mission);
+    CliOptions options;
+    options.env = {"REEFMAP_STOP_GRACE_S=600"};  // the stop must come from the step check
+    CliProcess process({"simulate", (dir / "long.yaml").string(), "--out", (dir / "out").string(),
+                        "--quiet", "--no-sequence"},
+                       dir / "log.txt", options);
+    // The staging folder exists from the start of the mission (the scene is built first).
+    ASSERT_TRUE(testing::WaitFor([&] { return HasStagingFolder(dir.path()) || !process.Running(); },
+                                 600.0));
+    ASSERT_TRUE(process.Running()) << testing::ReadTextFile(dir / "log.txt");
+    process.Signal(signal_number);
+    EXPECT_EQ(process.Wait(), 130) << testing::ReadTextFile(dir / "log.txt");
+    ExpectContains(testing::ReadTextFile(dir / "log.txt"), "stopped: interrupted at control step");
+    EXPECT_FALSE(fs::exists(dir / "out"));
+    EXPECT_FALSE(HasStagingFolder(dir.path()));
+  }
 }
 
 TEST(CliSimulate, BadMissionsExitOneAndUsageErrorsTwo) {

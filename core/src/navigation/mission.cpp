@@ -96,6 +96,7 @@ DiverMissionResult RunDiverMission(const DiverMissionOptions& options,
   std::size_t visible = 0, tracked = 0;
 
   for (std::size_t k = 0; k < steps; ++k) {
+    if (options.before_step) options.before_step(k);
     DiverMissionSample s;
     s.t_s = static_cast<double>(k) * options.dt_s;
     const DiverState diver = path.At(s.t_s, terrain);

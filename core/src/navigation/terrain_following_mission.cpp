@@ -75,6 +75,7 @@ TerrainFollowingResult RunTerrainFollowingMission(const TerrainFollowingMissionO
   std::vector<double> times;
   times.reserve(steps);
   for (std::size_t k = 0; k < steps; ++k) {
+    if (options.before_step) options.before_step(k);
     TerrainFollowingSample s;
     s.t_s = static_cast<double>(k) * options.control_period_s;
     if (options.use_elevation_map) {

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -18,6 +19,7 @@
 #include "reefmap/eval/plot/plot.h"
 #include "reefmap/experiments/generate/generate_sequence.h"
 #include "reefmap/experiments/generate/generator_spec.h"
+#include "reefmap/experiments/interrupt.h"
 
 namespace reefmap {
 namespace {
@@ -27,6 +29,14 @@ using Clock = std::chrono::steady_clock;
 
 double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Before every control step: stop with InterruptedError when the user asked to (the staged
+// output folder is removed as it unwinds).
+std::function<void(std::size_t)> StopCheck(const MissionConfig& c) {
+  return [name = c.name](std::size_t step) {
+    ThrowIfInterrupted("at control step " + std::to_string(step) + " of mission " + name);
+  };
 }
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -146,7 +156,8 @@ void RunDiver(const MissionConfig& c, const fs::path& dir, SimulateSummary* summ
   RenderedMissionSensors sensors(scene.mesh, &diver.mesh, c.sensors, c.seed);
   summary->scene_build_s = SecondsSince(build_start);
   std::mt19937_64 rng(c.seed * 0x9E3779B97F4A7C15ull + 1);
-  const DiverMissionOptions& o = c.diver_mission;
+  DiverMissionOptions o = c.diver_mission;
+  o.before_step = StopCheck(c);
   const auto start = Clock::now();
   const DiverMissionResult r = RunDiverMission(o, sensors.Terrain(), &sensors, &rng);
   RecordLoop(start, r.samples.size(), o.dt_s, sensors, summary);
@@ -290,7 +301,8 @@ void RunTerrain(const MissionConfig& c, const fs::path& dir, SimulateSummary* su
   const Scene scene = BuildScene(c.scene, c.seed);
   RenderedMissionSensors sensors(scene.mesh, nullptr, c.sensors, c.seed);
   summary->scene_build_s = SecondsSince(build_start);
-  const TerrainFollowingMissionOptions& o = c.terrain_mission;
+  TerrainFollowingMissionOptions o = c.terrain_mission;
+  o.before_step = StopCheck(c);
   const auto start = Clock::now();
   const TerrainFollowingResult r = RunTerrainFollowingMission(o, sensors.Terrain(), &sensors);
   RecordLoop(start, r.samples.size(), o.control_period_s, sensors, summary);

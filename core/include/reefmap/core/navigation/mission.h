@@ -8,6 +8,7 @@
 // Sensors come through MissionSensors, so rendered cameras can replace the analytic ones.
 // The result is a time series plus metrics; nothing is printed or written.
 
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -29,6 +30,10 @@ namespace reefmap {
 
 struct DiverMissionOptions {
   double dt_s = 0.05;             // control period, seconds (20 Hz, as the thesis' filter)
+  // Called with the step's index before every control step; may throw to stop the mission
+  // (`reefmap simulate` stops there on Ctrl-C / SIGTERM). Not part of the mission's
+  // configuration.
+  std::function<void(std::size_t step)> before_step;
   double duration_s = 120.0;      // simulated time, seconds
   double metrics_start_s = 20.0;  // metrics ignore the initial descent before this time, seconds
   Eigen::Vector3d robot_start_W{-3.0, 0.0, -2.0};  // initial position, world (z up), metres

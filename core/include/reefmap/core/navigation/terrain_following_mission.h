@@ -7,6 +7,7 @@
 // model of eq. 2.2, integrated with RK4 sub-steps until the next control period.
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "reefmap/core/geometry/se3.h"
@@ -21,6 +22,9 @@ namespace reefmap {
 struct TerrainFollowingMissionOptions {
   double duration_s = 40.0;       // simulated time, seconds
   double control_period_s = 0.1;  // NMPC solved every this, seconds (= nmpc.step_s)
+  // Called with the step's index before every control step; may throw to stop the mission
+  // (`reefmap simulate` stops there on Ctrl-C / SIGTERM). Not part of the configuration.
+  std::function<void(std::size_t step)> before_step;
   double metrics_start_s = 5.0;   // metrics ignore the initial climb to the clearance, seconds
   Eigen::Vector3d start_W{0.0, 0.0, 5.0};  // initial position, world z up, metres (at rest, level)
   bool use_elevation_map = true;           // false: reference from the true terrain (perfect map)
