@@ -614,7 +614,8 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
     return true;
   };
   auto worker = [&] {
-    // Each concurrent run gets its share of the cores; dynamic teams absorb other load.
+    // Each concurrent run gets its share of the cores; a parallel loop never waits for a helper
+    // that another process holds (core/parallelism.h).
     ConfigureParallelismForThisThread(ThreadsPerJob(jobs));
     for (std::size_t i = next++; i < pending.size(); i = next++) {
       if (InterruptRequested()) break;
