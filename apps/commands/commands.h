@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "reefmap/core/enum_names.h"
+
 namespace reefmap::cli {
 
 // Exit codes shared by every verb.
@@ -17,6 +19,15 @@ inline constexpr int kExitInterrupted = 130;  // Ctrl-C / SIGTERM: stopped after
 // The repeatable `--limit name=value` option of every verb that can run long (limits.h); the
 // verb calls SetLimitsFromCommandLine(*settings) before it starts.
 void AddLimitOption(CLI::App* cmd, std::vector<std::string>* settings);
+
+// The choices of an option that names an enum value (CLI::IsMember(EnumChoices<E>())): every
+// name of E's table (enum_names.h), so the list cannot drift from what ParseEnum accepts.
+template <typename E>
+std::vector<std::string> EnumChoices() {
+  std::vector<std::string> names;
+  for (const EnumNameEntry<E>& entry : EnumNames<E>::kTable) names.push_back(entry.name);
+  return names;
+}
 
 // Each Register* adds one subcommand; its callback stores the verb's exit code in *exit_code.
 void RegisterInfoCommand(CLI::App& app, int* exit_code);

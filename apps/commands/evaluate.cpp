@@ -8,14 +8,13 @@
 #include <iostream>
 #include <memory>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "commands/commands.h"
 #include "reefmap/datasets/io/output_path.h"
 #include "reefmap/datasets/io/staged_folder.h"
-#include "reefmap/datasets/io/yaml_load.h"
 #include "reefmap/datasets/sequence_reader.h"
+#include "reefmap/experiments/command_line_config.h"
 #include "reefmap/experiments/experiment_config.h"
 #include "reefmap/experiments/map_input.h"
 
@@ -40,54 +39,6 @@ struct EvaluateArgs {
   double max_median_distance_m = 0.5;
   bool overwrite = false;
 };
-
-// The scoring of --config: an evaluation block (optionally under `evaluation:`), or a run's
-// config.resolved.yaml, whose evaluation, metrics and seed reproduce that run's scoring.
-ScoringRequest ReadScoring(const EvaluateArgs& a, bool seed_given) {
-  ScoringRequest request;
-  request.metrics = {"geometry", "semantics", "class_area", "trajectory"};
-  request.seed = a.seed;
-  if (!a.config.empty()) {
-    YAML::Node root = LoadYamlFileStrict(a.config);
-    request.evaluation_source = a.config;
-    if (root.IsMap() && root["experiment"] && root["method"]) {  // a run's resolved config
-      request.evaluation = root["evaluation"];
-      // A scalar's value, or an error naming the file, line and key.
-      const auto read = [&](const YAML::Node& node, const char* what, auto* value) {
-        try {
-          if (!node.IsScalar()) throw YAML::BadConversion(node.Mark());
-          *value = node.as<std::remove_pointer_t<decltype(value)>>();
-        } catch (const YAML::Exception&) {
-          throw InputError(a.config + ":" + std::to_string(node.Mark().line + 1) + ": expected " +
-                           what);
-        }
-      };
-      if (const YAML::Node m = root["metrics"]; m && m.IsSequence()) {
-        request.metrics.clear();
-        for (const auto& g : m) read(g, "metrics: a list of metric group names", &request.metrics.emplace_back());
-      }
-      if (!seed_given && root["seed"]) read(root["seed"], "seed: a non-negative integer", &request.seed);
-    } else if (root.IsMap() && root["evaluation"]) {
-      if (root.size() != 1) {
-        throw InputError(a.config + ": expected an evaluation block, or only the key 'evaluation'");
-      }
-      request.evaluation = root["evaluation"];
-    } else {
-      request.evaluation = root;
-    }
-  }
-  if (!a.metrics.empty()) request.metrics = a.metrics;
-  if (!a.alignment.empty()) {
-    YAML::Node block = request.evaluation && request.evaluation.IsMap() ? YAML::Clone(request.evaluation)
-                                                                        : YAML::Node(YAML::NodeType::Map);
-    block["trajectory"]["alignment"] = a.alignment;
-    request.evaluation = block;
-  }
-  YAML::Node resolved;
-  ReadEvaluationOptions(request.evaluation, request.evaluation_source, &resolved);  // errors now
-  request.evaluation = resolved;
-  return request;
-}
 
 void PrintSummary(const MetricsReport& r) {
   const InputReport& in = *r.input;
@@ -140,7 +91,8 @@ int RunEvaluate(const EvaluateArgs& a, bool seed_given) {
   for (const std::string* input : {&a.sequence, &a.map, &a.trajectory, &a.config, &a.class_map}) {
     if (!input->empty()) ProtectInputPath(*input);
   }
-  const ScoringRequest request = ReadScoring(a, seed_given);
+  const ScoringRequest request =
+      ReadScoringRequest({a.config, a.metrics, a.seed, seed_given, a.alignment});
   SequenceReadOptions read_options;
   ParseEnum(a.format, &read_options.format).ThrowIfError();
   read_options.camera_preset = a.camera;
@@ -204,7 +156,7 @@ void RegisterEvaluateCommand(CLI::App& app, int* exit_code) {
                   "YAML evaluation block (or a run's config.resolved.yaml: its evaluation, metrics, seed)");
   cmd->add_option("--out", a->out, "Output folder (written atomically)")->required();
   cmd->add_option("--format", a->format, "Sequence folder layout")
-      ->check(CLI::IsMember({"auto", "reefmap", "tum", "icl"}))
+      ->check(CLI::IsMember(EnumChoices<SequenceFormat>()))
       ->capture_default_str();
   cmd->add_option("--camera", a->camera, "Camera preset or file overriding the intrinsics");
   cmd->add_option("--label-field", a->label_field,
@@ -214,14 +166,14 @@ void RegisterEvaluateCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--ignore-unmapped-ids", a->ignore_unmapped_ids,
                 "Label ids the class map (or class list) does not name become unknown instead of an error");
   cmd->add_option("--metrics", a->metrics, "Metric groups (default: geometry semantics class_area trajectory)")
-      ->check(CLI::IsMember({"geometry", "semantics", "class_area", "trajectory"}));
+      ->check(CLI::IsMember(ScoredMetricGroups()));
   auto* seed = cmd->add_option("--seed", a->seed, "Seed of the surface samples (a run's seed reproduces its scores)")
                    ->capture_default_str();
   cmd->add_option("--time-offset", a->time_offset_s,
                   "Seconds added to the trajectory's stamps (evaluate_ate.py --offset)")
       ->capture_default_str();
   cmd->add_option("--alignment", a->alignment, "ATE alignment, overriding the config's")
-      ->check(CLI::IsMember({"se3", "sim3", "none"}));
+      ->check(CLI::IsMember(EnumChoices<TrajectoryAlignment>()));
   cmd->add_option("--max-median-distance", a->max_median_distance_m,
                   "Refuse a map whose median distance to the scene exceeds this, metres (0: no limit)")
       ->capture_default_str();

@@ -11,7 +11,7 @@
 #include "commands/commands.h"
 #include "reefmap/core/status.h"
 #include "reefmap/datasets/io/output_path.h"
-#include "reefmap/datasets/io/yaml_load.h"
+#include "reefmap/experiments/command_line_config.h"
 #include "reefmap/experiments/interrupt.h"
 #include "reefmap/experiments/limits.h"
 #include "reefmap/experiments/generate/generate_sequence.h"
@@ -29,24 +29,11 @@ struct GenerateArgs {
   std::vector<std::string> limits;
 };
 
-// "--set depth_noise.preset=none" → overrides["depth_noise.preset"] = none (value parsed as YAML).
-YAML::Node ParseOverrides(const std::vector<std::string>& sets) {
-  YAML::Node overrides(YAML::NodeType::Map);
-  for (const std::string& s : sets) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw InputError("--set '" + s + "' must have the form key=value (e.g. depth_noise.preset=none)");
-    }
-    overrides[s.substr(0, eq)] = ParseYamlStrict(s.substr(eq + 1), "--set '" + s + "'");
-  }
-  return overrides;
-}
-
 int RunGenerate(const GenerateArgs& a) {
   SetLimitsFromCommandLine(a.limits);
   InstallInterruptHandlers();
   ProtectInputPath(a.spec);
-  const GeneratorSpec spec = LoadGeneratorSpec(a.spec, ParseOverrides(a.sets), a.seed);
+  const GeneratorSpec spec = LoadGeneratorSpec(a.spec, ReadSpecOverrides(a.sets), a.seed);
   GenerateOptions options;
   options.overwrite = a.overwrite;
   options.show_progress = !a.quiet;

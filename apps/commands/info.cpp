@@ -88,10 +88,10 @@ void RegisterInfoCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("folder", args->folder, "Sequence folder (reefmap, TUM RGB-D or ICL-NUIM)")
       ->required();
   cmd->add_option("--format", args->format, "Folder layout")
-      ->check(CLI::IsMember({"auto", "reefmap", "tum", "icl"}))
+      ->check(CLI::IsMember(EnumChoices<SequenceFormat>()))
       ->capture_default_str();
   cmd->add_option("--pose-source", args->pose_source, "Trajectory giving T_W_C")
-      ->check(CLI::IsMember({"groundtruth", "odometry"}))
+      ->check(CLI::IsMember(EnumChoices<PoseSource>()))
       ->capture_default_str();
   cmd->add_option("--camera", args->camera,
                   "Camera preset name (third_party_configs/cameras) or file overriding the "

@@ -11,9 +11,9 @@
 #include "reefmap/core/parallelism.h"
 #include "reefmap/datasets/io/output_path.h"
 #include "reefmap/datasets/io/staged_folder.h"
-#include "reefmap/datasets/io/yaml_load.h"
 #include "reefmap/datasets/sequence_reader.h"
 #include "reefmap/eval/runtime/runtime_metrics.h"
+#include "reefmap/experiments/command_line_config.h"
 #include "reefmap/experiments/experiment_config.h"
 #include "reefmap/experiments/interrupt.h"
 #include "reefmap/experiments/limits.h"
@@ -46,38 +46,6 @@ struct MapArgs {
   std::vector<std::string> limits;
 };
 
-// The method block: {options: …, semantics: …} from --config, then --set key=value overrides
-// with dotted keys (e.g. options.superpixels.grid_size_px=6).
-YAML::Node MethodBlock(const MapArgs& a) {
-  YAML::Node block(YAML::NodeType::Map);
-  if (!a.config.empty()) {
-    if (!std::filesystem::is_regular_file(a.config)) throw InputError(a.config + ": file not found");
-    block = LoadYamlFileStrict(a.config);
-    if (block.IsNull()) block = YAML::Node(YAML::NodeType::Map);
-    if (!block.IsMap()) throw InputError(a.config + ": expected a mapping with options/semantics");
-    for (const auto& kv : block) {
-      const std::string key = kv.first.as<std::string>();
-      if (key != "options" && key != "semantics" && key != "segmentation") {
-        throw InputError(a.config + ":" + std::to_string(kv.first.Mark().line + 1) +
-                         ": unknown key '" + key + "' (allowed: options, semantics, segmentation)");
-      }
-    }
-  }
-  for (const std::string& kv : a.set) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw InputError("--set '" + kv + "': expected key=value (e.g. options.voxel_size_m=0.02)");
-    }
-    const std::string key = kv.substr(0, eq);
-    if (key.rfind("options.", 0) != 0 && key.rfind("semantics.", 0) != 0 &&
-        key.rfind("segmentation.", 0) != 0) {
-      throw InputError("--set '" + kv + "': key must start with options., semantics. or segmentation.");
-    }
-    SetDotted(block, key, ParseYamlStrict(kv.substr(eq + 1), "--set " + key));
-  }
-  return block;
-}
-
 int RunMap(const MapArgs& a) {
   SetLimitsFromCommandLine(a.limits);
   InstallInterruptHandlers();
@@ -100,7 +68,7 @@ int RunMap(const MapArgs& a) {
                      " needs classes, but " + geometry_only);
   }
 
-  const YAML::Node block = MethodBlock(a);
+  const YAML::Node block = ReadMethodBlock(a.config, a.set);
   const OptionsSource source{std::filesystem::path(a.config.empty() ? std::string("--set") : a.config), ""};
   CreatedMapper created = CreateMapper(a.method, block["options"], block["semantics"], source,
                                        MapperContext{info.camera, info.classes, a.seed});
@@ -194,10 +162,10 @@ void RegisterMapCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--set", a->set, "Override, e.g. --set options.voxel_size_m=0.02");
   cmd->add_option("--out", a->out, "Output folder (written atomically)")->required();
   cmd->add_option("--format", a->format, "Folder layout")
-      ->check(CLI::IsMember({"auto", "reefmap", "tum", "icl"}))
+      ->check(CLI::IsMember(EnumChoices<SequenceFormat>()))
       ->capture_default_str();
   cmd->add_option("--pose-source", a->pose_source, "Trajectory giving T_W_C")
-      ->check(CLI::IsMember({"groundtruth", "odometry"}))
+      ->check(CLI::IsMember(EnumChoices<PoseSource>()))
       ->capture_default_str();
   cmd->add_option("--camera", a->camera, "Camera preset or file overriding the intrinsics");
   cmd->add_option("--max-frames", a->max_frames, "Stop after N frames (0 = all)")
@@ -209,7 +177,7 @@ void RegisterMapCommand(CLI::App& app, int* exit_code) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--colour-by", a->colour_by, "Colours in the exported map")
-      ->check(CLI::IsMember({"rgb", "label", "confidence", "entropy"}))
+      ->check(CLI::IsMember(EnumChoices<ColourBy>()))
       ->capture_default_str();
   cmd->add_flag("--per-class", a->per_class, "Also write classes/<name>.ply per fused class");
   cmd->add_flag("--overwrite", a->overwrite,

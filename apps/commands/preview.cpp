@@ -103,7 +103,7 @@ void RegisterPreviewCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--out", args->out, "Output PNG")->required();
   cmd->add_flag("--overwrite", args->overwrite, "Replace an existing output file");
   cmd->add_option("--format", args->format, "Folder layout")
-      ->check(CLI::IsMember({"auto", "reefmap", "tum", "icl"}))
+      ->check(CLI::IsMember(EnumChoices<SequenceFormat>()))
       ->capture_default_str();
   cmd->add_option("--min-depth", args->sheet.min_depth_m, "Depth of the first colour, m (0 with "
                   "--max-depth 0: the frame's range)");
@@ -112,11 +112,13 @@ void RegisterPreviewCommand(CLI::App& app, int* exit_code) {
                   "One figure instead of the sheet: superpixels (SLIC boundaries over the image, "
                   "thesis Fig. 4.1), mask (binary mask of --class, Fig. 4.2), segmented (labels in "
                   "class colours, Fig. 4.4), rgb")
-      ->check(CLI::IsMember({"rgb", "superpixels", "mask", "segmented"}));
+      ->check(CLI::IsMember(EnumChoices<FramePanel>()));
   cmd->add_option("--segmentation", args->segmentation,
                   "Labels of mask/segmented: colour_threshold (the thesis' HSV threshold, with "
                   "--class and --background-class), sequence or ground_truth")
-      ->check(CLI::IsMember({"colour_threshold", "sequence", "ground_truth"}))
+      ->check(CLI::IsMember(std::vector<std::string>{EnumName(SegmentationSource::kColourThreshold),
+                                                   EnumName(SegmentationSource::kSequence),
+                                                   EnumName(SegmentationSource::kGroundTruth)}))
       ->capture_default_str();
   cmd->add_option("--class", args->object_class, "Class of interest (mask; colour threshold)");
   cmd->add_option("--background-class", args->background_class,

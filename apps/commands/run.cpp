@@ -173,7 +173,7 @@ void RegisterRunCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--shard", a->shard, "Run shard i of N (e.g. a Slurm array index), as i/N")
       ->capture_default_str();
   cmd->add_option("--format", a->format, "Table format")
-      ->check(CLI::IsMember({"md", "tex", "csv"}))
+      ->check(CLI::IsMember(EnumChoices<TableFormat>()))
       ->capture_default_str();
   cmd->add_flag("--replace-changed", a->replace_changed,
                 "Re-run complete runs whose resolved config changed (default: refuse)");
@@ -193,7 +193,11 @@ void RegisterTableCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--format", a->format,
                   "md, tex, csv, or macros: every cell as a LaTeX macro for sentences "
                   "(\\reefmapvalue{name}{dataset/method}{column})")
-      ->check(CLI::IsMember({"md", "tex", "csv", "macros"}))
+      ->check(CLI::IsMember([] {
+        std::vector<std::string> formats = EnumChoices<TableFormat>();
+        formats.push_back("macros");
+        return formats;
+      }()))
       ->capture_default_str();
   cmd->add_option("--out", a->out, "Write to this file (atomically) instead of stdout");
   cmd->add_option("--config", a->config,

@@ -3,7 +3,7 @@
 #include "reefmap/core/status.h"
 #include "reefmap/experiments/options_binding.h"
 #include "options/option_bindings.h"
-#include "yaml_where.h"
+#include "reefmap/datasets/io/yaml_load.h"
 
 namespace reefmap {
 namespace {
@@ -60,7 +60,6 @@ EvaluationOptions ReadEvaluationOptions(const YAML::Node& block, const std::file
   const auto sub = [&](const char* key) {
     return block && block.IsMap() ? block[key] : YAML::Node();
   };
-  using yaml_where::ThrowIfInvalid;
   ThrowIfInvalid(o.geometry.Validate(), file, sub("geometry"), "evaluation.geometry.");
   ThrowIfInvalid(o.semantics.Validate(), file, sub("semantics"), "evaluation.semantics.");
   ThrowIfInvalid(o.class_area.Validate(), file, sub("class_area"), "evaluation.class_area.");

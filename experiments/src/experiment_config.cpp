@@ -15,7 +15,6 @@
 #include "reefmap/experiments/limits.h"
 #include "reefmap/experiments/evaluation_options.h"
 #include "reefmap/experiments/generate/generator_spec.h"
-#include "yaml_where.h"
 #include "reefmap/experiments/segmentation_source.h"
 
 namespace reefmap {
@@ -35,18 +34,16 @@ std::vector<std::string> TableColumnNames() {
 
 namespace {
 
-using yaml_where::Where;
 
 constexpr std::size_t kMaxNameLength = 200;  // of one folder name; file systems take 255 bytes
 
 [[noreturn]] void Fail(const fs::path& file, const YAML::Node& node, const std::string& what) {
-  throw InputError(Where(file, node) + ": " + what);
+  throw InputError(YamlWhere(file, node) + ": " + what);
 }
 
-YAML::Node LoadYaml(const fs::path& file) { return LoadYamlFileStrict(file); }
-
 // Resolves YAML merge keys (`<<: *anchor` or `<<: [*a, *b]`) in place: yaml-cpp keeps them as
-// plain keys. Nodes are edited rather than rebuilt so that they keep their line numbers.
+// plain keys. Nodes are edited rather than rebuilt so that they keep their line numbers. Every
+// `<<` key is removed (an empty `<<: []` merges nothing), so key checks never see one.
 void ResolveMerges(YAML::Node node) {
   if (node.IsSequence()) {
     for (YAML::Node item : node) ResolveMerges(item);
@@ -54,15 +51,17 @@ void ResolveMerges(YAML::Node node) {
   }
   if (!node.IsMap()) return;
   std::vector<YAML::Node> bases;
+  bool merges = false;
   for (const auto& kv : node) {
     if (kv.first.as<std::string>() != "<<") continue;
+    merges = true;
     if (kv.second.IsSequence()) {
       for (const auto& b : kv.second) bases.push_back(b);
     } else {
       bases.push_back(kv.second);
     }
   }
-  if (!bases.empty()) {
+  if (merges) {
     node.remove("<<");
     // Copies with plain string keys: yaml-cpp does not find keys that are alias nodes.
     for (const YAML::Node& base : bases) {
@@ -74,18 +73,6 @@ void ResolveMerges(YAML::Node node) {
     }
   }
   for (auto kv : node) ResolveMerges(kv.second);
-}
-
-void CheckKeys(const YAML::Node& map, const std::set<std::string>& allowed, const fs::path& file,
-               const std::string& context) {
-  if (!map.IsMap()) Fail(file, map, context + " must be a mapping");
-  for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
-    if (key == "<<" || allowed.count(key) != 0) continue;
-    std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    Fail(file, kv.first, "unknown key '" + context + key + "' (allowed: " + list + ")");
-  }
 }
 
 template <typename T>
@@ -222,14 +209,14 @@ std::vector<DatasetSpec> ParseDatasets(const YAML::Node& list, const fs::path& f
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node d = list[i];
     const std::string ctx = "datasets[" + std::to_string(i) + "].";
-    CheckKeys(d,
+    CheckYamlKeys(d,
               {"name", "generate", "sequence", "format", "camera", "overrides", "sweep",
                "max_frames", "pose_source", "allow_bad_frames"},
               file, ctx);
     DatasetSpec base;
     if (!d["name"]) Fail(file, d, ctx + "name is required");
     base.name = CheckedName(As<std::string>(d["name"], file, ctx + "name"), file, d["name"], ctx + "name");
-    base.source_where = Where(file, d);
+    base.source_where = YamlWhere(file, d);
     if (d["generate"].IsDefined() == d["sequence"].IsDefined()) {
       Fail(file, d, ctx + "needs exactly one of 'generate' (a generator spec) or 'sequence'");
     }
@@ -336,10 +323,10 @@ MethodSpec ParseExternalMethod(const YAML::Node& m, const fs::path& file, const 
   MethodSpec spec;
   spec.name = CheckedName(As<std::string>(m["name"], file, ctx + "name"), file, m["name"], ctx + "name");
   spec.mapper = "external";
-  spec.source_where = Where(file, m);
+  spec.source_where = YamlWhere(file, m);
   const YAML::Node e = m["external"];
   const std::string ectx = ctx + "external.";
-  CheckKeys(e, {"map", "trajectory", "class_map", "label_field", "ignore_unmapped_ids",
+  CheckYamlKeys(e, {"map", "trajectory", "class_map", "label_field", "ignore_unmapped_ids",
                 "time_offset_s", "max_median_distance_m"},
             file, ectx);
   if (!e["map"]) Fail(file, e, ectx + "map (the map file, e.g. maps/{dataset}/{seed}.ply) is required");
@@ -382,7 +369,7 @@ std::vector<MethodSpec> ParseMethods(const YAML::Node& list, const fs::path& fil
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node m = list[i];
     const std::string ctx = "methods[" + std::to_string(i) + "].";
-    CheckKeys(m, {"name", "mapper", "options", "semantics", "segmentation", "sweep", "external"},
+    CheckYamlKeys(m, {"name", "mapper", "options", "semantics", "segmentation", "sweep", "external"},
               file, ctx);
     if (m["external"]) {
       out.push_back(ParseExternalMethod(m, file, ctx));
@@ -398,7 +385,7 @@ std::vector<MethodSpec> ParseMethods(const YAML::Node& list, const fs::path& fil
     }
     base.name = CheckedName(m["name"] ? As<std::string>(m["name"], file, ctx + "name") : base.mapper,
                             file, m["name"] ? m["name"] : m, ctx + "name");
-    base.source_where = Where(file, m);
+    base.source_where = YamlWhere(file, m);
     YAML::Node block(YAML::NodeType::Map);
     block["options"] = m["options"] ? DeepCopy(m["options"]) : YAML::Node(YAML::NodeType::Map);
     block["semantics"] = m["semantics"] ? DeepCopy(m["semantics"]) : YAML::Node(YAML::NodeType::Map);
@@ -437,7 +424,7 @@ YAML::Node LoadWithIncludes(const fs::path& file, std::set<fs::path>* visiting) 
   if (!visiting->insert(canonical).second) {
     throw InputError(file.string() + ": include cycle");
   }
-  YAML::Node root = LoadYaml(file);
+  YAML::Node root = LoadYamlFileStrict(file);
   ResolveMerges(root);
   if (!root.IsMap()) throw InputError(file.string() + ": expected a mapping at the top level");
   YAML::Node merged(YAML::NodeType::Map);
@@ -641,7 +628,7 @@ MetricColumnSpec ParseTableColumn(const YAML::Node& entry, const fs::path& file)
                           "; or a map {name, pointer, unit, scale, better, decimals})");
   }
   if (!entry.IsMap()) Fail(file, entry, "table.metrics entries are column names or maps");
-  CheckKeys(entry, {"name", "pointer", "unit", "scale", "better", "decimals"}, file, "table.metrics[].");
+  CheckYamlKeys(entry, {"name", "pointer", "unit", "scale", "better", "decimals"}, file, "table.metrics[].");
   if (!entry["name"] || !entry["pointer"]) Fail(file, entry, "table.metrics: a column map needs name and pointer");
   MetricColumnSpec spec;
   spec.column.name = As<std::string>(entry["name"], file, "table.metrics[].name");
@@ -672,7 +659,7 @@ ExperimentConfig LoadExperimentConfig(const fs::path& file_in,
   const fs::path file = fs::absolute(file_in).lexically_normal();
   std::set<fs::path> visiting;
   const YAML::Node root = LoadWithIncludes(file, &visiting);
-  CheckKeys(root, {"experiment", "definitions", "datasets", "methods", "seeds", "repeats", "metrics", "evaluation", "table", "limits"},
+  CheckYamlKeys(root, {"experiment", "definitions", "datasets", "methods", "seeds", "repeats", "metrics", "evaluation", "table", "limits"},
             file, "");
   ExperimentConfig c;
   c.file = file;
@@ -740,7 +727,7 @@ ExperimentConfig LoadExperimentConfig(const fs::path& file_in,
   }
 
   if (const YAML::Node t = root["table"]) {
-    CheckKeys(t, {"rows", "metrics"}, file, "table.");
+    CheckYamlKeys(t, {"rows", "metrics"}, file, "table.");
     if (t["rows"]) {
       c.table.rows = As<std::string>(t["rows"], file, "table.rows");
       if (c.table.rows != "method" && c.table.rows != "dataset/method") {

@@ -15,6 +15,7 @@
 #include "reefmap/datasets/io/tum_files.h"
 #include "reefmap/datasets/map_io/ply_io.h"
 #include "reefmap/eval/plot/canvas.h"
+#include "reefmap/eval/stats/distribution_stats.h"
 #include "reefmap/experiments/experiment_config.h"
 #include "reefmap/experiments/mapper_registry.h"
 #include "reefmap/experiments/run_store.h"
@@ -43,20 +44,8 @@ long SeedNumber(const std::string& seed) {
   return end != seed.c_str() && *end == '\0' ? v : 0;
 }
 
-double Mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return v.empty() ? NAN : s / static_cast<double>(v.size());
-}
-
-// Sample standard deviation (n − 1); 0 for fewer than two values.
-double StdDev(const std::vector<double>& v) {
-  if (v.size() < 2) return 0.0;
-  const double m = Mean(v);
-  double s = 0.0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
+// The mean over seeds, as the results table prints it.
+double Mean(const std::vector<double>& v) { return SummariseOverSeeds(v).mean; }
 
 std::vector<std::string> SplitCsvLine(const std::string& line) {
   std::vector<std::string> cells;
@@ -142,12 +131,7 @@ std::vector<RunRecord> LoadRunRecords(const fs::path& runs_folder) {
   for (const fs::path& folder : FindCompleteRuns(runs_folder)) {
     RunRecord r;
     r.folder = folder;
-    const fs::path file = folder / "config.resolved.yaml";
-    try {
-      r.config = YAML::LoadFile(file.string());
-    } catch (const YAML::Exception& e) {
-      throw InputError(file.string() + ": unreadable (" + e.what() + ")");
-    }
+    r.config = LoadRunConfig(folder);
     r.experiment = Str(r.config["experiment"], "?");
     r.dataset = Str(r.config["dataset"]["name"], "?");
     r.method = Str(r.config["method"]["name"], "?");
@@ -338,8 +322,9 @@ std::vector<NamedBarChart> IouFigures(const std::vector<RunRecord>& runs, std::v
       for (const std::string& c : categories) {
         const auto it = g.iou.at(method).find(c);
         const std::vector<double> values = it == g.iou.at(method).end() ? std::vector<double>{} : it->second;
-        bars.values.push_back(Mean(values));
-        bars.errors.push_back(StdDev(values));
+        const SeedSummary over_seeds = SummariseOverSeeds(values);
+        bars.values.push_back(over_seeds.mean);
+        bars.errors.push_back(over_seeds.std_dev);
         several_seeds = several_seeds || values.size() > 1;
       }
       f.chart.groups.push_back(std::move(bars));

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "reefmap/core/status.h"
-#include "yaml_where.h"
+#include "reefmap/datasets/io/yaml_load.h"
 
 namespace reefmap {
 namespace {
@@ -99,16 +99,15 @@ ResourceLimits LimitsWithBlock(const YAML::Node& block, const std::filesystem::p
   ResourceLimits limits = CurrentResourceLimits();
   if (!block || block.IsNull()) return limits;
   if (!block.IsMap()) {
-    throw InputError(yaml_where::Where(file, block) + ": limits must be a mapping (known: " + KnownList() + ")");
+    throw InputError(YamlWhere(file, block) + ": limits must be a mapping (known: " + KnownList() + ")");
   }
+  std::set<std::string> known;
+  for (const LimitName& l : LimitNames()) known.insert(l.name);
+  CheckYamlKeys(block, known, file, "limits.");
   for (const auto& kv : block) {
     const std::string name = kv.first.as<std::string>();
-    if (!IsKnown(name)) {
-      throw InputError(yaml_where::Where(file, kv.first) + ": unknown key 'limits." + name +
-                       "' (known: " + KnownList() + ")");
-    }
     if (name == "max_yaml_nodes") {
-      throw InputError(yaml_where::Where(file, kv.first) +
+      throw InputError(YamlWhere(file, kv.first) +
                        ": limits.max_yaml_nodes applies while the file is read; raise it with "
                        "--limit max_yaml_nodes=N");
     }
@@ -116,7 +115,7 @@ ResourceLimits LimitsWithBlock(const YAML::Node& block, const std::filesystem::p
     const std::string error =
         SetValue(name, kv.second.IsScalar() ? kv.second.Scalar() : std::string("?"), &limits);
     if (!error.empty()) {
-      throw InputError(yaml_where::Where(file, kv.second) + ": limits." + name + " " + error);
+      throw InputError(YamlWhere(file, kv.second) + ": limits." + name + " " + error);
     }
   }
   return limits;

@@ -1,19 +1,15 @@
 #include "reefmap/experiments/options_binding.h"
 
 #include "reefmap/core/status.h"
+#include "reefmap/datasets/io/yaml_load.h"
 
 namespace reefmap {
 
 YamlFieldReader::YamlFieldReader(YAML::Node node, std::filesystem::path file, std::string context)
     : node_(std::move(node)), file_(std::move(file)), context_(std::move(context)) {
   if (node_ && !node_.IsNull() && !node_.IsMap()) {
-    throw InputError(Where(node_) + ": " + context_ + " must be a mapping");
+    throw InputError(YamlWhere(file_, node_) + ": " + context_ + " must be a mapping");
   }
-}
-
-std::string YamlFieldReader::Where(const YAML::Node& n) const {
-  const YAML::Mark m = n.Mark();
-  return m.line < 0 ? file_.string() : file_.string() + ":" + std::to_string(m.line + 1);
 }
 
 template <typename T>
@@ -25,7 +21,7 @@ void YamlFieldReader::Read(const char* name, T& value) {
   try {
     value = v.as<T>();
   } catch (const YAML::Exception&) {
-    throw InputError(Where(v) + ": " + context_ + name + " has the wrong type");
+    throw InputError(YamlWhere(file_, v) + ": " + context_ + name + " has the wrong type");
   }
 }
 
@@ -50,20 +46,11 @@ void YamlFieldReader::Nested(const char* name, const std::function<void(FieldBin
 
 void YamlFieldReader::Fail(const char* name, const std::string& message) {
   const YAML::Node v = node_ && node_.IsMap() ? node_[name] : YAML::Node();
-  throw InputError((v ? Where(v) : file_.string()) + ": " + context_ + name + ": " + message);
+  throw InputError(YamlWhere(file_, v) + ": " + context_ + name + ": " + message);
 }
 
 void YamlFieldReader::CheckAllConsumed() const {
-  if (!node_ || !node_.IsMap()) return;
-  for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
-    if (consumed_.count(key) == 0) {
-      std::string known;
-      for (const auto& k : consumed_) known += (known.empty() ? "" : ", ") + k;
-      throw InputError(Where(kv.first) + ": unknown key '" + context_ + key + "' (known: " +
-                       known + ")");
-    }
-  }
+  if (node_ && node_.IsMap()) CheckYamlKeys(node_, consumed_, file_, context_);
 }
 
 void YamlFieldWriter::Fail(const char* name, const std::string& message) {

@@ -9,6 +9,7 @@
 
 #include "reefmap/core/resource_limits.h"
 #include "reefmap/core/status.h"
+#include "reefmap/datasets/io/yaml_load.h"
 #include "reefmap/datasets/sequence_reader.h"
 #include "reefmap/experiments/generate/generator_spec.h"
 #include "reefmap/experiments/limits.h"
@@ -28,8 +29,8 @@ const MethodSpec& MethodNamed(const ExperimentConfig& config, const std::string&
 }
 
 std::string WhereOf(const fs::path& file, const YAML::Node& node, const std::string& fallback) {
-  if (!node || node.Mark().line < 0) return fallback.empty() ? file.string() : fallback;
-  return file.string() + ":" + std::to_string(node.Mark().line + 1);
+  const bool has_line = node && node.Mark().line >= 0;
+  return has_line || fallback.empty() ? YamlWhere(file, node) : fallback;
 }
 
 // "spec.yaml:12: rest" → "rest" (the location of an error whose line refers to another file).

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reefmap/core/status.h"
+#include "reefmap/datasets/io/yaml_load.h"
 
 namespace reefmap {
 namespace fs = std::filesystem;
@@ -135,6 +136,10 @@ std::vector<fs::path> FindCompleteRuns(const fs::path& root) {
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+YAML::Node LoadRunConfig(const fs::path& run_folder) {
+  return LoadYamlFileStrict(run_folder / "config.resolved.yaml");
 }
 
 }  // namespace reefmap

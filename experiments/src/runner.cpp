@@ -659,12 +659,7 @@ ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const
   for (const fs::path& root : run_folders) {
     if (!fs::is_directory(root)) throw InputError(root.string() + ": runs folder not found");
     for (const fs::path& folder : FindCompleteRuns(root)) {
-      YAML::Node config;
-      try {
-        config = YAML::LoadFile((folder / "config.resolved.yaml").string());
-      } catch (const YAML::Exception& e) {
-        throw InputError((folder / "config.resolved.yaml").string() + ": unreadable (" + e.what() + ")");
-      }
+      YAML::Node config = LoadRunConfig(folder);
       const std::string dataset = config["dataset"]["name"].as<std::string>("?");
       const std::string method = config["method"]["name"].as<std::string>("?");
       const std::string id = config["experiment"].as<std::string>("?") + "/" + dataset + "/" +

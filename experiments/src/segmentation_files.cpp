@@ -17,10 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string Line(const fs::path& file, const YAML::Node& node) {
-  return file.string() + ":" + std::to_string(node.Mark().line + 1);
-}
-
 std::string KnownClasses(const ClassList& classes) {
   std::string known;
   for (const ClassInfo& c : classes.classes()) known += (known.empty() ? "" : ", ") + c.name;
@@ -68,21 +64,21 @@ SegmentationClassMap SegmentationClassMap::Load(const fs::path& file, const Clas
     for (char c : key) ok = ok && c >= '0' && c <= '9';
     if (ok) id = static_cast<std::uint32_t>(std::stoul(key));
     if (!ok || id > 0xFFFF) {
-      throw InputError(Line(file, kv.first) + ": id '" + key +
+      throw InputError(YamlWhere(file, kv.first) + ": id '" + key +
                        "' is not an integer in 0..65535 (a label value or channel number)");
     }
     if (!seen.insert(id).second) {
-      throw InputError(Line(file, kv.first) + ": id " + key + " is mapped twice");
+      throw InputError(YamlWhere(file, kv.first) + ": id " + key + " is mapped twice");
     }
     if (!kv.second.IsScalar()) {
-      throw InputError(Line(file, kv.second) + ": id " + key + " must map to a class name or ignore");
+      throw InputError(YamlWhere(file, kv.second) + ": id " + key + " must map to a class name or ignore");
     }
     const std::string name = kv.second.Scalar();
     std::int32_t index = kIgnore;
     if (name != "ignore") {
       const auto found = classes.IndexOfName(name);
       if (!found) {
-        throw InputError(Line(file, kv.second) + ": id " + key + " maps to '" + name +
+        throw InputError(YamlWhere(file, kv.second) + ": id " + key + " maps to '" + name +
                          "', which is not a class of the experiment (" + KnownClasses(classes) +
                          "; or ignore)");
       }

@@ -1,6 +1,7 @@
 #include "reefmap/experiments/segmentation_source.h"
 
 #include "reefmap/core/semantics/semantic_options.h"
+#include "reefmap/datasets/io/yaml_load.h"
 #include "reefmap/experiments/config_dir.h"
 #include "reefmap/experiments/options_binding.h"
 
@@ -47,11 +48,9 @@ fs::path ResolveBeside(const std::string& path, const fs::path& file) {
 
 // "file:line: methods[x].segmentation.key" for messages (line when the block has the key).
 std::string KeyWhere(const YAML::Node& block, const OptionsSource& src, const std::string& key) {
-  std::string where = src.file.string();
-  if (!key.empty() && block && block.IsMap() && block[key]) {
-    where += ":" + std::to_string(block[key].Mark().line + 1);
-  }
-  return where + ": " + src.context + "segmentation" + (key.empty() ? "" : "." + key);
+  const bool has_key = !key.empty() && block && block.IsMap() && block[key];
+  return (has_key ? YamlWhere(src.file, block[key]) : src.file.string()) + ": " + src.context +
+         "segmentation" + (key.empty() ? "" : "." + key);
 }
 
 std::uint16_t ClassId(const ClassList& classes, const std::string& name, const OptionsSource& src,

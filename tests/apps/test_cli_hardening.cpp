@@ -294,5 +294,42 @@ TEST(CliRun, AFailedSweepSaysWhatFailedNotThatTheRunsFolderIsMissing) {
   ExpectContains(ReadTextFile(dir / "runs" / "e" / "s" / "voxel" / "1" / "log.txt"), "000001.png");
 }
 
+// Every YAML file the CLI reads (a --config, a run's config.resolved.yaml) goes through the strict
+// loader: missing, malformed or duplicate-keyed, it is one message naming the file and line, and
+// exit 1 with nothing written.
+TEST(CliYamlFiles, ABadFileIsOneMessageNamingFileAndLineAndExitsOne) {
+  TempDir dir;
+  const fs::path seq = WriteSequence(dir / "seq");
+  struct Case {
+    std::string name, text, fragment;
+  };
+  const Case cases[] = {
+      {"dup.yaml", "options: {}\nsemantics: {}\noptions: {}\n", "dup.yaml:3: duplicate key 'options'"},
+      {"bad.yaml", "options: {voxel_size_m: 0.05\nsemantics: [\n", "bad.yaml:"},
+      {"two.yaml", "options: {}\n---\noptions: {}\n", "two.yaml:2: a second YAML document"},
+      {"missing.yaml", "", "missing.yaml: file not found"},
+  };
+  for (const Case& c : cases) {
+    if (!c.text.empty()) WriteTextFile(dir / c.name, c.text);
+    const fs::path out = dir / ("out_" + c.name);
+    std::string text;
+    EXPECT_EQ(RunCli("map " + seq.string() + " --method voxel --quiet --config " + (dir / c.name).string() +
+                         " --out " + out.string(), &text), 1) << text;
+    ExpectContains(text, c.fragment);
+    EXPECT_EQ(testing::CountOccurrences(text, "error: "), 1u) << text;
+    EXPECT_FALSE(fs::exists(out)) << c.name;
+  }
+  // The tables and figures read every run's config.resolved.yaml the same way.
+  const fs::path run = dir / "runs" / "e" / "s" / "voxel" / "1";
+  WriteTextFile(run / "run.json", "{}\n");
+  WriteTextFile(run / "config.resolved.yaml", "experiment: e\nseed: 1\nexperiment: f\n");
+  for (const std::string& verb :
+       {std::string("table "), "figures --no-renders --out " + (dir / "fig").string() + " "}) {
+    std::string text;
+    EXPECT_EQ(RunCli(verb + (dir / "runs").string(), &text), 1) << text;
+    ExpectContains(text, (run / "config.resolved.yaml").string() + ":3: duplicate key 'experiment'");
+  }
+}
+
 }  // namespace
 }  // namespace reefmap

@@ -98,7 +98,7 @@ TEST(MetricColumns, MethodRowsAverageEachSeedOverDatasets) {
   const ResultsTable table = BuildResultsTable({"method"}, columns, {g});
   ASSERT_EQ(table.rows.size(), 1u);
   EXPECT_EQ(table.rows[0].values[0], (std::vector<double>{6.0, 8.0}));
-  const CellSummary cell = SummariseCell(table.rows[0].values[0]);
+  const SeedSummary cell = SummariseOverSeeds(table.rows[0].values[0]);
   EXPECT_DOUBLE_EQ(cell.mean, 7.0);
   EXPECT_DOUBLE_EQ(cell.std_dev, std::sqrt(2.0));
   // A metric one dataset lacks is missing for the seed, not the other dataset's value.

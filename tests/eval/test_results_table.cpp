@@ -155,12 +155,5 @@ TEST(ResultsTable, WriteTableIsAtomic) {
   EXPECT_FALSE(std::filesystem::exists(file.string() + ".tmp"));
 }
 
-TEST(ResultsTable, CellSummaryUsesTheSampleStandardDeviation) {
-  const CellSummary s = SummariseCell({1.0, 2.0, 3.0, 4.0, kNaN});
-  EXPECT_EQ(s.count, 4u);
-  EXPECT_DOUBLE_EQ(s.mean, 2.5);
-  EXPECT_NEAR(s.std_dev, std::sqrt(5.0 / 3.0), 1e-12);
-}
-
 }  // namespace
 }  // namespace reefmap

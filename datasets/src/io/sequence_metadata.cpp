@@ -12,11 +12,10 @@ namespace {
 
 using yaml_util::Get;
 using yaml_util::GetOr;
-using yaml_util::Where;
 
 PinholeCamera ParseCamera(const YAML::Node& node, const std::filesystem::path& file) {
   if (!node) throw InputError(file.string() + ": camera is required");
-  yaml_util::CheckKeys(node, {"fx", "fy", "cx", "cy", "width", "height"}, file, "camera.");
+  CheckYamlKeys(node, {"fx", "fy", "cx", "cy", "width", "height"}, file, "camera.");
   PinholeCamera c;
   c.fx = Get<double>(node, "fx", file, "camera.");
   c.fy = Get<double>(node, "fy", file, "camera.");
@@ -25,33 +24,33 @@ PinholeCamera ParseCamera(const YAML::Node& node, const std::filesystem::path& f
   c.width = Get<int>(node, "width", file, "camera.");
   c.height = Get<int>(node, "height", file, "camera.");
   const Status s = c.Validate();
-  if (!s.ok()) throw InputError(Where(file, node) + ": camera." + s.message());
+  if (!s.ok()) throw InputError(YamlWhere(file, node) + ": camera." + s.message());
   const Status size = CheckImageSizeLimit(c.width, c.height);
-  if (!size.ok()) throw InputError(Where(file, node) + ": camera: " + size.message());
+  if (!size.ok()) throw InputError(YamlWhere(file, node) + ": camera: " + size.message());
   return c;
 }
 
 ClassList ParseClasses(const YAML::Node& node, const std::filesystem::path& file) {
   ClassList classes;
   if (!node) return classes;
-  if (!node.IsSequence()) throw InputError(Where(file, node) + ": classes must be a list");
+  if (!node.IsSequence()) throw InputError(YamlWhere(file, node) + ": classes must be a list");
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YAML::Node c = node[i];
     const std::string ctx = "classes[" + std::to_string(i) + "].";
-    yaml_util::CheckKeys(c, {"id", "name", "colour"}, file, ctx);
+    CheckYamlKeys(c, {"id", "name", "colour"}, file, ctx);
     ClassInfo info;
     const int id = Get<int>(c, "id", file, ctx);
     if (id < 0 || id >= kUnknownClassId) {
-      throw InputError(Where(file, c) + ": " + ctx + "id " + std::to_string(id) +
+      throw InputError(YamlWhere(file, c) + ": " + ctx + "id " + std::to_string(id) +
                        " is outside [0, " + std::to_string(kUnknownClassId - 1) + "]");
     }
     info.id = static_cast<std::uint16_t>(id);
     info.name = Get<std::string>(c, "name", file, ctx);
     if (c["colour"]) {
       const auto rgb = Get<std::vector<int>>(c, "colour", file, ctx);
-      if (rgb.size() != 3) throw InputError(Where(file, c) + ": " + ctx + "colour needs 3 values");
+      if (rgb.size() != 3) throw InputError(YamlWhere(file, c) + ": " + ctx + "colour needs 3 values");
       for (int v : rgb) {
-        if (v < 0 || v > 255) throw InputError(Where(file, c) + ": " + ctx + "colour outside 0..255");
+        if (v < 0 || v > 255) throw InputError(YamlWhere(file, c) + ": " + ctx + "colour outside 0..255");
       }
       info.r = static_cast<std::uint8_t>(rgb[0]);
       info.g = static_cast<std::uint8_t>(rgb[1]);
@@ -60,14 +59,14 @@ ClassList ParseClasses(const YAML::Node& node, const std::filesystem::path& file
     classes.Add(info);
   }
   const Status s = classes.Validate();
-  if (!s.ok()) throw InputError(Where(file, node) + ": " + s.message());
+  if (!s.ok()) throw InputError(YamlWhere(file, node) + ": " + s.message());
   return classes;
 }
 
 double ParseDepthScale(const YAML::Node& root, const std::filesystem::path& file) {
   const double scale = GetOr<double>(root, "depth_scale", 5000.0, file, "");
   if (!(scale > 0.0) || !std::isfinite(scale)) {
-    throw InputError(Where(file, root["depth_scale"]) + ": depth_scale must be positive");
+    throw InputError(YamlWhere(file, root["depth_scale"]) + ": depth_scale must be positive");
   }
   return scale;
 }
@@ -84,20 +83,20 @@ Status SequenceMetadata::Validate() const {
 }
 
 SequenceMetadata ReadSequenceMetadata(const std::filesystem::path& file) {
-  const YAML::Node root = yaml_util::LoadFile(file);
+  const YAML::Node root = LoadYamlFileStrict(file);
   if (!root.IsMap()) throw InputError(file.string() + ": expected a YAML mapping at the top level");
-  yaml_util::CheckKeys(root,
+  CheckYamlKeys(root,
                        {"format", "version", "camera", "depth_scale", "classes", "scene_mesh",
                         "provenance"},
                        file, "");
   const std::string format = Get<std::string>(root, "format", file, "");
   if (format != "reefmap_sequence") {
-    throw InputError(Where(file, root["format"]) + ": format is '" + format +
+    throw InputError(YamlWhere(file, root["format"]) + ": format is '" + format +
                      "', expected 'reefmap_sequence'");
   }
   const int version = Get<int>(root, "version", file, "");
   if (version != 1) {
-    throw InputError(Where(file, root["version"]) + ": version " + std::to_string(version) +
+    throw InputError(YamlWhere(file, root["version"]) + ": version " + std::to_string(version) +
                      " is not supported (this reefmap reads version 1)");
   }
   SequenceMetadata m;
@@ -111,12 +110,12 @@ SequenceMetadata ReadSequenceMetadata(const std::filesystem::path& file) {
     bool escapes = mesh.is_absolute() || mesh.has_root_name();
     for (const auto& part : mesh) escapes = escapes || part == "..";
     if (escapes) {
-      throw InputError(Where(file, root["scene_mesh"]) + ": scene_mesh '" + m.scene_mesh +
+      throw InputError(YamlWhere(file, root["scene_mesh"]) + ": scene_mesh '" + m.scene_mesh +
                        "' must be a file inside the sequence folder (a relative path without '..')");
     }
   }
   if (const YAML::Node p = root["provenance"]) {
-    if (!p.IsMap()) throw InputError(Where(file, p) + ": provenance must be a mapping");
+    if (!p.IsMap()) throw InputError(YamlWhere(file, p) + ": provenance must be a mapping");
     for (const auto& kv : p) {
       m.provenance[kv.first.as<std::string>()] =
           kv.second.IsScalar() ? kv.second.as<std::string>() : YAML::Dump(kv.second);
@@ -162,8 +161,8 @@ std::string SequenceMetadataToYaml(const SequenceMetadata& m) {
 
 CameraPreset LoadCameraPreset(const std::string& name_or_file) {
   const std::filesystem::path file = ResolvePreset("cameras", name_or_file);
-  const YAML::Node root = yaml_util::LoadFile(file);
-  yaml_util::CheckKeys(root, {"camera", "depth_scale", "distortion", "source", "notes"}, file, "");
+  const YAML::Node root = LoadYamlFileStrict(file);
+  CheckYamlKeys(root, {"camera", "depth_scale", "distortion", "source", "notes"}, file, "");
   CameraPreset preset;
   preset.name = file.stem().string();
   preset.camera = ParseCamera(root["camera"], file);

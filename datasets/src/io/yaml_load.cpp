@@ -176,4 +176,28 @@ std::size_t ExpandedYamlNodeCount(const std::string& text, std::size_t stop_afte
   return handler.count();
 }
 
+std::string YamlWhere(const std::filesystem::path& file, const YAML::Node& node) {
+  if (!node) return file.string();
+  const YAML::Mark mark = node.Mark();
+  return mark.line < 0 ? file.string() : file.string() + ":" + std::to_string(mark.line + 1);
+}
+
+void CheckYamlKeys(const YAML::Node& map, const std::set<std::string>& allowed,
+                   const std::filesystem::path& file, const std::string& context) {
+  if (!map.IsMap()) throw InputError(YamlWhere(file, map) + ": " + context + " must be a mapping");
+  for (const auto& kv : map) {
+    const std::string key = kv.first.as<std::string>();
+    if (allowed.count(key) != 0) continue;
+    std::string list;
+    for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    throw InputError(YamlWhere(file, kv.first) + ": unknown key '" + context + key + "' (known: " +
+                     list + ")");
+  }
+}
+
+void ThrowIfInvalid(const Status& status, const std::filesystem::path& file,
+                    const YAML::Node& node, const std::string& context) {
+  if (!status.ok()) throw InputError(YamlWhere(file, node) + ": " + context + status.message());
+}
+
 }  // namespace reefmap

@@ -9,7 +9,7 @@ namespace reefmap {
 
 DepthNoiseOptions LoadDepthNoisePreset(const std::string& name_or_file) {
   const std::filesystem::path file = ResolvePreset("noise", name_or_file);
-  const YAML::Node root = yaml_util::LoadFile(file);
+  const YAML::Node root = LoadYamlFileStrict(file);
   if (!root.IsMap()) throw InputError(file.string() + ": a depth noise preset must be a YAML map");
   DepthNoiseOptions o;
   const std::map<std::string, double*> numbers = {
@@ -23,12 +23,12 @@ DepthNoiseOptions LoadDepthNoisePreset(const std::string& name_or_file) {
   std::set<std::string> allowed = {"model", "subpixel_levels", "sensor"};
   for (const auto& entry : numbers) allowed.insert(entry.first);
   const std::string context = "depth noise preset: ";
-  yaml_util::CheckKeys(root, allowed, file, context);
+  CheckYamlKeys(root, allowed, file, context);
   if (root["model"]) {
     const std::string name = yaml_util::Get<std::string>(root, "model", file, context);
     const Status parsed = ParseEnum(name, &o.model);
     if (!parsed.ok()) {
-      throw InputError(yaml_util::Where(file, root["model"]) + ": " + context + "model: " +
+      throw InputError(YamlWhere(file, root["model"]) + ": " + context + "model: " +
                        parsed.message());
     }
   }

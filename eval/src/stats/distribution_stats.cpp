@@ -45,4 +45,27 @@ DistributionStats ComputeDistributionStats(std::vector<double> values) {
   return s;
 }
 
+SeedSummary SummariseOverSeeds(const std::vector<double>& values) {
+  SeedSummary s;
+  double sum = 0.0;
+  for (double v : values) {
+    if (std::isnan(v)) continue;
+    sum += v;
+    ++s.count;
+  }
+  if (s.count == 0) {
+    s.mean = std::numeric_limits<double>::quiet_NaN();
+    return s;
+  }
+  s.mean = sum / s.count;
+  if (s.count > 1) {
+    double sq = 0.0;
+    for (double v : values) {
+      if (!std::isnan(v)) sq += (v - s.mean) * (v - s.mean);
+    }
+    s.std_dev = std::sqrt(sq / (s.count - 1));
+  }
+  return s;
+}
+
 }  // namespace reefmap

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "reefmap/datasets/io/tum_files.h"
+#include "reefmap/eval/stats/distribution_stats.h"
 
 namespace reefmap {
 namespace {
@@ -60,7 +61,7 @@ BestValues BestPerGroupAndColumn(const ResultsTable& table, const std::vector<st
     const double scale = std::pow(10.0, column.decimals);
     std::vector<std::size_t> rows_with_value(groups, 0);
     for (std::size_t r = 0; r < table.rows.size(); ++r) {
-      const CellSummary s = SummariseCell(table.rows[r].values[c]);
+      const SeedSummary s = SummariseOverSeeds(table.rows[r].values[c]);
       if (s.count == 0) continue;
       std::optional<double>& b = best[group[r]][c];
       ++rows_with_value[group[r]];
@@ -85,7 +86,7 @@ std::vector<std::vector<bool>> BoldCells(const ResultsTable& table) {
                                       std::vector<bool>(table.columns.size(), false));
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     for (std::size_t c = 0; c < table.columns.size(); ++c) {
-      const CellSummary s = SummariseCell(table.rows[r].values[c]);
+      const SeedSummary s = SummariseOverSeeds(table.rows[r].values[c]);
       const std::optional<double>& b = best[group[r]][c];
       bold[r][c] = s.count > 0 && b &&
                    std::round(s.mean * std::pow(10.0, table.columns[c].decimals)) == *b;
@@ -102,7 +103,7 @@ struct Markup {
 std::string FormatCell(const ResultsTable& table, std::size_t r, std::size_t c,
                        const std::vector<std::vector<bool>>& bold, const Markup& markup) {
   const TableColumn& column = table.columns[c];
-  const CellSummary s = SummariseCell(table.rows[r].values[c]);
+  const SeedSummary s = SummariseOverSeeds(table.rows[r].values[c]);
   if (s.count == 0) return markup.missing;
   std::string text = Fixed(s.mean, column.decimals);
   if (s.count > 1) text += markup.plus_minus + Fixed(s.std_dev, column.decimals);
@@ -228,7 +229,7 @@ std::string RenderCsv(const ResultsTable& table) {
     cells.clear();
     for (const std::string& key : row.keys) cells.push_back(EscapeCsv(key));
     for (const std::vector<double>& values : row.values) {
-      const CellSummary s = SummariseCell(values);
+      const SeedSummary s = SummariseOverSeeds(values);
       cells.push_back(s.count ? Full(s.mean) : "");
       cells.push_back(s.count ? Full(s.std_dev) : "");
       cells.push_back(std::to_string(s.count));
@@ -279,7 +280,7 @@ std::string RenderLatexMacros(const ResultsTable& table, const std::string& name
     for (std::size_t c = 0; c < table.columns.size(); ++c) {
       const TableColumn& column = table.columns[c];
       CheckMacroKey(column.name, "column");
-      const CellSummary s = SummariseCell(row.values[c]);
+      const SeedSummary s = SummariseOverSeeds(row.values[c]);
       const std::string key = name + "/" + row_key + "/" + column.name;
       define("v", key, s.count ? Fixed(s.mean, column.decimals) : "--");
       define("s", key, s.count ? Fixed(s.std_dev, column.decimals) : "--");
@@ -310,29 +311,6 @@ Status ResultsTable::Validate() const {
     }
   }
   return Status::Ok();
-}
-
-CellSummary SummariseCell(const std::vector<double>& values) {
-  CellSummary s;
-  double sum = 0.0;
-  for (double v : values) {
-    if (std::isnan(v)) continue;
-    sum += v;
-    ++s.count;
-  }
-  if (s.count == 0) {
-    s.mean = std::numeric_limits<double>::quiet_NaN();
-    return s;
-  }
-  s.mean = sum / s.count;
-  if (s.count > 1) {
-    double sq = 0.0;
-    for (double v : values) {
-      if (!std::isnan(v)) sq += (v - s.mean) * (v - s.mean);
-    }
-    s.std_dev = std::sqrt(sq / (s.count - 1));
-  }
-  return s;
 }
 
 std::string RenderTable(const ResultsTable& table, TableFormat format) {

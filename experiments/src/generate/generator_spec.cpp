@@ -14,17 +14,14 @@
 #include "reefmap/experiments/experiment_config.h"
 #include "reefmap/experiments/generate/dataset_bindings.h"
 #include "reefmap/experiments/options_binding.h"
-#include "yaml_where.h"
 
 namespace reefmap {
 namespace {
 
 namespace fs = std::filesystem;
-using yaml_where::ThrowIfInvalid;
-using yaml_where::Where;
 constexpr double kPi = 3.14159265358979323846;
 
-const std::vector<std::string> kTopLevelKeys = {
+const std::set<std::string> kTopLevelKeys = {
     "scene",  "scene_options", "seed",       "camera",      "camera_preset",      "trajectory",
     "render", "camera_noise",  "depth_noise", "pose_drift", "diver",  "segmentation_noise",
     "depth_scale"};
@@ -35,20 +32,9 @@ T Scalar(const YAML::Node& root, const char* key, const fs::path& file) {
   try {
     return root[key].as<T>();
   } catch (const YAML::Exception&) {
-    throw InputError(Where(file, root[key]) + ": " + key + " has the wrong type");
+    throw InputError(YamlWhere(file, root[key]) + ": " + key + " has the wrong type");
   }
 }
-
-void CheckTopLevelKeys(const YAML::Node& root, const fs::path& file) {
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    if (std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key) != kTopLevelKeys.end()) continue;
-    std::string known;
-    for (const std::string& k : kTopLevelKeys) known += (known.empty() ? "" : ", ") + k;
-    throw InputError(Where(file, kv.first) + ": unknown key '" + key + "' (known: " + known + ")");
-  }
-}
-
 
 // A path written in the spec, relative to the spec's folder.
 std::string ResolveRelative(const std::string& path, const fs::path& file) {
@@ -73,15 +59,10 @@ SegmentationNoiseOptions LoadSegmentationNoisePreset(const std::string& name, co
   if (!fs::is_regular_file(preset_file)) {
     std::string known;
     for (const std::string& n : SegmentationNoisePresetNames()) known += (known.empty() ? "" : ", ") + n;
-    throw InputError(Where(file, where) + ": segmentation_noise.preset: '" + name +
+    throw InputError(YamlWhere(file, where) + ": segmentation_noise.preset: '" + name +
                      "' is neither a preset (" + known + ") nor a file");
   }
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(preset_file.string());
-  } catch (const YAML::Exception& e) {
-    throw InputError(preset_file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  const YAML::Node root = LoadYamlFileStrict(preset_file);
   SegmentationNoiseOptions o;
   ReadOptions(root, preset_file, "segmentation noise preset: ", &o,
               [](FieldBinder& b, SegmentationNoiseOptions& x) { Bind(b, x); });
@@ -250,7 +231,7 @@ SE3d DiverPlacement::PoseAt(double elapsed_s) const {
 GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
                                  std::optional<std::uint64_t> seed) {
   if (!root || !root.IsMap()) throw InputError(file.string() + ": a scene spec must be a YAML map");
-  CheckTopLevelKeys(root, file);
+  CheckYamlKeys(root, kTopLevelKeys, file, "");
   GeneratorSpec spec;
   spec.file = fs::absolute(file).lexically_normal();
   YAML::Node resolved(YAML::NodeType::Map);
@@ -260,7 +241,7 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
   try {
     spec.scene = DefaultSceneSpec(scene_name);
   } catch (const InputError& e) {
-    throw InputError(Where(file, root["scene"]) + ": scene: " + e.what());
+    throw InputError(YamlWhere(file, root["scene"]) + ": scene: " + e.what());
   }
   resolved["scene"] = scene_name;
   resolved["scene_options"] = ReadOptions(root["scene_options"], file, "scene_options.", &spec.scene,
@@ -276,7 +257,7 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
   resolved["seed"] = spec.seed;
 
   if (root["camera"] && root["camera_preset"]) {
-    throw InputError(Where(file, root["camera_preset"]) + ": give camera or camera_preset, not both");
+    throw InputError(YamlWhere(file, root["camera_preset"]) + ": give camera or camera_preset, not both");
   }
   if (root["camera_preset"]) {
     spec.camera_preset = Scalar<std::string>(root, "camera_preset", file);
@@ -285,7 +266,7 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
       spec.camera = preset.camera;
       spec.depth_scale = preset.depth_scale;
     } catch (const InputError& e) {
-      throw InputError(Where(file, root["camera_preset"]) + ": camera_preset: " + e.what());
+      throw InputError(YamlWhere(file, root["camera_preset"]) + ": camera_preset: " + e.what());
     }
     resolved["camera_preset"] = spec.camera_preset;
   }
@@ -304,7 +285,7 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
   if (spec.trajectory.frames > 0 &&
       static_cast<std::size_t>(spec.trajectory.frames) > CurrentResourceLimits().max_generated_frames) {
     const YAML::Node frames = root["trajectory"] ? root["trajectory"]["frames"] : YAML::Node();
-    throw InputError(Where(file, frames ? frames : root["trajectory"]) + ": trajectory.frames is " +
+    throw InputError(YamlWhere(file, frames ? frames : root["trajectory"]) + ": trajectory.frames is " +
                      std::to_string(spec.trajectory.frames) + ", above the limit max_generated_frames = " +
                      std::to_string(CurrentResourceLimits().max_generated_frames) +
                      " (raise it with --limit max_generated_frames=N)");
@@ -318,7 +299,7 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
   const YAML::Node camera_block = root["camera_noise"];
   const bool camera_none = camera_block && camera_block.IsScalar() && camera_block.Scalar() == "none";
   if (camera_block && camera_block.IsScalar() && !camera_none) {
-    throw InputError(Where(file, camera_block) + ": camera_noise must be none or a map of its "
+    throw InputError(YamlWhere(file, camera_block) + ": camera_noise must be none or a map of its "
                      "fields (got '" + camera_block.Scalar() + "')");
   }
   if (camera_none) spec.camera_noise = CameraNoiseOptions::None();
@@ -342,7 +323,7 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
     try {
       spec.depth_noise = LoadDepthNoisePreset(ResolvePresetReference(spec.depth_noise_preset, file));
     } catch (const InputError& e) {
-      throw InputError(Where(file, depth_block["preset"]) + ": depth_noise.preset: " + e.what());
+      throw InputError(YamlWhere(file, depth_block["preset"]) + ": depth_noise.preset: " + e.what());
     }
   }
   resolved["depth_noise"] = ReadOptions(depth_block, file, "depth_noise.", &spec,
@@ -383,7 +364,7 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
     if (on_path) {
       for (const char* key : {"start_m", "velocity_mps", "yaw_deg"}) {
         if (d[key]) {
-          throw InputError(Where(file, d[key]) + ": diver." + key +
+          throw InputError(YamlWhere(file, d[key]) + ": diver." + key +
                            " cannot be combined with diver.path_file (the path sets the pose)");
         }
       }
@@ -393,12 +374,12 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
     ThrowIfInvalid(ValidateDiver(*spec.diver), file, d, "diver.");
     if (on_path) {
       if (spec.diver->path_file.empty()) {
-        throw InputError(Where(file, d["path_file"]) + ": diver.path_file is empty");
+        throw InputError(YamlWhere(file, d["path_file"]) + ": diver.path_file is empty");
       }
       spec.diver->path_file = ResolveRelative(spec.diver->path_file.string(), file);
       std::vector<StampedPose> poses = ReadTumTrajectory(spec.diver->path_file);
       if (poses.size() < 2) {
-        throw InputError(Where(file, d["path_file"]) + ": diver.path_file " +
+        throw InputError(YamlWhere(file, d["path_file"]) + ": diver.path_file " +
                          spec.diver->path_file.string() + " has " +
                          std::to_string(poses.size()) + " poses, at least 2 needed");
       }
@@ -411,7 +392,7 @@ GeneratorSpec ParseGeneratorSpec(const YAML::Node& root, const fs::path& file,
 
   if (root["depth_scale"]) spec.depth_scale = Scalar<double>(root, "depth_scale", file);
   if (!(spec.depth_scale > 0.0 && std::isfinite(spec.depth_scale))) {
-    throw InputError(Where(file, root["depth_scale"]) + ": depth_scale must be finite and > 0");
+    throw InputError(YamlWhere(file, root["depth_scale"]) + ": depth_scale must be finite and > 0");
   }
   resolved["depth_scale"] = spec.depth_scale;
   spec.resolved = resolved;

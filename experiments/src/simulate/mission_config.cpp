@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <vector>
 
 #include "reefmap/core/status.h"
@@ -11,46 +12,31 @@
 #include "reefmap/experiments/generate/dataset_bindings.h"
 #include "reefmap/experiments/generate/generator_spec.h"
 #include "simulate/navigation_bindings.h"
-#include "yaml_where.h"
 
 namespace reefmap {
 namespace {
 
 namespace fs = std::filesystem;
-using yaml_where::ThrowIfInvalid;
-using yaml_where::Where;
 
-const std::vector<std::string> kDiverKeys = {"mission",    "seed",       "scene",
-                                             "scene_options", "rig",     "sensors",
-                                             "diver_mesh", "tracker_preset", "options",
-                                             "sequence"};
-const std::vector<std::string> kTerrainKeys = {"mission", "seed",    "scene",   "scene_options",
-                                               "rig",     "sensors", "options", "sequence"};
+const std::set<std::string> kDiverKeys = {"mission",       "seed",       "scene",
+                                          "scene_options", "rig",        "sensors",
+                                          "diver_mesh",    "tracker_preset", "options",
+                                          "sequence"};
+const std::set<std::string> kTerrainKeys = {"mission", "seed",    "scene",   "scene_options",
+                                            "rig",     "sensors", "options", "sequence"};
 // Generator-spec keys a sequence block may carry (scene, seed and trajectory come from the
 // mission).
-const std::vector<std::string> kSequenceKeys = {"rate_hz", "view", "camera", "camera_preset",
-                                                "render",     "depth_noise", "segmentation_noise",
-                                                "pose_drift", "depth_scale"};
+const std::set<std::string> kSequenceKeys = {"rate_hz",    "view",        "camera",
+                                             "camera_preset", "render",   "depth_noise",
+                                             "segmentation_noise", "pose_drift", "depth_scale"};
 
-
-void CheckKeys(const YAML::Node& map, const std::vector<std::string>& known, const fs::path& file,
-               const std::string& context) {
-  for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
-    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
-    std::string list;
-    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-    throw InputError(Where(file, kv.first) + ": unknown key '" + context + key + "' (known: " +
-                     list + ")");
-  }
-}
 
 template <typename T>
 T Scalar(const YAML::Node& node, const std::string& key, const fs::path& file) {
   try {
     return node.as<T>();
   } catch (const YAML::Exception&) {
-    throw InputError(Where(file, node) + ": " + key + " has the wrong type");
+    throw InputError(YamlWhere(file, node) + ": " + key + " has the wrong type");
   }
 }
 
@@ -59,7 +45,7 @@ MissionKind ParseKind(const YAML::Node& node, const fs::path& file) {
   if (!node) throw InputError(file.string() + ": mission is required (diver_following or terrain_following)");
   MissionKind kind = MissionKind::kDiverFollowing;
   const Status parsed = ParseEnum(Scalar<std::string>(node, "mission", file), &kind);
-  if (!parsed.ok()) throw InputError(Where(file, node) + ": " + parsed.message());
+  if (!parsed.ok()) throw InputError(YamlWhere(file, node) + ": " + parsed.message());
   return kind;
 }
 
@@ -76,8 +62,8 @@ void ReadScene(const YAML::Node& root, MissionConfig* c) {
 }
 
 MissionSequenceSpec ReadSequence(const YAML::Node& block, const MissionConfig& c) {
-  if (!block.IsMap()) throw InputError(Where(c.file, block) + ": sequence must be a map");
-  CheckKeys(block, kSequenceKeys, c.file, "sequence.");
+  if (!block.IsMap()) throw InputError(YamlWhere(c.file, block) + ": sequence must be a map");
+  CheckYamlKeys(block, kSequenceKeys, c.file, "sequence.");
   MissionSequenceSpec s;
   s.generator = YAML::Node(YAML::NodeType::Map);
   for (const auto& kv : block) {
@@ -88,10 +74,10 @@ MissionSequenceSpec ReadSequence(const YAML::Node& block, const MissionConfig& c
       const Status parsed =
           ParseEnum(Scalar<std::string>(kv.second, "sequence.view", c.file), &s.view);
       if (!parsed.ok()) {
-        throw InputError(Where(c.file, kv.second) + ": sequence.view: " + parsed.message());
+        throw InputError(YamlWhere(c.file, kv.second) + ": sequence.view: " + parsed.message());
       }
       if (s.view == SequenceView::kForward && c.kind != MissionKind::kDiverFollowing) {
-        throw InputError(Where(c.file, kv.second) +
+        throw InputError(YamlWhere(c.file, kv.second) +
                          ": sequence.view: forward needs a diver_following mission (terrain "
                          "following flies the downward camera only)");
       }
@@ -100,13 +86,14 @@ MissionSequenceSpec ReadSequence(const YAML::Node& block, const MissionConfig& c
     }
   }
   if (!(std::isfinite(s.rate_hz) && s.rate_hz > 0.0)) {
-    throw InputError(Where(c.file, block["rate_hz"]) + ": sequence.rate_hz must be > 0");
+    throw InputError(YamlWhere(c.file, block["rate_hz"]) + ": sequence.rate_hz must be > 0");
   }
   // Check every generator key now (with a placeholder path), not after the flight.
   YAML::Node probe = YAML::Clone(s.generator);
   probe["scene"] = c.scene_name;
   probe["scene_options"] = c.scene_options;
-  probe["trajectory"] = YAML::Load("{type: orbit, frames: 2}");
+  probe["trajectory"]["type"] = "orbit";
+  probe["trajectory"]["frames"] = 2;
   ParseGeneratorSpec(probe, c.file, c.seed);
   return s;
 }
@@ -123,7 +110,7 @@ MissionConfig LoadMissionConfig(const fs::path& file, std::optional<std::uint64_
   c.name = c.file.stem().string();
   c.kind = ParseKind(root["mission"], c.file);
   const bool diver = c.kind == MissionKind::kDiverFollowing;
-  CheckKeys(root, diver ? kDiverKeys : kTerrainKeys, c.file, "");
+  CheckYamlKeys(root, diver ? kDiverKeys : kTerrainKeys, c.file, "");
   c.seed = root["seed"] ? Scalar<std::uint64_t>(root["seed"], "seed", c.file) : 1;
   if (seed) c.seed = *seed;
   YAML::Node& r = c.resolved;
@@ -182,7 +169,7 @@ MissionConfig LoadMissionConfig(const fs::path& file, std::optional<std::uint64_
     const double steps = duration_s * ControlRateHz(c);
     const std::size_t limit = CurrentResourceLimits().max_generated_frames;
     if (!(steps <= static_cast<double>(limit))) {
-      throw InputError(Where(c.file, root["options"]) + ": options.duration_s " +
+      throw InputError(YamlWhere(c.file, root["options"]) + ": options.duration_s " +
                        std::to_string(duration_s) + " is " + std::to_string(steps) +
                        " control steps, above the limit max_generated_frames = " +
                        std::to_string(limit) + " (raise it with --limit max_generated_frames=N)");
@@ -194,7 +181,7 @@ MissionConfig LoadMissionConfig(const fs::path& file, std::optional<std::uint64_
     const double control_hz = ControlRateHz(c);
     const double k = control_hz / c.sequence->rate_hz;
     if (k < 1.0 - 1e-9 || std::abs(k - std::round(k)) > 1e-6) {
-      throw InputError(Where(c.file, root["sequence"]["rate_hz"]) + ": sequence.rate_hz " +
+      throw InputError(YamlWhere(c.file, root["sequence"]["rate_hz"]) + ": sequence.rate_hz " +
                        std::to_string(c.sequence->rate_hz) + " must be the control rate (" +
                        std::to_string(control_hz) + " Hz) divided by a whole number");
     }

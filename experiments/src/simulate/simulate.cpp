@@ -13,6 +13,7 @@
 #include "reefmap/core/status.h"
 #include "reefmap/datasets/io/staged_folder.h"
 #include "reefmap/datasets/io/tum_files.h"
+#include "reefmap/datasets/io/yaml_load.h"
 #include "reefmap/datasets/scenes/scene_registry.h"
 #include "reefmap/eval/plot/heat_map.h"
 #include "reefmap/eval/plot/plot.h"
@@ -130,7 +131,7 @@ void RenderSequence(const MissionConfig& c, const std::vector<StampedPose>& body
   // The spec names the camera path in the staging folder; after the commit it lives beside
   // sequence/ in the output folder.
   const fs::path resolved_spec = staging / "sequence" / kResolvedSpecFile;
-  YAML::Node r = YAML::LoadFile(resolved_spec.string());
+  YAML::Node r = LoadYamlFileStrict(resolved_spec);
   r["trajectory"]["file"] = (final_folder / "sequence_camera.tum").string();
   if (r["diver"]) r["diver"]["path_file"] = (final_folder / "diver.tum").string();
   WriteYaml(resolved_spec, r);

@@ -71,7 +71,6 @@ class YamlFieldReader final : public FieldBinder {
  private:
   template <typename T>
   void Read(const char* name, T& value);
-  std::string Where(const YAML::Node& n) const;
 
   YAML::Node node_;
   std::filesystem::path file_;

@@ -73,4 +73,8 @@ bool ReadRunTiming(const std::filesystem::path& run_folder, RunTiming* timing);
 // Every complete run folder (one holding run.json) below `root`.
 std::vector<std::filesystem::path> FindCompleteRuns(const std::filesystem::path& root);
 
+// The config.resolved.yaml of a run folder, read with the strict loader (yaml_load.h): a missing,
+// malformed or duplicate-keyed file is an InputError naming the file and line.
+YAML::Node LoadRunConfig(const std::filesystem::path& run_folder);
+
 }  // namespace reefmap

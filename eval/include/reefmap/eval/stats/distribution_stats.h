@@ -1,5 +1,6 @@
 #pragma once
-// Summary statistics of a list of values (distances, errors, stage times).
+// Summary statistics of a list of values (distances, errors, stage times), and the mean ± std of
+// one quantity over seeds that results tables and figures both print.
 
 #include <cstddef>
 #include <vector>
@@ -25,5 +26,14 @@ double PercentileOfSorted(const std::vector<double>& sorted, double q);
 
 // Statistics of `values` (taken by value: it is sorted in place).
 DistributionStats ComputeDistributionStats(std::vector<double> values);
+
+// One quantity over seeds (or repeats) of a run: the table cell "mean ± std" and a figure's bar
+// with its error bar. NaN values (a seed without the quantity) are left out.
+struct SeedSummary {
+  std::size_t count = 0;
+  double mean = 0.0;     // NaN when count = 0
+  double std_dev = 0.0;  // sample standard deviation (n − 1); 0 for fewer than two values
+};
+SeedSummary SummariseOverSeeds(const std::vector<double>& values);
 
 }  // namespace reefmap

@@ -1,7 +1,8 @@
 #pragma once
 // Results tables for papers: rows (e.g. dataset × method) × metric columns, each cell the values
-// of one metric over seeds, rendered as mean ± std with the best value per column in bold and
-// the unit in the header, as Markdown, LaTeX (booktabs) or CSV.
+// of one metric over seeds, rendered as mean ± std (SummariseOverSeeds, distribution_stats.h)
+// with the best value per column in bold and the unit in the header, as Markdown, LaTeX
+// (booktabs) or CSV.
 
 #include <cstddef>
 #include <filesystem>
@@ -37,14 +38,6 @@ struct ResultsTable {
   // Row shapes match the headers and columns, decimals in [0, 12]; the message names the row.
   Status Validate() const;
 };
-
-// One cell over seeds: NaN values are left out.
-struct CellSummary {
-  std::size_t count = 0;
-  double mean = 0.0;     // NaN when count = 0
-  double std_dev = 0.0;  // sample standard deviation (n − 1); 0 for a single value
-};
-CellSummary SummariseCell(const std::vector<double>& values);
 
 // The table as text. LaTeX tables with row groups separate the groups by a rule and print the
 // group's keys (e.g. the dataset) on its first row only. Markdown and LaTeX print "mean ± std" (just the mean for one seed, a dash
