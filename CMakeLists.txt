@@ -46,6 +46,20 @@ add_subdirectory(eval)
 add_subdirectory(experiments)
 add_subdirectory(apps)
 
+# `cmake --install build [--prefix P]`: the libraries (reefmap::core, ::navigation, ::datasets,
+# ::eval, ::experiments, ::open3d_peer), their public headers and P/lib/cmake/reefmap/ for
+# find_package(reefmap [COMPONENTS ...]) (examples/consumer uses it). The version is the one of
+# project() above, which also writes reefmap/core/version.h.
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/reefmapConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/reefmapConfig.cmake INSTALL_DESTINATION ${REEFMAP_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/reefmapConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/reefmapConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/reefmapConfigVersion.cmake
+              cmake/ReefmapImportedTargets.cmake
+        DESTINATION ${REEFMAP_INSTALL_CMAKEDIR})
+
 if(REEFMAP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -12,7 +12,7 @@
 
 #include "reefmap/core/superpixel/slic.h"
 #include "reefmap/core/superpixel/slic_options.h"
-#include "reefmap/core/superpixel/slic_steps.h"
+#include "reefmap/core/superpixel/internal/slic_steps.h"
 
 namespace reefmap {
 namespace {

@@ -1,19 +1,11 @@
 # Every dependency comes from a Debian 12 package installed by scripts/install_deps.sh.
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-# Debian ships OpenCVConfig.cmake only in the all-modules libopencv-dev; the three module
-# packages we install carry headers and libraries, so fall back to plain imported targets.
+# Without OpenCV's config (Debian's module packages), ReefmapImportedTargets.cmake below makes
+# the three module targets.
 find_package(OpenCV 4 QUIET COMPONENTS core imgproc imgcodecs)
 if(NOT OpenCV_FOUND)
-  find_path(REEFMAP_OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-  foreach(module core imgproc imgcodecs)
-    find_library(REEFMAP_OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
-    add_library(opencv_${module} SHARED IMPORTED)
-    set_target_properties(opencv_${module} PROPERTIES
-      IMPORTED_LOCATION ${REEFMAP_OPENCV_${module}_LIBRARY}
-      INTERFACE_INCLUDE_DIRECTORIES ${REEFMAP_OPENCV_INCLUDE_DIR})
-  endforeach()
-  message(STATUS "reefmap: OpenCV from ${REEFMAP_OPENCV_INCLUDE_DIR} (module packages)")
+  message(STATUS "reefmap: OpenCV from the module packages")
 endif()
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -43,9 +35,4 @@ if(REEFMAP_WITH_OPEN3D)
 endif()
 message(STATUS "reefmap: Open3D peer ${REEFMAP_HAVE_OPEN3D}")
 
-# octomap's config exports plain variables; wrap them in one imported target.
-if(NOT TARGET reefmap_octomap)
-  add_library(reefmap_octomap INTERFACE)
-  target_include_directories(reefmap_octomap SYSTEM INTERFACE ${OCTOMAP_INCLUDE_DIRS})
-  target_link_libraries(reefmap_octomap INTERFACE ${OCTOMAP_LIBRARIES})
-endif()
+include(ReefmapImportedTargets)

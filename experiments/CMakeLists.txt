@@ -1,5 +1,5 @@
 reefmap_add_library(experiments
-  PUBLIC reefmap::eval yaml-cpp
+  PUBLIC reefmap::eval reefmap::navigation yaml-cpp
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(reefmap_experiments PRIVATE
   REEFMAP_EXPERIMENT_CONFIG_DIR="${REEFMAP_EXPERIMENT_CONFIG_DIR}")

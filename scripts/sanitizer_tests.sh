@@ -15,7 +15,9 @@
 #   test_datasets_map_io   PLY and PCD readers and writers, damaged files
 #   test_experiments       experiment configs, limits, preflight, the runner and its run store
 #   test_core_geometry, test_core_superpixel, test_core_surfel, test_core_semantics,
-#   test_core_baselines    the geometry, SLIC, surfel, semantic-fusion and baseline-map code
+#   test_core_segmentation,
+#   test_core_baselines    the geometry, SLIC, surfel, semantic-fusion, segmenter and
+#                          baseline-map code
 # Left out (each runs in the main build): test_apps (every test starts the CLI, the run-store
 # tests kill and restart sweeps: minutes each under the sanitizers), the simulator, rendering,
 # figure and generation suites (long loops over rendered images, the same code paths the
@@ -25,7 +27,8 @@ cd "$(dirname "$0")/.."
 build="${1:-build-asan}"
 shift || true
 tests=(test_fuzz test_datasets_io test_datasets_map_io test_experiments test_core_geometry
-       test_core_superpixel test_core_surfel test_core_semantics test_core_baselines)
+       test_core_superpixel test_core_surfel test_core_semantics test_core_segmentation
+       test_core_baselines)
 
 cmake --build "$build" -j"$(nproc)" --target "${tests[@]}"
 

@@ -1,13 +1,32 @@
-# Shared helpers for every suite (temporary folders, fixture writers, expected-vs-actual checks).
-file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_library(reefmap_test_support STATIC ${support_sources})
-target_include_directories(reefmap_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(reefmap_test_support PUBLIC reefmap::experiments GTest::gtest)
-target_compile_definitions(reefmap_test_support PUBLIC
+# Shared helpers of the suites, one library per layer, so that each test folder links only the
+# layer it tests and the build enforces the layering: core (temporary folders, child processes,
+# expected-vs-actual checks, synthetic frames), datasets (TUM RGB-D and ICL-NUIM folder writers),
+# experiments (the label-free copies of a generated sequence).
+add_library(reefmap_test_support_core STATIC
+  support/temp_dir.cpp support/process.cpp support/fixtures.cpp)
+target_include_directories(reefmap_test_support_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(reefmap_test_support_core PUBLIC reefmap::core GTest::gtest)
+target_compile_definitions(reefmap_test_support_core PUBLIC
   REEFMAP_CLI_PATH="$<TARGET_FILE:reefmap>"
   REEFMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_library(reefmap_test_support_datasets STATIC support/sequence_fixtures.cpp)
+target_link_libraries(reefmap_test_support_datasets PUBLIC reefmap_test_support_core
+                      reefmap::datasets)
+add_library(reefmap_test_support_experiments STATIC support/label_free.cpp)
+target_link_libraries(reefmap_test_support_experiments PUBLIC reefmap_test_support_datasets
+                      reefmap::experiments)
 
-# One executable per test folder, mirroring the module tree (tests/core/surfel → test_core_surfel).
+# One executable per test folder, mirroring the module tree (tests/core/surfel → test_core_surfel),
+# linked with the library of the folder's layer (its first path component) and nothing above it:
+# a test of core/navigation links reefmap::navigation besides the core, a CLI test (tests/apps)
+# or a fuzz replay the whole stack. A test that needs a higher layer's files or generator lives
+# in that layer's folder (tests/datasets/mapping maps rendered scenes with the core mappers).
+set(reefmap_test_libs_core reefmap_test_support_core)
+set(reefmap_test_libs_datasets reefmap_test_support_datasets)
+set(reefmap_test_libs_eval reefmap_test_support_datasets reefmap::eval)
+set(reefmap_test_libs_experiments reefmap_test_support_experiments)
+set(reefmap_test_libs_apps reefmap_test_support_experiments)
+set(reefmap_test_libs_fuzz reefmap_test_support_experiments)
 file(GLOB_RECURSE test_files CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
      ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
 set(test_dirs "")
@@ -17,7 +36,15 @@ foreach(f ${test_files})
 endforeach()
 list(REMOVE_DUPLICATES test_dirs)
 foreach(d ${test_dirs})
-  reefmap_add_test_dir(${d} reefmap::experiments)
+  string(REGEX REPLACE "/.*" "" layer ${d})
+  if(NOT DEFINED reefmap_test_libs_${layer})
+    message(FATAL_ERROR "tests/${d}: no layer named ${layer} (tests/CMakeLists.txt)")
+  endif()
+  set(libs ${reefmap_test_libs_${layer}})
+  if(d STREQUAL "core/navigation")
+    list(APPEND libs reefmap::navigation)
+  endif()
+  reefmap_add_test_dir(${d} ${libs})
 endforeach()
 # The fuzz targets' replay test (tests/fuzz/test_fuzz_corpus.cpp) runs the targets themselves;
 # with REEFMAP_FUZZ the libFuzzer binaries are built from the same targets.
@@ -32,8 +59,13 @@ endif()
 if(TARGET test_apps)
   add_dependencies(test_apps reefmap)
 endif()
-if(TARGET reefmap_open3d_peer AND TARGET test_core_baselines)
-  target_link_libraries(test_core_baselines PRIVATE reefmap_open3d_peer)
+# The Mapper property suite (tests/core/baselines/mapper_cases.h) runs over the Open3D peer too.
+if(TARGET reefmap_open3d_peer)
+  foreach(t test_core_baselines test_datasets_map_io)
+    if(TARGET ${t})
+      target_link_libraries(${t} PRIVATE reefmap_open3d_peer)
+    endif()
+  endforeach()
 endif()
 
 # Smoke run of the README's main job: the quickstart experiment end to end (generation, three
@@ -67,3 +99,12 @@ add_test(NAME smoke_drift_experiment
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/smoke_drift)
 set_tests_properties(smoke_drift_experiment PROPERTIES
   TIMEOUT 900 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+
+# The installed package (tests/install/consumer_test.sh): `cmake --install` of this build into a
+# fresh prefix, then examples/consumer configured with find_package(reefmap), built and run
+# against that prefix alone. About 40 s on 2 cores (the consumer is one .cpp).
+add_test(NAME install_consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_consumer)
+set_tests_properties(install_consumer PROPERTIES
+  LABELS install TIMEOUT 900 PASS_REGULAR_EXPRESSION "PASS: ")

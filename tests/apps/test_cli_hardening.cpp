@@ -16,7 +16,7 @@
 #include "reefmap/datasets/io/image_io.h"
 #include "reefmap/datasets/sequence_writer.h"
 #include "support/expect_error.h"
-#include "support/fixtures.h"
+#include "support/sequence_fixtures.h"
 #include "support/process.h"
 #include "support/temp_dir.h"
 

@@ -15,7 +15,7 @@
 #include "reefmap/datasets/mesh_io/ply_mesh.h"
 #include "reefmap/experiments/mapper_registry.h"
 #include "support/expect_error.h"
-#include "support/fixtures.h"
+#include "support/sequence_fixtures.h"
 #include "support/label_free.h"
 #include "support/temp_dir.h"
 

@@ -1,6 +1,6 @@
 # libFuzzer binaries (REEFMAP_FUZZ=ON, clang): fuzz_<target> for every target of fuzz_targets.h.
 # The parsers' libraries get libFuzzer's coverage instrumentation; scripts/fuzz.sh runs them.
-foreach(lib reefmap_core reefmap_datasets reefmap_experiments)
+foreach(lib reefmap_core reefmap_navigation reefmap_datasets reefmap_experiments)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 

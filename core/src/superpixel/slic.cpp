@@ -3,7 +3,7 @@
 #include <mutex>
 
 #include "reefmap/core/superpixel/slic_options.h"
-#include "reefmap/core/superpixel/slic_steps.h"
+#include "reefmap/core/superpixel/internal/slic_steps.h"
 
 namespace reefmap {
 

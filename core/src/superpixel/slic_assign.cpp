@@ -11,7 +11,7 @@
 #include <limits>
 
 #include "reefmap/core/parallelism.h"
-#include "reefmap/core/superpixel/slic_steps.h"
+#include "reefmap/core/superpixel/internal/slic_steps.h"
 #include "slic_lanes.h"
 
 namespace reefmap {

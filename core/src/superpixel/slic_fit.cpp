@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "reefmap/core/parallelism.h"
-#include "reefmap/core/superpixel/slic_steps.h"
+#include "reefmap/core/superpixel/internal/slic_steps.h"
 #include "slic_lanes.h"
 #include "slic_member_sums.h"
 #include "slic_plane_fit.h"

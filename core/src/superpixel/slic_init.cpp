@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "reefmap/core/parallelism.h"
-#include "reefmap/core/superpixel/slic_steps.h"
+#include "reefmap/core/superpixel/internal/slic_steps.h"
 #include "slic_member_sums.h"
 
 namespace reefmap {

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "reefmap/core/superpixel/slic_steps.h"
+#include "reefmap/core/superpixel/internal/slic_steps.h"
 #include "slic_lanes.h"
 
 namespace reefmap::slic_internal {

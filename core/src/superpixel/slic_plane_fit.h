@@ -14,7 +14,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "reefmap/core/superpixel/slic_steps.h"
+#include "reefmap/core/superpixel/internal/slic_steps.h"
 #include "slic_lanes.h"
 #include "slic_member_sums.h"
 

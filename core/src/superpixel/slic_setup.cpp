@@ -9,7 +9,7 @@
 
 #include "reefmap/core/parallelism.h"
 #include "reefmap/core/status.h"
-#include "reefmap/core/superpixel/slic_steps.h"
+#include "reefmap/core/superpixel/internal/slic_steps.h"
 #include "slic_lanes.h"
 
 namespace reefmap {

@@ -4,7 +4,7 @@
 
 #include "reefmap/core/navigation/mission.h"
 #include "reefmap/core/navigation/terrain_following_mission.h"
-#include "reefmap/datasets/render/rendered_mission_sensors.h"
+#include "reefmap/experiments/simulate/rendered_mission_sensors.h"
 #include "reefmap/experiments/options_binding.h"
 
 namespace reefmap {

@@ -1,5 +1,7 @@
 // The property suite every Mapper passes, run over AllMapperCases() and, without classes and
-// labels, over LabelFreeMapperCases().
+// labels, over LabelFreeMapperCases() (mapper_property_suite.h). The suite's file properties
+// run with the map files (tests/datasets/map_io/test_mapper_ply.cpp) and with generated
+// sequences (tests/experiments/test_label_free_recording.cpp).
 
 #include <algorithm>
 #include <cmath>
@@ -9,38 +11,10 @@
 
 #include <gtest/gtest.h>
 
-#include "core/baselines/mapper_cases.h"
-#include "core/baselines/plane_scene.h"
-#include "reefmap/datasets/map_io/ply_io.h"
-#include "reefmap/datasets/sequence_reader.h"
-#include "support/fixtures.h"
-#include "support/label_free.h"
-#include "support/temp_dir.h"
+#include "core/baselines/mapper_property_suite.h"
 
 namespace reefmap::testing {
 namespace {
-
-constexpr int kFrames = 4;
-
-class MapperPropertyTest : public ::testing::TestWithParam<MapperCase> {
- protected:
-  // Label-free cases: no classes, and frames without labels.
-  ClassList Classes() const { return GetParam().label_free ? ClassList() : TwoClasses(); }
-  std::unique_ptr<Mapper> Make() const { return GetParam().make(PlaneCamera(), Classes()); }
-  Frame Input(Frame frame) const {
-    if (GetParam().label_free) frame.labels.release();
-    return frame;
-  }
-
-  // Integrates the plane frames, expecting each to be accepted.
-  void IntegratePlane(Mapper* mapper) const {
-    for (int i = 0; i < kFrames; ++i) {
-      const IntegrateResult r = mapper->Integrate(Input(PlaneFrame(PlaneCamera(), i)));
-      ASSERT_TRUE(r.status.ok()) << r.status.message();
-    }
-    mapper->Finish();
-  }
-};
 
 // Element-by-element equality with the first difference printed.
 void ExpectSameCloud(const MapCloud& expected, const MapCloud& actual) {
@@ -141,21 +115,6 @@ TEST_P(MapperPropertyTest, WrongImageSizeIsRejectedNamingTheFrame) {
   EXPECT_TRUE(mapper->ExportCloud().elements.empty());
 }
 
-TEST_P(MapperPropertyTest, ExportedPlyReloadsWithPositionsAndLabels) {
-  auto mapper = Make();
-  IntegratePlane(mapper.get());
-  const MapCloud cloud = mapper->ExportCloud();
-  TempDir dir;
-  WriteCloudPly(dir / "map.ply", cloud);
-  const MapCloud loaded = ReadCloudPly(dir / "map.ply");
-  ASSERT_EQ(loaded.elements.size(), cloud.elements.size());
-  for (std::size_t i = 0; i < cloud.elements.size(); ++i) {
-    ASSERT_EQ(loaded.elements[i].p_W, cloud.elements[i].p_W) << "element " << i;
-    ASSERT_EQ(loaded.elements[i].label, cloud.elements[i].label) << "element " << i;
-    ASSERT_EQ(loaded.elements[i].n_W, cloud.elements[i].n_W) << "element " << i;
-  }
-}
-
 TEST_P(MapperPropertyTest, HalfLabelledPlaneEndsLabelledByHalf) {
   if (!GetParam().fuses_labels || GetParam().label_free) {
     GTEST_SKIP() << GetParam().name << " is geometry only";
@@ -173,40 +132,6 @@ TEST_P(MapperPropertyTest, HalfLabelledPlaneEndsLabelledByHalf) {
   EXPECT_GT(double(correct) / double(judged), 0.95) << correct << " of " << judged;
 }
 
-// The label-free map must be the labelled map's geometry, element by element, with the
-// documented placeholder (label kUnknownClassId, confidence and entropy 0) instead of labels.
-// `labelled_has_labels`: the labelled map must carry some real label, so that the comparison
-// shows the labels were dropped rather than never fused.
-void ExpectSameGeometryWithoutLabels(const Mapper& labelled, const Mapper& label_free,
-                                     bool labelled_has_labels) {
-  const MapCloud a = labelled.ExportCloud(), b = label_free.ExportCloud();
-  ASSERT_FALSE(b.elements.empty());
-  ASSERT_EQ(a.elements.size(), b.elements.size());
-  std::size_t labelled_known = 0;
-  for (std::size_t i = 0; i < a.elements.size(); ++i) {
-    const MapElement& e = a.elements[i];
-    const MapElement& f = b.elements[i];
-    // Colours are left out: OctoMap cells show their class colour, having no RGB of their own.
-    ASSERT_TRUE(e.p_W == f.p_W && e.n_W == f.n_W && e.radius_m == f.radius_m &&
-                e.weight == f.weight)
-        << "element " << i << ": labelled p " << e.p_W.transpose() << " weight " << e.weight
-        << ", label-free p " << f.p_W.transpose() << " weight " << f.weight;
-    ASSERT_EQ(f.label, kUnknownClassId) << "element " << i;
-    ASSERT_EQ(f.confidence, 0.0f) << "element " << i;
-    ASSERT_EQ(f.entropy, 0.0f) << "element " << i;
-    labelled_known += e.label != kUnknownClassId ? 1 : 0;
-  }
-  if (labelled_has_labels) EXPECT_GT(labelled_known, a.elements.size() / 2);
-  const MapMesh ma = labelled.ExportMesh(), mb = label_free.ExportMesh();
-  EXPECT_EQ(ma.vertices_W, mb.vertices_W);
-  EXPECT_EQ(ma.triangles, mb.triangles);
-  for (std::uint16_t label : mb.vertex_labels) ASSERT_EQ(label, kUnknownClassId);
-  EXPECT_EQ(labelled.Stats().num_elements, label_free.Stats().num_elements);
-}
-
-// The properties only label-free mappers have, run over LabelFreeMapperCases() alone.
-class LabelFreeMapperTest : public MapperPropertyTest {};
-
 TEST_P(LabelFreeMapperTest, MapIsTheLabelledGeometryWithUnknownLabels) {
   auto label_free = Make();
   IntegratePlane(label_free.get());
@@ -218,60 +143,12 @@ TEST_P(LabelFreeMapperTest, MapIsTheLabelledGeometryWithUnknownLabels) {
   ExpectSameGeometryWithoutLabels(*labelled, *label_free, GetParam().fuses_labels);
 }
 
-// The room rendered by the generator, once, and its label-free copies.
-const LabelFreeSequences& RenderedRoom() {
-  static const TempDir dir;
-  static const LabelFreeSequences sequences = WriteLabelFreeSequences(dir.path(), 6);
-  return sequences;
-}
-
-std::unique_ptr<Mapper> MapWholeSequence(const MapperCase& c, SequenceReader& reader) {
-  auto mapper = c.make(reader.info().camera, reader.info().classes);
-  std::size_t frames = 0;
-  for (ReadResult r = reader.Next(); r.kind != ReadResult::Kind::kEnd; r = reader.Next()) {
-    EXPECT_EQ(r.kind, ReadResult::Kind::kFrame) << r.reason;
-    if (r.kind != ReadResult::Kind::kFrame) continue;
-    const IntegrateResult ir = mapper->Integrate(r.frame);
-    EXPECT_TRUE(ir.status.ok()) << ir.status.message();
-    ++frames;
-  }
-  EXPECT_EQ(frames, reader.info().num_frames);
-  mapper->Finish();
-  return mapper;
-}
-
-// A TUM RGB-D recording has no labels and no classes: written from a rendered sequence, it must
-// give every mapper the geometry of the labelled original, with unknown labels.
-TEST_P(LabelFreeMapperTest, TumRecordingWithoutLabelsMapsTheGeometryOfItsLabelledOriginal) {
-  const LabelFreeSequences& room = RenderedRoom();
-  SequenceReadOptions tum_options;
-  tum_options.camera_preset = room.tum_camera.string();
-  auto tum = OpenSequence(room.tum, tum_options);
-  auto labelled = OpenSequence(room.labelled);
-  ASSERT_EQ(tum->info().format, SequenceFormat::kTum);
-  ASSERT_TRUE(tum->info().classes.empty());
-  ASSERT_FALSE(tum->info().has_labels);
-  ASSERT_GE(labelled->info().classes.size(), 2u);
-  ASSERT_TRUE(labelled->info().has_labels);
-  ASSERT_EQ(tum->info().num_frames, labelled->info().num_frames);
-  const PinholeCamera& a = tum->info().camera;
-  const PinholeCamera& b = labelled->info().camera;
-  ASSERT_TRUE(a.fx == b.fx && a.fy == b.fy && a.cx == b.cx && a.cy == b.cy &&
-              a.width == b.width && a.height == b.height);
-  const auto from_labelled = MapWholeSequence(GetParam(), *labelled);
-  const auto from_tum = MapWholeSequence(GetParam(), *tum);
-  ExpectSameGeometryWithoutLabels(*from_labelled, *from_tum, GetParam().fuses_labels);
-}
-
-const auto kCaseName = [](const ::testing::TestParamInfo<MapperCase>& info) {
-  return info.param.name;
-};
 INSTANTIATE_TEST_SUITE_P(AllMappers, MapperPropertyTest, ::testing::ValuesIn(AllMapperCases()),
-                         kCaseName);
+                         MapperCaseName);
 INSTANTIATE_TEST_SUITE_P(LabelFree, MapperPropertyTest,
-                         ::testing::ValuesIn(LabelFreeMapperCases()), kCaseName);
+                         ::testing::ValuesIn(LabelFreeMapperCases()), MapperCaseName);
 INSTANTIATE_TEST_SUITE_P(LabelFree, LabelFreeMapperTest,
-                         ::testing::ValuesIn(LabelFreeMapperCases()), kCaseName);
+                         ::testing::ValuesIn(LabelFreeMapperCases()), MapperCaseName);
 
 }  // namespace
 }  // namespace reefmap::testing

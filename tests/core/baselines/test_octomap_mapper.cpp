@@ -1,110 +1,15 @@
-// OctoMapMapper: .ot/.bt round trips, the label side export, options and per-voxel semantics.
-
-#include <set>
-#include <tuple>
+// OctoMapMapper: options and per-voxel semantics (the .ot/.bt round trips and the label side
+// export are tested with the map files, tests/datasets/map_io/test_octomap_files.cpp).
 
 #include <gtest/gtest.h>
 
-#include "core/baselines/plane_scene.h"
+#include "core/baselines/octomap_plane.h"
 #include "reefmap/core/baselines/octomap_mapper.h"
-#include "reefmap/datasets/map_io/octomap_io.h"
-#include "reefmap/datasets/map_io/ply_io.h"
 #include "support/expect_error.h"
 #include "support/fixtures.h"
-#include "support/temp_dir.h"
 
 namespace reefmap::testing {
 namespace {
-
-using KeyTuple = std::tuple<int, int, int>;
-
-OctoMapMapperOptions PlaneOptions() {
-  OctoMapMapperOptions o;
-  o.resolution_m = 0.05;
-  return o;
-}
-
-OctoMapMapper PlaneMap(int frames = 4) {
-  const PinholeCamera camera = PlaneCamera();
-  OctoMapMapper mapper(camera, TwoClasses(), PlaneOptions());
-  for (int i = 0; i < frames; ++i) {
-    const IntegrateResult r = mapper.Integrate(PlaneFrame(camera, i));
-    EXPECT_TRUE(r.status.ok()) << r.status.message();
-  }
-  return mapper;
-}
-
-// Keys of the occupied full-resolution voxels (pruned leaves expanded).
-std::set<KeyTuple> OccupiedKeys(const octomap::OcTree& tree) {
-  std::set<KeyTuple> keys;
-  const unsigned depth = tree.getTreeDepth();
-  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
-    if (!tree.isNodeOccupied(*it)) continue;
-    const unsigned shift = depth - it.getDepth();
-    const octomap::OcTreeKey k = it.getKey();
-    const int n = 1 << shift;
-    for (int z = 0; z < n; ++z)
-      for (int y = 0; y < n; ++y)
-        for (int x = 0; x < n; ++x)
-          keys.emplace(((k[0] >> shift) << shift) + x, ((k[1] >> shift) << shift) + y,
-                       ((k[2] >> shift) << shift) + z);
-  }
-  return keys;
-}
-
-TEST(OctoMapMapper, OtAndBtFilesReloadWithTheSameOccupiedVoxels) {
-  const OctoMapMapper mapper = PlaneMap();
-  const std::set<KeyTuple> expected = OccupiedKeys(mapper.tree());
-  ASSERT_GT(expected.size(), 100u);
-  EXPECT_EQ(expected.size(), mapper.Stats().num_elements);
-  TempDir dir;
-  for (const char* name : {"map.ot", "map.bt"}) {
-    SCOPED_TRACE(name);
-    WriteOctoMap(dir / name, mapper.tree());
-    const std::unique_ptr<octomap::OcTree> loaded = ReadOctoMap(dir / name);
-    ASSERT_NE(loaded, nullptr);
-    EXPECT_DOUBLE_EQ(loaded->getResolution(), 0.05);
-    EXPECT_EQ(OccupiedKeys(*loaded), expected);
-  }
-  // .ot keeps the log-odds of every leaf, not only free / occupied.
-  const std::unique_ptr<octomap::OcTree> full = ReadOctoMap(dir / "map.ot");
-  for (auto it = mapper.tree().begin_leafs(); it != mapper.tree().end_leafs(); ++it) {
-    const octomap::OcTreeNode* node = full->search(it.getKey(), it.getDepth());
-    ASSERT_NE(node, nullptr);
-    ASSERT_FLOAT_EQ(node->getLogOdds(), it->getLogOdds());
-  }
-}
-
-TEST(OctoMapMapper, SideExportKeepsTheLabelOfEveryOccupiedVoxel) {
-  const OctoMapMapper mapper = PlaneMap();
-  TempDir dir;
-  const OctoMapExportPaths paths = WriteOctoMapWithLabels(dir / "reef.ot", mapper);
-  EXPECT_EQ(paths.labels, dir / "reef_labels.ply");
-  const std::unique_ptr<octomap::OcTree> tree = ReadOctoMap(paths.tree);
-  const MapCloud labels = ReadCloudPly(paths.labels);
-  const std::set<KeyTuple> occupied = OccupiedKeys(*tree);
-  ASSERT_EQ(labels.elements.size(), occupied.size());
-  std::size_t labelled = 0;
-  for (const MapElement& e : labels.elements) {
-    const octomap::OcTreeKey key = tree->coordToKey(octomap::point3d(e.p_W.x(), e.p_W.y(), e.p_W.z()));
-    ASSERT_TRUE(occupied.count({key[0], key[1], key[2]})) << "centre " << e.p_W.transpose();
-    std::uint16_t label;
-    float confidence, entropy;
-    mapper.semantics().Describe(mapper.SlotOf(key), &label, &confidence, &entropy);
-    ASSERT_EQ(e.label, label) << "centre " << e.p_W.transpose();
-    labelled += label != kUnknownClassId ? 1 : 0;
-  }
-  EXPECT_GT(labelled, labels.elements.size() * 9 / 10);
-}
-
-TEST(OctoMapMapper, UnknownExtensionAndMissingFileNameTheFile) {
-  const OctoMapMapper mapper = PlaneMap(1);
-  TempDir dir;
-  ExpectInputError([&] { WriteOctoMap(dir / "map.octo", mapper.tree()); }, {"map.octo", ".bt"});
-  ExpectInputError([&] { ReadOctoMap(dir / "missing.ot"); }, {"missing.ot"});
-  WriteTextFile(dir / "garbage.bt", "not an octree\n");
-  ExpectInputError([&] { ReadOctoMap(dir / "garbage.bt"); }, {"garbage.bt"});
-}
 
 TEST(OctoMapMapper, EachVoxelReceivesOneSemanticUpdatePerFrame) {
   // Many endpoint pixels fall into one 5 cm voxel; the voxel must count frames, not pixels.

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "reefmap/core/superpixel/slic_steps.h"
+#include "reefmap/core/superpixel/internal/slic_steps.h"
 #include "synthetic_views.h"
 
 namespace reefmap {

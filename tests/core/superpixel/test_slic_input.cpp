@@ -9,7 +9,7 @@
 #include "reefmap/core/status.h"
 #include "reefmap/core/superpixel/slic.h"
 #include "reefmap/core/superpixel/slic_options.h"
-#include "reefmap/core/superpixel/slic_steps.h"
+#include "reefmap/core/superpixel/internal/slic_steps.h"
 #include "synthetic_views.h"
 
 namespace reefmap {

@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "reefmap/core/superpixel/slic_steps.h"
+#include "reefmap/core/superpixel/internal/slic_steps.h"
 #include "slic_reference.h"
 #include "synthetic_views.h"
 

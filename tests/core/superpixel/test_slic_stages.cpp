@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "reefmap/core/superpixel/slic_steps.h"
+#include "reefmap/core/superpixel/internal/slic_steps.h"
 #include "slic_reference.h"
 #include "synthetic_views.h"
 

@@ -9,7 +9,7 @@
 #include "reefmap/datasets/sequence_reader.h"
 #include "reefmap/datasets/sequence_writer.h"
 #include "support/expect_error.h"
-#include "support/fixtures.h"
+#include "support/sequence_fixtures.h"
 #include "support/temp_dir.h"
 
 namespace reefmap {

@@ -5,7 +5,7 @@
 #include "reefmap/datasets/io/image_io.h"
 #include "reefmap/datasets/sequence_reader.h"
 #include "support/expect_error.h"
-#include "support/fixtures.h"
+#include "support/sequence_fixtures.h"
 #include "support/temp_dir.h"
 
 namespace reefmap {

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "reefmap/core/semantics/colour_threshold.h"
+#include "reefmap/core/segmentation/colour_threshold.h"
 #include "reefmap/core/superpixel/slic.h"
 #include "reefmap/core/superpixel/slic_options.h"
 #include "reefmap/datasets/sequence_reader.h"

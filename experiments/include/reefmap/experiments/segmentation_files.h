@@ -30,7 +30,7 @@
 
 #include "reefmap/core/class_list.h"
 #include "reefmap/core/frame.h"
-#include "reefmap/core/semantics/binary_mask.h"
+#include "reefmap/core/segmentation/binary_mask.h"
 #include "reefmap/core/enum_names.h"
 
 namespace reefmap {

@@ -25,7 +25,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "reefmap/core/frame.h"
-#include "reefmap/core/semantics/colour_threshold.h"
+#include "reefmap/core/segmentation/colour_threshold.h"
 #include "reefmap/experiments/mapper_registry.h"
 #include "reefmap/experiments/segmentation_files.h"
 #include "reefmap/core/enum_names.h"

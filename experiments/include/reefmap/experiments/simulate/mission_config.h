@@ -30,7 +30,7 @@
 
 #include "reefmap/core/navigation/mission.h"
 #include "reefmap/core/navigation/terrain_following_mission.h"
-#include "reefmap/datasets/render/rendered_mission_sensors.h"
+#include "reefmap/experiments/simulate/rendered_mission_sensors.h"
 #include "reefmap/datasets/scenes/scene_registry.h"
 #include "reefmap/core/enum_names.h"
 

@@ -1,4 +1,4 @@
-#include "reefmap/datasets/render/rendered_mission_sensors.h"
+#include "reefmap/experiments/simulate/rendered_mission_sensors.h"
 
 #include <cmath>
 

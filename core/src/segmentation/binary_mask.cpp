@@ -1,5 +1,5 @@
-#include "reefmap/core/semantics/binary_mask.h"
-#include "semantics/class_id_pair.h"
+#include "reefmap/core/segmentation/binary_mask.h"
+#include "segmentation/class_id_pair.h"
 
 #include <algorithm>
 #include <string>

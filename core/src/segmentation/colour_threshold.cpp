@@ -1,5 +1,5 @@
-#include "reefmap/core/semantics/colour_threshold.h"
-#include "semantics/class_id_pair.h"
+#include "reefmap/core/segmentation/colour_threshold.h"
+#include "segmentation/class_id_pair.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// Shared check of the two label ids a binary segmentation writes (private to core/semantics).
+// Shared check of the two label ids a binary segmentation writes (private to core/segmentation).
 
 #include <cstdint>
 #include <string>

@@ -1,6 +1,7 @@
 #pragma once
 // The stages of SlicSuperpixels::Compute, exposed so that tests can check each one against a
-// reference implementation and benchmarks can time each one. Compute runs:
+// reference implementation and benchmarks can time each one. Internal: not part of the library
+// API, and not installed (`cmake --install` leaves every internal/ folder out). Compute runs:
 //   PrepareSlicPlanes(...); grid = MakeSlicGrid(...); seeds = InitSlicSeeds(...);
 //   (num_iterations − 1) × (AssignSlicPixels → UpdateSlicSeeds) → AssignSlicPixels →
 //   GroupSlicMembers → FitSuperpixels.

@@ -5,8 +5,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "reefmap/core/class_list.h"
-#include "reefmap/core/semantics/binary_mask.h"
-#include "reefmap/core/semantics/colour_threshold.h"
+#include "reefmap/core/segmentation/binary_mask.h"
+#include "reefmap/core/segmentation/colour_threshold.h"
 
 namespace reefmap {
 namespace {
