@@ -101,10 +101,15 @@ set_tests_properties(smoke_drift_experiment PROPERTIES
   TIMEOUT 900 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 # The installed package (tests/install/consumer_test.sh): `cmake --install` of this build into a
-# fresh prefix, then examples/consumer configured with find_package(reefmap), built and run
-# against that prefix alone. About 40 s on 2 cores (the consumer is one .cpp).
-add_test(NAME install_consumer
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.sh ${PROJECT_BINARY_DIR}
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_consumer)
-set_tests_properties(install_consumer PROPERTIES
-  LABELS install TIMEOUT 900 PASS_REGULAR_EXPRESSION "PASS: ")
+# fresh prefix, then examples/consumer configured with find_package(reefmap) and this build's
+# compilers, built and run against that prefix alone. About 35 s on 2 cores (the consumer is one
+# .cpp). Not in the sanitizer and fuzzing builds, whose instrumented libraries only link into
+# binaries built with the same flags.
+if(NOT REEFMAP_SANITIZE AND NOT REEFMAP_FUZZ)
+  add_test(NAME install_consumer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                   ${CMAKE_C_COMPILER} ${CMAKE_CXX_COMPILER})
+  set_tests_properties(install_consumer PROPERTIES
+    LABELS install TIMEOUT 900 PASS_REGULAR_EXPRESSION "PASS: ")
+endif()

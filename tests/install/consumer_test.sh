@@ -2,11 +2,14 @@
 # The installed package as a user sees it: `cmake --install` of the build into a fresh prefix,
 # then examples/consumer (find_package(reefmap)) configured, built and run against that prefix
 # alone, and the installed tree checked for what must and must not be in it.
-#   consumer_test.sh <reefmap build folder> <reefmap source folder> <work folder>
+#   consumer_test.sh <reefmap build folder> <reefmap source folder> <work folder> [<C compiler>
+#                    <C++ compiler>]   (the compilers of the reefmap build; default: CMake's)
 set -euo pipefail
 build="$1"
 source="$2"
 work="$3"
+compilers=()
+if [ $# -ge 5 ]; then compilers=(-DCMAKE_C_COMPILER="$4" -DCMAKE_CXX_COMPILER="$5"); fi
 prefix="$work/prefix"
 rm -rf "$work"
 mkdir -p "$work"
@@ -39,7 +42,8 @@ ar t "$libdir/libreefmap_navigation.a" | grep -q '^nmpc\.cpp\.o$' ||
 launcher=()
 if command -v ccache > /dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 cmake -S "$source/examples/consumer" -B "$work/build" -DCMAKE_BUILD_TYPE=Release \
-      -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF "${launcher[@]}" \
+      -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF "${compilers[@]}" \
+      "${launcher[@]}" \
       > "$work/configure.log" || { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/build" > "$work/build.log" || { cat "$work/build.log"; exit 1; }
 "$work/build/map_room" "$work/room.ply"
