@@ -19,7 +19,9 @@
 #                          Figures: over 15 CPU-minutes under the sanitizers, mapping code the
 #                          core suites cover) and the timing and death tests
 #   test_core_geometry, test_core_superpixel, test_core_surfel, test_core_semantics,
-#   test_core_baselines    the geometry, SLIC, surfel, semantic-fusion and baseline-map code
+#   test_core_segmentation,
+#   test_core_baselines    the geometry, SLIC, surfel, semantic-fusion, segmenter and
+#                          baseline-map code
 # Left out (each runs in the main build): test_apps (every test starts the CLI, the run-store
 # tests kill and restart sweeps: minutes each under the sanitizers), the simulator, rendering,
 # figure and generation suites (long loops over rendered images, the same code paths the
@@ -32,7 +34,7 @@ shift || true
 tests=(test_fuzz test_datasets_io test_datasets_map_io
        "test_experiments=-Runner.*:EvaluateFiles.*:Figures.*:InterruptDeathTest*:LoadWarning.*:LoadMonitor.*"
        test_core_geometry test_core_superpixel test_core_surfel test_core_semantics
-       test_core_baselines)
+       test_core_segmentation test_core_baselines)
 binaries=("${tests[@]%%=*}")
 
 cmake --build "$build" -j"$(nproc)" --target "${binaries[@]}"
