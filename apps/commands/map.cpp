@@ -132,8 +132,7 @@ int RunMap(const MapArgs& a) {
   const RuntimeResult runtime = SummariseRuntime(timings, stats, ReadPeakRssBytes());
   std::printf("mapped     %zu frames with %s (%zu bad, %zu rejected; see log.txt)\n",
               result.frames.size(), a.method.c_str(), result.bad_frames, result.rejected_frames);
-  std::printf("map        %zu elements, %.2f MB (%zu bytes each)\n", stats.num_elements,
-              stats.map_bytes / 1e6, stats.bytes_per_element);
+  std::printf("map        %s\n", stats.BriefReport().c_str());
   std::printf("per frame  median %.2f ms, p95 %.2f ms\n", runtime.frame_ms.median,
               runtime.frame_ms.p95);
   for (const StageRuntime& s : runtime.stages) {

@@ -72,23 +72,16 @@ const Open3DTsdfMapperOptions& CheckedOptions(const Open3DTsdfMapperOptions& opt
 
 Open3DTsdfMapper::Open3DTsdfMapper(const PinholeCamera& camera, const ClassList& /*classes*/,
                                    const Open3DTsdfMapperOptions& options)
-    : camera_(camera),
+    : Mapper(camera),
       options_(CheckedOptions(options, camera)),
-      impl_(std::make_unique<Impl>(camera_, options_)) {}
+      impl_(std::make_unique<Impl>(camera, options_)) {}
 
 Open3DTsdfMapper::~Open3DTsdfMapper() = default;
 
-IntegrateResult Open3DTsdfMapper::Integrate(const Frame& frame) {
+IntegrateResult Open3DTsdfMapper::DoIntegrate(const Frame& frame) {
   IntegrateResult result;
-  const Status status = frame.ValidateForIntegration(camera_);
-  if (!status.ok()) {
-    ++frames_rejected_;
-    result.status = status;
-    return result;
-  }
-
   Stopwatch watch;
-  const int w = camera_.width, h = camera_.height;
+  const int w = camera().width, h = camera().height;
   open3d::geometry::Image depth, colour;
   depth.Prepare(w, h, 1, 4);
   colour.Prepare(w, h, 3, 1);
@@ -117,7 +110,6 @@ IntegrateResult Open3DTsdfMapper::Integrate(const Frame& frame) {
     impl_->volume.Integrate(*rgbd, impl_->intrinsic, Inverse(frame.T_W_C).matrix());
   }
   result.timings.Add("integration", watch.Lap());
-  ++frames_integrated_;
   return result;
 }
 
@@ -153,10 +145,8 @@ MapMesh Open3DTsdfMapper::ExportMesh() const {
   return mesh;
 }
 
-MapperStats Open3DTsdfMapper::Stats() const {
+MapperStats Open3DTsdfMapper::MapSize() const {
   MapperStats stats;
-  stats.frames_integrated = frames_integrated_;
-  stats.frames_rejected = frames_rejected_;
   for (const auto& [index, unit] : impl_->volume.volume_units_) {
     for (const auto& voxel : unit.volume_->voxels_) stats.num_elements += voxel.weight_ > 0 ? 1 : 0;
     stats.map_bytes += unit.volume_->voxels_.size() * sizeof(open3d::geometry::TSDFVoxel) +

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <map>
 
-#include "reefmap/core/baselines/octomap_mapper.h"
 #include "reefmap/datasets/map_io/octomap_io.h"
 #include "reefmap/datasets/map_io/pcd_io.h"
 #include "reefmap/datasets/map_io/ply_io.h"
@@ -25,6 +24,18 @@ void Ramp(float t, MapElement* e) {
   e->g = static_cast<std::uint8_t>(std::lround(255.0f * g));
   e->b = static_cast<std::uint8_t>(std::lround(255.0f * b));
 }
+
+// Writes the native representations a mapper hands over into the output folder.
+class NativeOutputWriter final : public NativeOutputVisitor {
+ public:
+  explicit NativeOutputWriter(const fs::path& folder) : folder_(folder) {}
+  void OccupancyOctree(const octomap::OcTree& tree, const MapCloud& labelled_voxels) override {
+    WriteOctoMapWithLabels(folder_ / "map.ot", tree, labelled_voxels);
+  }
+
+ private:
+  fs::path folder_;
+};
 
 }  // namespace
 
@@ -79,9 +90,8 @@ void WriteMapOutputs(const Mapper& mapper, const ClassList& classes, const fs::p
     const MapMesh mesh = mapper.ExportMesh();
     if (!mesh.triangles.empty()) WriteMeshPly(folder / "map_mesh.ply", mesh);
   }
-  if (const auto* octomap = dynamic_cast<const OctoMapMapper*>(&mapper)) {
-    WriteOctoMapWithLabels(folder / "map.ot", *octomap);
-  }
+  NativeOutputWriter native(folder);
+  mapper.VisitNativeOutputs(native);
   if (options.per_class) {
     std::map<std::uint16_t, MapCloud> by_class;
     for (const MapElement& e : cloud.elements) by_class[e.label].elements.push_back(e);

@@ -12,8 +12,6 @@
 #include <sstream>
 #include <thread>
 
-#include "reefmap/core/baselines/pixel_surfel_mapper.h"
-#include "reefmap/core/mapping/surfel_mapper.h"
 #include "reefmap/core/parallelism.h"
 #include "reefmap/datasets/map_io/ply_io.h"
 #include "reefmap/datasets/sequence_reader.h"
@@ -59,26 +57,15 @@ ScoringRequest ScoringOf(const RunSpec& run) {
   return request;
 }
 
-// The keyframe graph of a pose-graph mapper (surfel, pixel_surfel), or null.
-const KeyframeGraph* KeyframeGraphOf(const Mapper& mapper) {
-  if (const auto* surfel = dynamic_cast<const SurfelMapper*>(&mapper)) return &surfel->keyframe_graph();
-  if (const auto* pixel = dynamic_cast<const PixelSurfelMapper*>(&mapper)) {
-    return &pixel->surfel_mapper().keyframe_graph();
-  }
-  return nullptr;
-}
-
 // A pose-graph mapper's keyframes after its last optimisation (the poses trajectory.tum is
 // written from), against the sequence's ground-truth file as it holds it
 // (associated by stamp, as the TUM tools and an external trajectory are), so that re-scoring
 // the files gives the same numbers; a sequence without that file: the keyframes' own ground
-// truth. Mappers without a keyframe graph have none: they map with the input poses, whose
-// error /ate_input is.
+// truth. Mappers without a keyframe graph have none (Mapper::KeyframeTrajectory is empty): they
+// map with the input poses, whose error /ate_input is.
 TrajectoryEstimate KeyframeTrajectory(const Mapper& mapper, const SequenceInfo& info) {
   TrajectoryEstimate trajectory;
-  const KeyframeGraph* graph = KeyframeGraphOf(mapper);
-  if (graph == nullptr) return trajectory;
-  for (const Keyframe& k : graph->keyframes()) {
+  for (const KeyframePose& k : mapper.KeyframeTrajectory()) {
     if (!k.T_W_K_gt) continue;
     trajectory.estimate.push_back({k.stamp, k.T_W_K});
     trajectory.ground_truth.push_back({k.stamp, *k.T_W_K_gt});

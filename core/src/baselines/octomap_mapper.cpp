@@ -29,7 +29,7 @@ std::uint64_t PackKey(const octomap::OcTreeKey& key) {
 
 OctoMapMapper::OctoMapMapper(const PinholeCamera& camera, const ClassList& classes,
                              const OctoMapMapperOptions& options)
-    : camera_(camera),
+    : Mapper(camera),
       options_(CheckedOptions(options, camera)),
       semantics_(options.semantics, classes),
       tree_(std::make_unique<octomap::OcTree>(options.resolution_m)) {
@@ -95,15 +95,10 @@ std::int32_t OctoMapMapper::SlotOf(const octomap::OcTreeKey& key) const {
   return it == slot_of_key_.end() ? -1 : it->second;
 }
 
-IntegrateResult OctoMapMapper::Integrate(const Frame& frame) {
+IntegrateResult OctoMapMapper::DoIntegrate(const Frame& frame) {
   IntegrateResult result;
-  Status status = frame.ValidateForIntegration(camera_);
-  if (status.ok()) status = semantics_.CheckFrame(frame);
-  if (!status.ok()) {
-    ++frames_rejected_;
-    result.status = status;
-    return result;
-  }
+  result.status = semantics_.CheckFrame(frame);
+  if (!result.status.ok()) return result;
 
   Stopwatch watch;
   const Eigen::Matrix3d R_W_C = frame.T_W_C.rotation();
@@ -119,7 +114,7 @@ IntegrateResult OctoMapMapper::Integrate(const Frame& frame) {
     for (int u = 0; u < frame.depth_m.cols; u += stride) {
       const float d = depth_row[u];
       if (!IsValidDepth(d) || d < options_.min_depth_m) continue;
-      const Eigen::Vector3d p_C = camera_.BackProject(u, v, d);
+      const Eigen::Vector3d p_C = camera().BackProject(u, v, d);
       const Eigen::Vector3d p_W = R_W_C * p_C + t_W_C;
       const octomap::point3d p(float(p_W.x()), float(p_W.y()), float(p_W.z()));
       cloud.push_back(p);
@@ -132,12 +127,8 @@ IntegrateResult OctoMapMapper::Integrate(const Frame& frame) {
     }
   }
   result.timings.Add("point_cloud", watch.Lap());
-  status = CheckRays(frame, cloud);
-  if (!status.ok()) {
-    ++frames_rejected_;
-    result.status = status;
-    return result;
-  }
+  result.status = CheckRays(frame, cloud);
+  if (!result.status.ok()) return result;
 
   if (cloud.size() > 0) {
     const octomap::point3d origin(float(t_W_C.x()), float(t_W_C.y()), float(t_W_C.z()));
@@ -159,7 +150,6 @@ IntegrateResult OctoMapMapper::Integrate(const Frame& frame) {
     semantics_.Fuse(frame, &observations);
   }
   result.timings.Add("semantics", watch.Lap());
-  ++frames_integrated_;
   return result;
 }
 
@@ -220,10 +210,12 @@ MapCloud OctoMapMapper::ExportCloud() const {
   return cloud;
 }
 
-MapperStats OctoMapMapper::Stats() const {
+void OctoMapMapper::VisitNativeOutputs(NativeOutputVisitor& visitor) const {
+  visitor.OccupancyOctree(*tree_, ExportCloud());
+}
+
+MapperStats OctoMapMapper::MapSize() const {
   MapperStats stats;
-  stats.frames_integrated = frames_integrated_;
-  stats.frames_rejected = frames_rejected_;
   ForEachOccupiedVoxel(*tree_, [&](const octomap::OcTreeKey&, double) { ++stats.num_elements; });
   // Hash node: key, slot, cached hash and next pointer; plus one pointer per bucket.
   const std::size_t label_table_bytes =

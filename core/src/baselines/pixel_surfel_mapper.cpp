@@ -226,33 +226,21 @@ const PixelSurfelMapperOptions& Checked(const PixelSurfelMapperOptions& options)
 
 PixelSurfelMapper::PixelSurfelMapper(const PinholeCamera& camera, const ClassList& classes,
                                      const PixelSurfelMapperOptions& options, std::uint64_t seed)
-    : camera_(camera),
+    : Mapper(camera),
       options_(Checked(options)),
       surfels_(camera, classes, options.surfel, seed) {}
 
-IntegrateResult PixelSurfelMapper::Integrate(const Frame& frame) {
-  IntegrateResult result;
-  result.status = frame.ValidateForIntegration(camera_);
-  if (!result.status.ok()) {
-    ++frames_rejected_;
-    return result;
-  }
+IntegrateResult PixelSurfelMapper::DoIntegrate(const Frame& frame) {
   Stopwatch watch;
-  ExtractPixelBlocks(frame, camera_, options_, &blocks_);
+  ExtractPixelBlocks(frame, camera(), options_, &blocks_);
   const StageLap blocks = watch.Lap();
-  result = surfels_.IntegrateSuperpixels(frame, blocks_);
+  IntegrateResult result = surfels_.IntegrateSuperpixels(frame, blocks_);
   auto& stages = result.timings.stages_ms;
   if (!stages.empty() && stages.front().first == "superpixels") {
     stages.front().second = blocks.wall_ms;
     result.timings.cpu_ms.front() = blocks.cpu_ms;
   }
   return result;
-}
-
-MapperStats PixelSurfelMapper::Stats() const {
-  MapperStats stats = surfels_.Stats();
-  stats.frames_rejected += frames_rejected_;
-  return stats;
 }
 
 }  // namespace reefmap

@@ -24,13 +24,13 @@ const VoxelMapperOptions& CheckedOptions(const VoxelMapperOptions& options,
 
 VoxelMapper::VoxelMapper(const PinholeCamera& camera, const ClassList& classes,
                          const VoxelMapperOptions& options)
-    : camera_(camera),
+    : Mapper(camera),
       options_(CheckedOptions(options, camera)),
       semantics_(options.semantics, classes) {
-  ray_length_per_z_.resize(std::size_t(camera_.width) * camera_.height);
-  for (int v = 0; v < camera_.height; ++v) {
-    for (int u = 0; u < camera_.width; ++u) {
-      ray_length_per_z_[std::size_t(v) * camera_.width + u] = float(camera_.RayZ1(u, v).norm());
+  ray_length_per_z_.resize(std::size_t(camera.width) * camera.height);
+  for (int v = 0; v < camera.height; ++v) {
+    for (int u = 0; u < camera.width; ++u) {
+      ray_length_per_z_[std::size_t(v) * camera.width + u] = float(camera.RayZ1(u, v).norm());
     }
   }
 }
@@ -77,8 +77,8 @@ void VoxelMapper::AllocateBlocks(const Frame& frame, std::vector<std::int32_t>* 
   const float trunc = options_.truncation_distance_m;
   const Eigen::Matrix3f R_W_C = frame.T_W_C.rotation().cast<float>();
   const Eigen::Vector3f t_W_C = frame.T_W_C.translation().cast<float>();
-  const float fx = float(camera_.fx), fy = float(camera_.fy);
-  const float cx = float(camera_.cx), cy = float(camera_.cy);
+  const float fx = float(camera().fx), fy = float(camera().fy);
+  const float cx = float(camera().cx), cy = float(camera().cy);
   const int stride = options_.allocation_pixel_stride;
   ++frame_stamp_;
   Eigen::Vector3i prev_lo(1, 1, 1), prev_hi(0, 0, 0);  // an empty box: matches nothing
@@ -130,8 +130,8 @@ void VoxelMapper::IntegrateBlock(const Frame& frame, VoxelBlock* block, bool wit
   const SE3d T_C_W = Inverse(frame.T_W_C);
   const Eigen::Matrix3f R = T_C_W.rotation().cast<float>();
   const Eigen::Vector3f t = T_C_W.translation().cast<float>();
-  const float fx = float(camera_.fx), fy = float(camera_.fy);
-  const float cx = float(camera_.cx), cy = float(camera_.cy);
+  const float fx = float(camera().fx), fy = float(camera().fy);
+  const float cx = float(camera().cx), cy = float(camera().cy);
   const int width = frame.depth_m.cols, height = frame.depth_m.rows;
   const bool has_rgb = !frame.rgb.empty();
   const Eigen::Vector3f origin_W = block->index.cast<float>() * (voxel * kVoxelBlockSide);
@@ -176,15 +176,10 @@ void VoxelMapper::IntegrateBlock(const Frame& frame, VoxelBlock* block, bool wit
   }
 }
 
-IntegrateResult VoxelMapper::Integrate(const Frame& frame) {
+IntegrateResult VoxelMapper::DoIntegrate(const Frame& frame) {
   IntegrateResult result;
-  Status status = frame.ValidateForIntegration(camera_);
-  if (status.ok()) status = semantics_.CheckFrame(frame);
-  if (!status.ok()) {
-    ++frames_rejected_;
-    result.status = status;
-    return result;
-  }
+  result.status = semantics_.CheckFrame(frame);
+  if (!result.status.ok()) return result;
 
   Stopwatch watch;
   std::vector<std::int32_t> touched;
@@ -207,14 +202,11 @@ ParallelFor(0, num_touched, 4, 0, [&](int k) {
     semantics_.Fuse(frame, &all);
   }
   result.timings.Add("semantics", watch.Lap());
-  ++frames_integrated_;
   return result;
 }
 
-MapperStats VoxelMapper::Stats() const {
+MapperStats VoxelMapper::MapSize() const {
   MapperStats stats;
-  stats.frames_integrated = frames_integrated_;
-  stats.frames_rejected = frames_rejected_;
   for (const auto& block : blocks_) {
     for (float w : block->weight) stats.num_elements += w > 0.0f ? 1 : 0;
   }

@@ -39,11 +39,11 @@ Status SurfelMapperOptions::Validate() const {
 
 SurfelMapper::SurfelMapper(const PinholeCamera& camera, const ClassList& classes,
                            const SurfelMapperOptions& options, std::uint64_t seed)
-    : camera_(camera), classes_(classes), options_(options), rng_(seed) {
-  camera_.Validate().WithContext("camera: ").ThrowIfError();
+    : Mapper(camera), classes_(classes), options_(options), rng_(seed) {
+  camera.Validate().WithContext("camera: ").ThrowIfError();
   options_.Validate().WithContext("surfel mapper options: ").ThrowIfError();
   slic_ = std::make_unique<SlicSuperpixels>(options_.superpixels);
-  grey_rgb_ = cv::Mat(camera_.height, camera_.width, CV_8UC3, cv::Scalar(128, 128, 128));
+  grey_rgb_ = cv::Mat(camera.height, camera.width, CV_8UC3, cv::Scalar(128, 128, 128));
   if (HasSemanticClasses(classes_)) {
     // The class list is authoritative for the class count (configs are checked against it).
     options_.semantics.num_classes = static_cast<int>(classes_.size());
@@ -55,39 +55,32 @@ SurfelMapper::SurfelMapper(const PinholeCamera& camera, const ClassList& classes
 
 SurfelMapper::~SurfelMapper() = default;
 
-IntegrateResult SurfelMapper::Integrate(const Frame& frame) {
-  IntegrateResult result;
-  result.status = frame.ValidateForIntegration(camera_);
-  if (!result.status.ok()) {
-    ++frames_rejected_;
-    return result;
-  }
+IntegrateResult SurfelMapper::DoIntegrate(const Frame& frame) {
   Stopwatch watch;
   const cv::Mat& rgb = frame.rgb.empty() ? grey_rgb_ : frame.rgb;
-  slic_->Compute(rgb, frame.depth_m, camera_, &superpixels_);  // reuses the buffers
-  result.timings.Add("superpixels", watch.Lap());
-  return Run(frame, superpixels_, std::move(result.timings));
+  slic_->Compute(rgb, frame.depth_m, camera(), &superpixels_);  // reuses the buffers
+  StageTimings timings;
+  timings.Add("superpixels", watch.Lap());
+  return Run(frame, superpixels_, std::move(timings));
 }
 
 IntegrateResult SurfelMapper::IntegrateSuperpixels(const Frame& frame,
                                                    const SuperpixelImage& superpixels) {
+  const PinholeCamera& cam = camera();
   IntegrateResult result;
   result.status = frame.ValidatePose();
   if (result.status.ok() &&
-      (superpixels.width != camera_.width || superpixels.height != camera_.height ||
-       superpixels.assignment.size() != static_cast<std::size_t>(camera_.width) * camera_.height)) {
+      (superpixels.width != cam.width || superpixels.height != cam.height ||
+       superpixels.assignment.size() != static_cast<std::size_t>(cam.width) * cam.height)) {
     result.status = Status::Error(
         "frame " + std::to_string(frame.index) + ": superpixel image is " +
         std::to_string(superpixels.width) + "x" + std::to_string(superpixels.height) +
-        ", camera expects " + std::to_string(camera_.width) + "x" + std::to_string(camera_.height));
+        ", camera expects " + std::to_string(cam.width) + "x" + std::to_string(cam.height));
   }
-  if (!result.status.ok()) {
-    ++frames_rejected_;
-    return result;
-  }
+  if (!result.status.ok()) return Counted(std::move(result));
   superpixels_ = superpixels;
   result.timings.Add("superpixels", StageLap{});
-  return Run(frame, superpixels_, std::move(result.timings));
+  return Counted(Run(frame, superpixels_, std::move(result.timings)));
 }
 
 IntegrateResult SurfelMapper::Run(const Frame& frame, const SuperpixelImage& superpixels,
@@ -98,13 +91,9 @@ IntegrateResult SurfelMapper::Run(const Frame& frame, const SuperpixelImage& sup
   Stopwatch semantics_watch;
   if (semantics_) {
     result.status = semantics_->Measure(frame, superpixels);
-    if (!result.status.ok()) {
-      ++frames_rejected_;
-      return result;
-    }
+    if (!result.status.ok()) return result;
   }
   StageLap semantics_lap = semantics_watch.Lap();
-  ++frames_integrated_;
   observations_.clear();
   Stopwatch watch;
   const SE3d T_W_C = Orthonormalized(correction_ * frame.T_W_C);
@@ -126,15 +115,17 @@ IntegrateResult SurfelMapper::Run(const Frame& frame, const SuperpixelImage& sup
   const SE3d T_W_C_used = Orthonormalized(correction_ * frame.T_W_C);  // moved by a loop closure
   last_T_W_C_ = T_W_C_used;
   result.timings.Add("keyframe", watch.Lap() - deformation_lap);
-  if (!any_usable) {
-    for (const char* stage : {"association", "fusion", "initialisation", "pruning"}) {
+  if (!any_usable) {  // the stages of every frame, in the same order
+    for (const char* stage : {"association", "fusion", "initialisation"}) {
       result.timings.Add(stage, StageLap{});
     }
+    result.timings.Add("semantics", semantics_lap);
+    result.timings.Add("pruning", StageLap{});
     result.timings.Add("deformation", StageLap{});
     return result;
   }
 
-  AssociateSurfels(map_, superpixels, camera_, T_W_C_used, options_.fusion, &association_,
+  AssociateSurfels(map_, superpixels, camera(), T_W_C_used, options_.fusion, &association_,
                    options_.superpixels.num_threads);
   // The overlap decides about the next frame (one frame late, because association needs the local
   // map of the keyframe decision). A keyframe's own new surfels explain its view, so after a
@@ -258,10 +249,17 @@ MapMesh SurfelMapper::ExportMesh() const {
   return MakeSurfelDiscMesh(ExportCloud(), options_.disc_mesh_segments);
 }
 
-MapperStats SurfelMapper::Stats() const {
+std::vector<KeyframePose> SurfelMapper::KeyframeTrajectory() const {
+  std::vector<KeyframePose> trajectory;
+  trajectory.reserve(graph_.size());
+  for (const Keyframe& k : graph_.keyframes()) {
+    trajectory.push_back({k.frame_index, k.stamp, k.T_W_K, k.T_W_K_gt});
+  }
+  return trajectory;
+}
+
+MapperStats SurfelMapper::MapSize() const {
   MapperStats stats;
-  stats.frames_integrated = frames_integrated_;
-  stats.frames_rejected = frames_rejected_;
   stats.num_elements = map_.size();
   stats.bytes_per_element = SurfelMap::BytesPerSlot();
   std::size_t graph_bytes = graph_.keyframes().capacity() * sizeof(Keyframe) +

@@ -55,13 +55,19 @@ std::unique_ptr<octomap::OcTree> ReadOctoMap(const std::filesystem::path& path) 
 }
 
 OctoMapExportPaths WriteOctoMapWithLabels(const std::filesystem::path& tree_path,
-                                          const OctoMapMapper& mapper) {
+                                          const octomap::OcTree& tree,
+                                          const MapCloud& labelled_voxels) {
   OctoMapExportPaths paths;
   paths.tree = tree_path;
   paths.labels = tree_path.parent_path() / (tree_path.stem().string() + "_labels.ply");
-  WriteOctoMap(paths.tree, mapper.tree());
-  WriteCloudPly(paths.labels, mapper.ExportCloud());
+  WriteOctoMap(paths.tree, tree);
+  WriteCloudPly(paths.labels, labelled_voxels);
   return paths;
+}
+
+OctoMapExportPaths WriteOctoMapWithLabels(const std::filesystem::path& tree_path,
+                                          const OctoMapMapper& mapper) {
+  return WriteOctoMapWithLabels(tree_path, mapper.tree(), mapper.ExportCloud());
 }
 
 }  // namespace reefmap

@@ -1,8 +1,8 @@
 #pragma once
-// The mappers the shared property suite runs over. Adding a mapper to the suite is one line in
-// AllMapperCases() (e.g. the surfel and pixel-surfel mappers once they meet its contract).
-// LabelFreeMapperCases() are the same mappers made for a sequence without classes (a TUM or
-// ICL-NUIM recording): they must map geometry only.
+// The mappers the shared property suite runs over: every mapper of the registry (OctoMap, voxel
+// TSDF, surfel, pixel-surfel) and, when built, the Open3D peer. A new mapper joins the suite with
+// one entry in AllMapperCases(). LabelFreeMapperCases() are the same mappers made for a sequence
+// without classes (a TUM or ICL-NUIM recording): they must map geometry only.
 
 #include <functional>
 #include <memory>
@@ -30,6 +30,8 @@ struct MapperCase {
   float resolution_m = 0.0f; // voxel size / element spacing the tolerances scale with
   bool fuses_labels = true;  // false for geometry-only peers
   bool label_free = false;   // made with an empty class list and fed frames without labels
+  bool has_pose_graph = false;  // keeps keyframes (Mapper::KeyframeTrajectory non-empty)
+  bool native_octree = false;   // hands an occupancy octree to Mapper::VisitNativeOutputs
 };
 
 inline std::ostream& operator<<(std::ostream& os, const MapperCase& c) { return os << c.name; }
@@ -45,6 +47,7 @@ inline std::vector<MapperCase> AllMapperCases() {
                      return std::make_unique<OctoMapMapper>(camera, classes, o);
                    },
                    kRes, true});
+  cases.back().native_octree = true;
   cases.push_back({"voxel",
                    [](const PinholeCamera& camera, const ClassList& classes) {
                      VoxelMapperOptions o;
@@ -64,6 +67,7 @@ inline std::vector<MapperCase> AllMapperCases() {
                      return std::make_unique<SurfelMapper>(camera, classes, o);
                    },
                    kRes, true});
+  cases.back().has_pose_graph = true;
   cases.push_back({"pixel_surfel",
                    [](const PinholeCamera& camera, const ClassList& classes) {
                      // The default 4-px blocks: 16x12 surfels on the 64x48 test view.
@@ -71,6 +75,7 @@ inline std::vector<MapperCase> AllMapperCases() {
                                                                 PixelSurfelMapperOptions{});
                    },
                    kRes, true});
+  cases.back().has_pose_graph = true;
 #ifdef REEFMAP_HAVE_OPEN3D
   cases.push_back({"open3d_tsdf",
                    [](const PinholeCamera& camera, const ClassList& classes) {

@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <set>
 #include <utility>
 
 #include <gtest/gtest.h>
+#include <octomap/OcTree.h>
 
 #include "core/baselines/mapper_cases.h"
 #include "core/baselines/plane_scene.h"
@@ -139,6 +141,164 @@ TEST_P(MapperPropertyTest, WrongImageSizeIsRejectedNamingTheFrame) {
   ASSERT_FALSE(r.status.ok());
   EXPECT_NE(r.status.message().find("frame 3"), std::string::npos) << r.status.message();
   EXPECT_TRUE(mapper->ExportCloud().elements.empty());
+}
+
+// Frames that break the Frame contract, each with the reason Frame::ValidateForIntegration gives.
+std::vector<Frame> InvalidFrames(const Frame& good) {
+  std::vector<Frame> frames;
+  const auto add = [&](std::size_t index, const std::function<void(Frame*)>& spoil) {
+    Frame f = good;
+    f.index = index;
+    spoil(&f);
+    frames.push_back(f);
+  };
+  add(10, [](Frame* f) { f->T_W_C.matrix()(0, 3) = std::numeric_limits<double>::infinity(); });
+  add(11, [](Frame* f) { f->has_pose = false; });
+  add(12, [](Frame* f) { f->T_W_C_gt = SE3d::Identity(); f->T_W_C_gt->matrix()(2, 2) = std::nan(""); });
+  add(13, [](Frame* f) { f->depth_m = cv::Mat(); });
+  add(14, [](Frame* f) { f->depth_m = cv::Mat(48, 63, CV_32FC1, cv::Scalar(1.0f)); });
+  add(15, [](Frame* f) { f->depth_m = cv::Mat(48, 64, CV_16UC1, cv::Scalar(1000)); });
+  add(16, [](Frame* f) { f->rgb = cv::Mat(47, 64, CV_8UC3, cv::Scalar(0, 0, 0)); });
+  add(17, [](Frame* f) { f->labels = cv::Mat(48, 64, CV_8UC1, cv::Scalar(0)); });
+  return frames;
+}
+
+// Integrate() of the base class checks every frame before the mapper sees it: the same frames are
+// rejected with the same message by every mapper, no stage runs, and each is counted.
+TEST_P(MapperPropertyTest, InvalidFramesAreRejectedByTheBaseClassWithOneMessage) {
+  auto mapper = Make();
+  IntegratePlane(mapper.get());
+  const MapCloud before = mapper->ExportCloud();
+  const std::vector<Frame> frames = InvalidFrames(Input(PlaneFrame(PlaneCamera(), 1)));
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const Frame& bad = frames[k];
+    const Status expected = bad.ValidateForIntegration(PlaneCamera());
+    ASSERT_FALSE(expected.ok()) << "frame " << bad.index << " is meant to be invalid";
+    const IntegrateResult r = mapper->Integrate(bad);
+    ASSERT_FALSE(r.status.ok()) << "frame " << bad.index;
+    EXPECT_EQ(r.status.message(), expected.message());
+    EXPECT_NE(r.status.message().find("frame " + std::to_string(bad.index)), std::string::npos);
+    EXPECT_TRUE(r.timings.stages_ms.empty()) << "frame " << bad.index << " reached a stage";
+    EXPECT_EQ(mapper->Stats().frames_rejected, k + 1);
+    EXPECT_EQ(mapper->Stats().frames_integrated, std::size_t(kFrames));
+  }
+  ExpectSameCloud(before, mapper->ExportCloud());
+}
+
+std::vector<std::string> StageNames(const IntegrateResult& r) {
+  std::vector<std::string> names;
+  for (const auto& stage : r.timings.stages_ms) names.push_back(stage.first);
+  EXPECT_EQ(r.timings.cpu_ms.size(), names.size());
+  return names;
+}
+
+// timings.csv has one column per stage: a frame without valid depth, first or later, reports
+// every stage of a normal frame, in the same order.
+TEST_P(MapperPropertyTest, EmptyFrameReportsTheStagesOfANormalFrame) {
+  auto mapper = Make();
+  const IntegrateResult first_empty = mapper->Integrate(Input(EmptyFrame(PlaneCamera(), 0)));
+  const IntegrateResult normal = mapper->Integrate(Input(PlaneFrame(PlaneCamera(), 1)));
+  const IntegrateResult later_empty = mapper->Integrate(Input(EmptyFrame(PlaneCamera(), 2)));
+  ASSERT_TRUE(first_empty.status.ok() && normal.status.ok() && later_empty.status.ok());
+  const std::vector<std::string> stages = StageNames(normal);
+  ASSERT_GE(stages.size(), 2u);
+  EXPECT_EQ(StageNames(first_empty), stages);
+  EXPECT_EQ(StageNames(later_empty), stages);
+}
+
+// Frame i of a straight flight along x, 0.4 m per frame (a keyframe each: the selection's
+// min_translation_m is 0.3), looking straight down. A horizontal shift leaves the depth of the
+// infinite plane unchanged, so frame 0's images hold for every pose.
+Frame TranslatedPlaneFrame(const Frame& frame0, int i) {
+  Frame f = frame0;
+  f.index = std::size_t(i);
+  f.stamp = 0.1 * i;
+  f.T_W_C.translation().x() += 0.4 * i;
+  return f;
+}
+
+TEST_P(MapperPropertyTest, KeyframeTrajectoryThroughTheBaseClass) {
+  auto mapper = Make();
+  const Frame frame0 = Input(PlaneFrame(PlaneCamera(), 0));
+  ASSERT_TRUE(frame0.T_W_C.rotation().col(2).isApprox(-Eigen::Vector3d::UnitZ()));  // no tilt
+  std::vector<Frame> frames;
+  for (int i = 0; i < 4; ++i) {
+    frames.push_back(TranslatedPlaneFrame(frame0, i));
+    ASSERT_TRUE(mapper->Integrate(frames.back()).status.ok()) << "frame " << i;
+  }
+  mapper->Finish();
+  const std::vector<KeyframePose> trajectory = mapper->KeyframeTrajectory();
+  EXPECT_EQ(mapper->Stats().keyframes, trajectory.size());
+  if (!GetParam().has_pose_graph) {
+    EXPECT_TRUE(trajectory.empty()) << GetParam().name << " maps with the input poses";
+    return;
+  }
+  ASSERT_EQ(trajectory.size(), frames.size());
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    EXPECT_EQ(trajectory[k].frame_index, frames[k].index);
+    EXPECT_EQ(trajectory[k].stamp, frames[k].stamp);
+    // No loop: the optimised poses are the input poses.
+    EXPECT_TRUE(trajectory[k].T_W_K.matrix().isApprox(frames[k].T_W_C.matrix(), 1e-9))
+        << "keyframe " << k;
+    ASSERT_TRUE(trajectory[k].T_W_K_gt.has_value());
+    EXPECT_TRUE(trajectory[k].T_W_K_gt->matrix().isApprox(frames[k].T_W_C.matrix(), 1e-12));
+  }
+}
+
+// Collects what a mapper hands to VisitNativeOutputs.
+struct RecordedNativeOutputs : NativeOutputVisitor {
+  std::vector<std::size_t> occupied_leaves;  // per octree
+  std::vector<MapCloud> labelled_voxels;
+  std::size_t labelled_voxels_occupied = 0;  // elements whose position is an occupied leaf
+
+  void OccupancyOctree(const octomap::OcTree& tree, const MapCloud& labelled) override {
+    std::size_t occupied = 0;
+    for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+      occupied += tree.isNodeOccupied(*it) ? 1 : 0;
+    }
+    occupied_leaves.push_back(occupied);
+    for (const MapElement& e : labelled.elements) {
+      const octomap::OcTreeNode* node = tree.search(e.p_W.x(), e.p_W.y(), e.p_W.z());
+      labelled_voxels_occupied += node != nullptr && tree.isNodeOccupied(node) ? 1 : 0;
+    }
+    labelled_voxels.push_back(labelled);
+  }
+};
+
+TEST_P(MapperPropertyTest, NativeOutputIsTheOccupancyOctreeOfOctoMapOnly) {
+  auto mapper = Make();
+  IntegratePlane(mapper.get());
+  RecordedNativeOutputs recorded;
+  mapper->VisitNativeOutputs(recorded);
+  if (!GetParam().native_octree) {
+    EXPECT_TRUE(recorded.labelled_voxels.empty()) << GetParam().name << " has no native map";
+    return;
+  }
+  ASSERT_EQ(recorded.labelled_voxels.size(), 1u);
+  EXPECT_GT(recorded.occupied_leaves[0], 0u);
+  ExpectSameCloud(mapper->ExportCloud(), recorded.labelled_voxels[0]);
+  EXPECT_EQ(recorded.labelled_voxels_occupied, recorded.labelled_voxels[0].elements.size());
+}
+
+TEST_P(MapperPropertyTest, BriefReportGivesTheCounts) {
+  auto mapper = Make();
+  IntegratePlane(mapper.get());
+  Frame bad = Input(PlaneFrame(PlaneCamera(), 1));
+  bad.has_pose = false;
+  ASSERT_FALSE(mapper->Integrate(bad).status.ok());
+  const MapperStats stats = mapper->Stats();
+  const std::string report = stats.BriefReport();
+  EXPECT_EQ(report.rfind(std::to_string(kFrames) + " frames integrated, 1 rejected; " +
+                             std::to_string(stats.num_elements) + " elements, ",
+                         0),
+            0u)
+      << report;
+  EXPECT_NE(report.find("(" + std::to_string(stats.bytes_per_element) + " bytes each)"),
+            std::string::npos)
+      << report;
+  const bool lists_keyframes = report.find(" keyframes") != std::string::npos;
+  EXPECT_EQ(lists_keyframes, stats.keyframes > 0) << report;
+  EXPECT_EQ(stats.keyframes > 0, GetParam().has_pose_graph) << report;
 }
 
 TEST_P(MapperPropertyTest, ExportedPlyReloadsWithPositionsAndLabels) {

@@ -4,7 +4,8 @@
 //                    entropy weight red green blue), for CloudCompare / MeshLab
 //   map.pcd          the same points for PCL
 //   map_mesh.ply     the mapper's surface mesh (surfel discs, marching cubes), if it has one
-//   map.ot + map_labels.ply   OctoMap mapper: the octree for octovis, labels beside it
+//   map.ot + map_labels.ply   a mapper whose native map is an occupancy octree (OctoMap,
+//                    through Mapper::VisitNativeOutputs): the octree for octovis, labels beside it
 //   classes/<name>.ply        with per_class: one cloud per fused class (thesis Fig. 4.5)
 // A map of a sequence without classes (a label-free recording, mapped geometry only) has the same
 // files with the same fields and placeholder values: label 65535 (kUnknownClassId, "unknown" in

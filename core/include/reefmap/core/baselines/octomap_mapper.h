@@ -28,14 +28,13 @@ class OctoMapMapper final : public Mapper {
                 const OctoMapMapperOptions& options);
 
   std::string Name() const override { return "octomap"; }
-  IntegrateResult Integrate(const Frame& frame) override;
 
   // Centres of the occupied leaves at full resolution (pruned larger leaves are expanded):
   // radius = resolution/2, area = resolution², weight = occupancy probability, label /
   // confidence / entropy from the voxel's semantic slot, colour = the class colour.
   MapCloud ExportCloud() const override;
-  // num_elements = occupied full-resolution voxels; map_bytes = tree + label table + semantics.
-  MapperStats Stats() const override;
+  // The tree (written as .ot) with ExportCloud() as its labelled voxels.
+  void VisitNativeOutputs(NativeOutputVisitor& visitor) const override;
 
   // The occupancy tree, for .ot/.bt export (datasets/map_io/octomap_io.h).
   const octomap::OcTree& tree() const { return *tree_; }
@@ -44,17 +43,20 @@ class OctoMapMapper final : public Mapper {
   const VoxelSemanticFusion& semantics() const { return semantics_; }
 
  private:
+  // Rejects a frame whose labels do not fit the class list (VoxelSemanticFusion::CheckFrame) or
+  // whose rays fail CheckRays, before the tree changes.
+  IntegrateResult DoIntegrate(const Frame& frame) override;
+  // num_elements = occupied full-resolution voxels; map_bytes = tree + label table + semantics.
+  MapperStats MapSize() const override;
+
   // Rejects a frame whose ray update would exceed the map memory limit (resource_limits.h) or
   // leave the octree's key range (±32768 cells about the origin), naming the frame.
   Status CheckRays(const Frame& frame, const octomap::Pointcloud& cloud) const;
 
-  PinholeCamera camera_;
   OctoMapMapperOptions options_;
   VoxelSemanticFusion semantics_;
   std::unique_ptr<octomap::OcTree> tree_;
   std::unordered_map<octomap::OcTreeKey, std::int32_t, octomap::OcTreeKey::KeyHash> slot_of_key_;
-  std::size_t frames_integrated_ = 0;
-  std::size_t frames_rejected_ = 0;
 };
 
 }  // namespace reefmap

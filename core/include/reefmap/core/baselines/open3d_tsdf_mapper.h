@@ -35,22 +35,20 @@ class Open3DTsdfMapper final : public Mapper {
   ~Open3DTsdfMapper() override;
 
   std::string Name() const override { return "open3d_tsdf"; }
-  IntegrateResult Integrate(const Frame& frame) override;
   // ScalableTSDFVolume::ExtractPointCloud: zero crossings with normals and colours, no labels;
   // radius = voxel/2, area = voxel².
   MapCloud ExportCloud() const override;
   // ScalableTSDFVolume::ExtractTriangleMesh (marching cubes), vertex colours, no labels.
   MapMesh ExportMesh() const override;
-  // num_elements = observed voxels (weight > 0); map_bytes = allocated units' voxel arrays.
-  MapperStats Stats() const override;
 
  private:
   struct Impl;
-  PinholeCamera camera_;
+  IntegrateResult DoIntegrate(const Frame& frame) override;
+  // num_elements = observed voxels (weight > 0); map_bytes = allocated units' voxel arrays.
+  MapperStats MapSize() const override;
+
   Open3DTsdfMapperOptions options_;
   std::unique_ptr<Impl> impl_;
-  std::size_t frames_integrated_ = 0;
-  std::size_t frames_rejected_ = 0;
 };
 
 }  // namespace reefmap

@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "reefmap/core/mapping/mapper.h"
 #include "reefmap/core/mapping/surfel_mapper.h"
@@ -85,11 +86,12 @@ class PixelSurfelMapper final : public Mapper {
                     const PixelSurfelMapperOptions& options, std::uint64_t seed = 0);
 
   std::string Name() const override { return "pixel_surfel"; }
-  IntegrateResult Integrate(const Frame& frame) override;
   void Finish() override { surfels_.Finish(); }
   MapCloud ExportCloud() const override { return surfels_.ExportCloud(); }
   MapMesh ExportMesh() const override { return surfels_.ExportMesh(); }
-  MapperStats Stats() const override;
+  std::vector<KeyframePose> KeyframeTrajectory() const override {
+    return surfels_.KeyframeTrajectory();
+  }
 
   const SurfelMapper& surfel_mapper() const { return surfels_; }
   // The blocks of the last integrated frame.
@@ -97,11 +99,12 @@ class PixelSurfelMapper final : public Mapper {
   const PixelSurfelMapperOptions& options() const { return options_; }
 
  private:
-  PinholeCamera camera_;
+  IntegrateResult DoIntegrate(const Frame& frame) override;
+  MapperStats MapSize() const override { return surfels_.Stats(); }
+
   PixelSurfelMapperOptions options_;
   SurfelMapper surfels_;
   SuperpixelImage blocks_;  // reused between frames
-  std::size_t frames_rejected_ = 0;  // rejected here (SurfelMapper counts its own)
 };
 
 }  // namespace reefmap

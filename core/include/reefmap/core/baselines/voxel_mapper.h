@@ -29,7 +29,6 @@ class VoxelMapper final : public Mapper {
               const VoxelMapperOptions& options);
 
   std::string Name() const override { return "voxel"; }
-  IntegrateResult Integrate(const Frame& frame) override;
 
   // Zero crossings of the TSDF along the voxel grid edges: position interpolated linearly,
   // normal from the TSDF gradient, label and colour of the voxel nearer the surface;
@@ -38,8 +37,6 @@ class VoxelMapper final : public Mapper {
   // Marching cubes over every cube whose 8 corners are observed; vertices on shared edges are
   // shared (also across blocks); triangles wind counter-clockwise seen from the free side.
   MapMesh ExportMesh() const override;
-  // num_elements = observed voxels (weight > 0), map_bytes = blocks + hash table + semantics.
-  MapperStats Stats() const override;
 
   // State of the voxel with global grid index (voxel (i, j, k) has its centre at
   // ((i, j, k) + 0.5) · voxel_size_m); nullopt when its block is not allocated.
@@ -52,13 +49,17 @@ class VoxelMapper final : public Mapper {
   // 27 blocks around one block (null = not allocated), index (dx+1) + 3(dy+1) + 9(dz+1).
   using Neighbourhood = std::array<const VoxelBlock*, 27>;
 
+  // Rejects a frame whose labels do not fit the class list (VoxelSemanticFusion::CheckFrame).
+  IntegrateResult DoIntegrate(const Frame& frame) override;
+  // num_elements = observed voxels (weight > 0), map_bytes = blocks + hash table + semantics.
+  MapperStats MapSize() const override;
+
   const VoxelBlock* FindBlock(const Eigen::Vector3i& block_index) const;
   Neighbourhood NeighbourhoodOf(const VoxelBlock& block) const;
   void AllocateBlocks(const Frame& frame, std::vector<std::int32_t>* touched);
   void IntegrateBlock(const Frame& frame, VoxelBlock* block, bool with_semantics,
                       std::int32_t block_id, std::vector<VoxelObservation>* observations);
 
-  PinholeCamera camera_;
   VoxelMapperOptions options_;
   VoxelSemanticFusion semantics_;
   std::vector<float> ray_length_per_z_;  // per pixel: |ray| / z, turns depth differences into ray distances
@@ -73,8 +74,6 @@ class VoxelMapper final : public Mapper {
   std::unordered_map<std::uint64_t, std::int32_t, KeyHash> block_of_key_;  // packed index → blocks_
   std::vector<std::uint32_t> touched_stamp_;  // per block: last frame that touched it (+1)
   std::uint32_t frame_stamp_ = 0;
-  std::size_t frames_integrated_ = 0;
-  std::size_t frames_rejected_ = 0;
 };
 
 }  // namespace reefmap

@@ -3,12 +3,21 @@
 //
 // A mapper is constructed with the sequence's camera and class list, receives frames in order
 // through Integrate(), and is finished once. It exports its map as plain data (MapCloud /
-// MapMesh); file writers (PLY, PCD, .ot) live in datasets/ so that core/ stays free of files.
+// MapMesh), its optimised keyframes (KeyframeTrajectory) and its native representation
+// (VisitNativeOutputs); file writers (PLY, PCD, .ot) live in datasets/ so that core/ stays free
+// of files. Callers never need the concrete type.
+//
+// Adding a mapper: derive from Mapper, pass the camera to its constructor, and implement
+// DoIntegrate() (called only for frames that passed Frame::ValidateForIntegration; it returns a
+// non-ok status to reject a frame for a reason of its own, before changing the map, and reports
+// the same stage names for every accepted frame), ExportCloud() and MapSize(). Integrate()
+// counts the frames; Stats() adds those counts to MapSize().
 
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,7 +27,12 @@
 #include "reefmap/core/class_list.h"
 #include "reefmap/core/frame.h"
 #include "reefmap/core/geometry/pinhole_camera.h"
+#include "reefmap/core/geometry/se3.h"
 #include "reefmap/core/status.h"
+
+namespace octomap {
+class OcTree;
+}  // namespace octomap
 
 namespace reefmap {
 
@@ -93,18 +107,44 @@ struct MapMesh {
   std::vector<Eigen::Matrix<std::uint8_t, 3, 1>> vertex_colours;  // optional, one per vertex
 };
 
+// Counts over the run so far, in the manner of Ceres' Solver::Summary: Mapper::Stats() fills
+// every field, BriefReport() gives them in one line.
 struct MapperStats {
   std::size_t frames_integrated = 0;
   std::size_t frames_rejected = 0;   // NaN pose, wrong size, … (never silently dropped)
   std::size_t num_elements = 0;      // surfels / occupied voxels / surface points
   std::size_t map_bytes = 0;         // memory held by the map representation
   std::size_t bytes_per_element = 0;
+  std::size_t keyframes = 0;         // KeyframeTrajectory().size(); 0 without a pose graph
+
+  // "12 frames integrated, 1 rejected; 3400 elements, 0.41 MB (120 bytes each); 5 keyframes"
+  // (the keyframe part only when there are keyframes).
+  std::string BriefReport() const;
 };
 
 // What Integrate() did with one frame.
 struct IntegrateResult {
   Status status = Status::Ok();  // not ok: frame rejected (the message names frame and reason)
   StageTimings timings;
+};
+
+// One keyframe of a pose-graph mapper, after its last optimisation.
+struct KeyframePose {
+  std::size_t frame_index = 0;    // Frame::index of the frame that became the keyframe
+  double stamp = 0.0;             // seconds
+  SE3d T_W_K = SE3d::Identity();  // optimised pose
+  std::optional<SE3d> T_W_K_gt;   // the frame's ground truth, when the sequence has one
+};
+
+// Receives a mapper's map in its native representation, so that a file layer (datasets/map_io)
+// can write it without the mapper doing file I/O or the caller knowing the mapper's type. One
+// method per representation; a mapper with a new one adds a method here (and its writer).
+class NativeOutputVisitor {
+ public:
+  virtual ~NativeOutputVisitor() = default;
+  // An occupancy octree (for octovis) and its occupied voxels with their labels, which the tree
+  // itself cannot carry.
+  virtual void OccupancyOctree(const octomap::OcTree& tree, const MapCloud& labelled_voxels) = 0;
 };
 
 class Mapper {
@@ -114,9 +154,11 @@ class Mapper {
   // Registry name, e.g. "surfel", "octomap", "voxel".
   virtual std::string Name() const = 0;
 
-  // Fuses one frame. A frame with a non-finite pose or images that do not match the camera
-  // is rejected (status not ok) and leaves the map unchanged.
-  virtual IntegrateResult Integrate(const Frame& frame) = 0;
+  // Fuses one frame. A frame with a non-finite pose or images that do not match the camera is
+  // rejected here (status not ok, the message naming the frame) and never reaches DoIntegrate();
+  // a frame DoIntegrate() rejects is counted the same way. A rejected frame leaves the map
+  // unchanged.
+  IntegrateResult Integrate(const Frame& frame);
 
   // Called once after the last frame (final pruning, pose-graph optimisation, …).
   virtual void Finish() {}
@@ -125,7 +167,39 @@ class Mapper {
   // Optional surface mesh; empty when the representation has none.
   virtual MapMesh ExportMesh() const { return {}; }
 
-  virtual MapperStats Stats() const = 0;
+  // The keyframes after the last optimisation, in creation order; empty for a mapper without a
+  // pose graph (it maps with the input poses unchanged).
+  virtual std::vector<KeyframePose> KeyframeTrajectory() const { return {}; }
+
+  // Hands the map in its native representation, if it has one besides ExportCloud(), to
+  // `visitor`; the default has none.
+  virtual void VisitNativeOutputs(NativeOutputVisitor& /*visitor*/) const {}
+
+  // The frame counts of Integrate() and the keyframe count, with the map's size (MapSize()).
+  MapperStats Stats() const;
+
+ protected:
+  // `camera` is the one Integrate() checks frames against (the mapper validates it).
+  explicit Mapper(const PinholeCamera& camera) : camera_(camera) {}
+
+  const PinholeCamera& camera() const { return camera_; }
+
+  // Integrates a frame that passed Frame::ValidateForIntegration(camera()). May reject it (status
+  // not ok) for a reason of its own, leaving the map unchanged. Every accepted frame reports the
+  // same stage names in the same order, also a frame without any valid depth.
+  virtual IntegrateResult DoIntegrate(const Frame& frame) = 0;
+
+  // num_elements, map_bytes and bytes_per_element of the map; Stats() fills the other fields.
+  virtual MapperStats MapSize() const = 0;
+
+  // Counts a frame as integrated or rejected by its status; for a mapper's own entry points
+  // besides Integrate() (SurfelMapper::IntegrateSuperpixels).
+  IntegrateResult Counted(IntegrateResult result);
+
+ private:
+  PinholeCamera camera_;
+  std::size_t frames_integrated_ = 0;
+  std::size_t frames_rejected_ = 0;
 };
 
 }  // namespace reefmap

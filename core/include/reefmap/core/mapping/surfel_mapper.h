@@ -9,8 +9,9 @@
 // graph. Loop closures are found from Frame::T_W_C_gt, or from T_W_C when the frame carries no
 // separate ground truth (then T_W_C is exact by the Frame contract).
 //
-// Stages reported per frame (StageTimings, milliseconds, in this order): superpixels, keyframe
-// (selection, loop detection, local-map update), association, fusion, initialisation, pruning,
+// Stages reported per frame (StageTimings, milliseconds, in this order, also for a frame without
+// a usable measurement): superpixels, keyframe (selection, loop detection, local-map update),
+// association, fusion, initialisation, semantics (label measurement and fusion), pruning,
 // deformation (surfels moved by an optimisation in this frame; includes the Ceres solve).
 
 #include <cstdint>
@@ -88,11 +89,11 @@ class SurfelMapper final : public Mapper {
 
   std::string Name() const override { return "surfel"; }
 
-  // Superpixels from SLIC on frame.rgb (a constant grey image when absent) and frame.depth_m.
-  IntegrateResult Integrate(const Frame& frame) override;
-  // Same pipeline with superpixels computed elsewhere (tests, external segmenters). The frame
-  // supplies index, stamp and poses; its images are not read. `superpixels` must match the
-  // camera size.
+  // Integrate() takes superpixels from SLIC on frame.rgb (a constant grey image when absent) and
+  // frame.depth_m. IntegrateSuperpixels() runs the same pipeline with superpixels computed
+  // elsewhere (tests, external segmenters, the pixel-surfel mapper): the frame supplies index,
+  // stamp and poses; its images are not read. `superpixels` must match the camera size. Frames
+  // of both are counted in Stats().
   IntegrateResult IntegrateSuperpixels(const Frame& frame, const SuperpixelImage& superpixels);
 
   // Optimises the graph if loops were added since the last optimisation (optimize_in_finish),
@@ -101,7 +102,8 @@ class SurfelMapper final : public Mapper {
 
   MapCloud ExportCloud() const override;  // every live surfel, world frame
   MapMesh ExportMesh() const override;    // MakeSurfelDiscMesh(ExportCloud())
-  MapperStats Stats() const override;
+  // Every keyframe of the graph with its pose after the last optimisation.
+  std::vector<KeyframePose> KeyframeTrajectory() const override;
 
   const SurfelMap& surfel_map() const { return map_; }
   // Parallel per-slot arrays (e.g. semantics) subscribe here; see surfel_map.h.
@@ -120,13 +122,14 @@ class SurfelMapper final : public Mapper {
   const SE3d& last_T_W_C() const { return last_T_W_C_; }
 
  private:
+  IntegrateResult DoIntegrate(const Frame& frame) override;
+  MapperStats MapSize() const override;
   IntegrateResult Run(const Frame& frame, const SuperpixelImage& superpixels, StageTimings timings);
   // Creates a keyframe for `frame` at T_W_C; returns the time spent optimising + deforming.
   StageLap AddKeyframe(const Frame& frame, const SE3d& T_W_C);
   void OptimizeAndDeform();
   void UpdateLocalMap();
 
-  PinholeCamera camera_;
   ClassList classes_;
   SurfelMapperOptions options_;
   std::unique_ptr<SlicSuperpixels> slic_;
@@ -142,8 +145,6 @@ class SurfelMapper final : public Mapper {
   SE3d last_T_W_C_ = SE3d::Identity();
   double last_overlap_ratio_ = 1.0;
   std::size_t loops_since_optimisation_ = 0;
-  std::size_t frames_integrated_ = 0;
-  std::size_t frames_rejected_ = 0;
   SurfelMapperSummary summary_;
   std::unique_ptr<SurfelSemantics> semantics_;  // null without a class list
 };

@@ -28,7 +28,12 @@ struct OctoMapExportPaths {
   std::filesystem::path labels;  // <stem>_labels.ply beside it: occupied voxel centres + labels
 };
 
-// Writes mapper.tree() to `tree_path` and mapper.ExportCloud() to <stem>_labels.ply.
+// Writes `tree` to `tree_path` and `labelled_voxels` to <stem>_labels.ply (what an OctoMap
+// mapper hands to NativeOutputVisitor::OccupancyOctree).
+OctoMapExportPaths WriteOctoMapWithLabels(const std::filesystem::path& tree_path,
+                                          const octomap::OcTree& tree,
+                                          const MapCloud& labelled_voxels);
+// The same with mapper.tree() and mapper.ExportCloud().
 OctoMapExportPaths WriteOctoMapWithLabels(const std::filesystem::path& tree_path,
                                           const OctoMapMapper& mapper);
 
