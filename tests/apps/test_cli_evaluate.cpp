@@ -198,7 +198,9 @@ evaluation: {geometry: {thresholds_m: [0.02, 0.05], sampling: {density_per_m2: 1
   ASSERT_EQ(expected.size(), actual.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(expected[i].first, actual[i].first);
-    if (!std::isnan(expected[i].second)) EXPECT_EQ(expected[i].second, actual[i].second) << expected[i].first;
+    if (!std::isnan(expected[i].second)) {
+      EXPECT_EQ(expected[i].second, actual[i].second) << expected[i].first;
+    }
   }
   ExpectContains(ReadTextFile(dir / "ev" / "metrics.json"), "\"0.05\"");  // the run's thresholds
 }

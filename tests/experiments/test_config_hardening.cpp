@@ -256,7 +256,9 @@ TEST(MapMemoryEstimate, BoundsTheMapsOfRealRunsAndScalesWithTheGrid) {
       EXPECT_GE(estimate, actual);
       // A finer grid never needs less (the estimate is the smaller of two bounds: the region's
       // surface band and what the frames can touch, so it grows until the frames bound it).
-      if (previous > 0.0) EXPECT_GE(estimate, previous);
+      if (previous > 0.0) {
+        EXPECT_GE(estimate, previous);
+      }
       previous = estimate;
     }
   }

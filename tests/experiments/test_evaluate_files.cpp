@@ -162,7 +162,9 @@ TEST_F(EvaluateFiles, EveryMappersOwnOutputRescoresToItsRunsMetrics) {
     EXPECT_EQ(expected.count("/map_semantics/area_weighted/mean_iou"), 1u);
     // Mappers with keyframes write them, and their run has a keyframe ATE.
     EXPECT_EQ(expected.count("/ate/translation_error_m/rmse"), fs::exists(run / "trajectory.tum") ? 1u : 0u);
-    if (mapper == "surfel") EXPECT_TRUE(fs::exists(run / "trajectory.tum"));
+    if (mapper == "surfel") {
+      EXPECT_TRUE(fs::exists(run / "trajectory.tum"));
+    }
     ASSERT_EQ(actual.size(), expected.size());
     for (const auto& [pointer, value] : expected) {
       ASSERT_EQ(actual.count(pointer), 1u) << pointer;
@@ -263,7 +265,9 @@ TEST_F(EvaluateFiles, PcdWithLabelsUnderAnotherClassList) {
   // against recall only.
   const ClassificationScores& per_element = a.report.map_semantics->per_element;
   for (const ClassScores& c : per_element.per_class) {
-    if (c.predicted > 0) EXPECT_GT(c.precision, 0.97);
+    if (c.predicted > 0) {
+      EXPECT_GT(c.precision, 0.97);
+    }
   }
   double no_prediction = 0.0;
   for (std::size_t c = 0; c < per_element.confusion.num_classes(); ++c) {

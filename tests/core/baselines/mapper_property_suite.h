@@ -64,7 +64,9 @@ inline void ExpectSameGeometryWithoutLabels(const Mapper& labelled, const Mapper
     ASSERT_EQ(f.entropy, 0.0f) << "element " << i;
     labelled_known += e.label != kUnknownClassId ? 1 : 0;
   }
-  if (labelled_has_labels) EXPECT_GT(labelled_known, a.elements.size() / 2);
+  if (labelled_has_labels) {
+    EXPECT_GT(labelled_known, a.elements.size() / 2);
+  }
   const MapMesh ma = labelled.ExportMesh(), mb = label_free.ExportMesh();
   EXPECT_EQ(ma.vertices_W, mb.vertices_W);
   EXPECT_EQ(ma.triangles, mb.triangles);
