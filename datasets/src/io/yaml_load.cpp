@@ -38,6 +38,16 @@ class StrictHandler final : public YAML::EventHandler {
   }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     const auto size = sizes_.find(anchor);
+    if (size == sizes_.end() && IsOpen(anchor)) {
+      // `a: &x [*x]`: the node would contain itself, and anything that walks it never ends.
+      if (throw_on_limit_) {
+        throw InputError(name_ + ":" + Line(mark) +
+                         ": an alias inside the node its anchor names (the node would contain "
+                         "itself)");
+      }
+      Add(kSaturate, mark);
+      return;
+    }
     Add(size == sizes_.end() ? 1 : size->second, mark);
     const auto text = scalars_.find(anchor);
     Complete(mark, text == scalars_.end() ? nullptr : &text->second);
@@ -88,6 +98,15 @@ class StrictHandler final : public YAML::EventHandler {
     }
     const std::string key = null ? std::string("~") : text;
     Complete(mark, &key);
+  }
+
+  // Whether `anchor` names a list or mapping that is still open (an ancestor of the event).
+  bool IsOpen(YAML::anchor_t anchor) const {
+    if (anchor == YAML::NullAnchor) return false;
+    for (const Open_& open : stack_) {
+      if (open.anchor == anchor) return true;
+    }
+    return false;
   }
 
   void Open(const YAML::Mark& mark, YAML::anchor_t anchor, bool is_map) {

@@ -105,5 +105,26 @@ TEST(YamlLoad, AListOrMappingAsAKeyIsAnErrorNamingItsLine) {
   EXPECT_EQ(LoadYamlFileStrict(dir / "scalar_alias.yaml")["name"].as<int>(), 3);
 }
 
+// An alias inside the node its anchor names makes a node that contains itself: yaml-cpp builds
+// the cycle, and every walk of it (merge-key resolution, key checks) recursed until the stack
+// overflowed (found by fuzzing). The loader refuses it at the alias's line; the node count
+// saturates.
+TEST(YamlLoad, AliasInsideItsOwnAnchorIsRefused) {
+  TempDir dir;
+  WriteTextFile(dir / "list.yaml", "a: &x [1, *x]\n");
+  ExpectInputError([&] { LoadYamlFileStrict(dir / "list.yaml"); },
+                   {"list.yaml:1", "the node would contain itself"});
+  WriteTextFile(dir / "map.yaml", "a: &x\n  b: 1\n  c: *x\n");
+  ExpectInputError([&] { LoadYamlFileStrict(dir / "map.yaml"); },
+                   {"map.yaml:3", "the node would contain itself"});
+  WriteTextFile(dir / "nested.yaml", "top:\n  a: &x\n    - [2, {c: [*x]}]\n");
+  ExpectInputError([&] { LoadYamlFileStrict(dir / "nested.yaml"); },
+                   {"nested.yaml:3", "the node would contain itself"});
+  EXPECT_GE(ExpandedYamlNodeCount("a: &x [1, *x]\n", 1000), 1000u);
+  // An alias of a finished sibling is no cycle.
+  WriteTextFile(dir / "sibling.yaml", "a: &x [1, 2]\nb: [*x, *x]\n");
+  EXPECT_EQ(LoadYamlFileStrict(dir / "sibling.yaml")["b"][1][1].as<int>(), 2);
+}
+
 }  // namespace
 }  // namespace reefmap
