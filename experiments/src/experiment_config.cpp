@@ -88,9 +88,12 @@ fs::path ResolvePath(const std::string& path, const fs::path& config_file) {
   const fs::path p(path);
   if (p.is_absolute()) return p;
   const fs::path beside = config_file.parent_path() / p;
-  if (fs::exists(beside)) return fs::absolute(beside).lexically_normal();
+  // The error-code overloads: a name the file system refuses (too long, say) is a missing file,
+  // reported by the caller with the config's line, not a std::filesystem_error.
+  std::error_code ec;
+  if (fs::exists(beside, ec)) return fs::absolute(beside).lexically_normal();
   const fs::path shipped = ExperimentConfigDir() / p;
-  if (fs::exists(shipped)) return fs::absolute(shipped).lexically_normal();
+  if (fs::exists(shipped, ec)) return fs::absolute(shipped).lexically_normal();
   return fs::absolute(beside).lexically_normal();  // reported as missing by the caller
 }
 
@@ -439,7 +442,10 @@ YAML::Node LoadWithIncludes(const fs::path& file, std::set<fs::path>* visiting) 
     }
     for (const std::string& f : files) {
       const fs::path path = ResolvePath(f, file);
-      if (!fs::is_regular_file(path)) Fail(file, inc, "include: " + path.string() + " not found");
+      std::error_code ec;
+      if (!fs::is_regular_file(path, ec)) {
+        Fail(file, inc, "include: " + path.string() + (ec ? ": " + ec.message() : " not found"));
+      }
       const YAML::Node sub = LoadWithIncludes(path, visiting);
       for (const auto& kv : sub) merged[kv.first] = kv.second;
     }

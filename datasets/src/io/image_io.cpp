@@ -17,10 +17,32 @@
 namespace reefmap {
 namespace {
 
-cv::Mat ReadRaw(const std::filesystem::path& path, int flags) {
+// The formats frames are read in, told by their first bytes: PNG for every image, and JPEG for
+// colour images too. cv::imread would decode any format OpenCV knows (JPEG 2000, DICOM, TIFF,
+// OpenEXR, …) whatever the file's name, and some of those decoders abort the process on a
+// damaged file (found by fuzzing: a DICOM reader's assertion).
+enum class Formats { kPng, kPngOrJpeg };
+
+constexpr unsigned char kPngSignature[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
+
+void CheckFormat(const std::filesystem::path& path, Formats formats) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[8] = {};
+  in.read(reinterpret_cast<char*>(head), sizeof(head));
+  if (in.gcount() == 8 && std::equal(head, head + 8, kPngSignature)) return;
+  const bool jpeg = in.gcount() >= 3 && head[0] == 0xFF && head[1] == 0xD8 && head[2] == 0xFF;
+  if (formats == Formats::kPngOrJpeg && jpeg) return;
+  throw InputError(path.string() + ": not a " +
+                   (formats == Formats::kPng ? "PNG file" : "PNG or JPEG file") +
+                   " (its first bytes are not a " +
+                   (formats == Formats::kPng ? "PNG signature)" : "PNG or JPEG signature)"));
+}
+
+cv::Mat ReadRaw(const std::filesystem::path& path, int flags, Formats formats) {
   if (!std::filesystem::is_regular_file(path)) {
     throw InputError(path.string() + ": file not found");
   }
+  CheckFormat(path, formats);
   cv::Mat image;
   try {
     image = cv::imread(path.string(), flags);
@@ -43,17 +65,16 @@ std::uint32_t BigEndian32(const unsigned char* p) {
   return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | p[3];
 }
 
-// The IHDR of a PNG file (nullopt when the file is not PNG: imread decides then). Checks, before
+// The IHDR of a PNG file (nullopt when the file is not PNG: CheckFormat decides then). Checks, before
 // anything is decoded, that the file is complete (libpng accepts some truncated files and fills
 // the missing rows; the IEND chunk tells) and that its size is within max_image_pixels (a small
 // file can claim a huge image).
 std::optional<PngHeader> InspectPng(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
   unsigned char head[33] = {};
   in.read(reinterpret_cast<char*>(head), sizeof(head));
   const std::streamsize got = in.gcount();
-  if (got < 8 || !std::equal(head, head + 8, kSignature)) return std::nullopt;
+  if (got < 8 || !std::equal(head, head + 8, kPngSignature)) return std::nullopt;
   in.clear();
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
@@ -113,7 +134,7 @@ cv::Mat ReadRgbImage(const std::filesystem::path& path) {
                        std::to_string(png->bit_depth) + "-bit " + PngColourTypeName(png->colour_type));
     }
   }
-  cv::Mat image = ReadRaw(path, cv::IMREAD_COLOR);
+  cv::Mat image = ReadRaw(path, cv::IMREAD_COLOR, Formats::kPngOrJpeg);
   if (image.depth() != CV_8U) {
     throw InputError(path.string() + ": expected an 8-bit colour image");
   }
@@ -124,7 +145,7 @@ cv::Mat ReadRgbImage(const std::filesystem::path& path) {
 
 cv::Mat ReadMaskImage(const std::filesystem::path& path) {
   InspectPng(path);
-  cv::Mat image = ReadRaw(path, cv::IMREAD_COLOR);
+  cv::Mat image = ReadRaw(path, cv::IMREAD_COLOR, Formats::kPngOrJpeg);
   if (image.depth() != CV_8U) throw InputError(path.string() + ": expected an 8-bit image");
   cv::Mat rgb;
   cv::cvtColor(image, rgb, cv::COLOR_BGR2RGB);
@@ -133,7 +154,7 @@ cv::Mat ReadMaskImage(const std::filesystem::path& path) {
 
 cv::Mat ReadDepthPng(const std::filesystem::path& path, double depth_scale) {
   InspectPng(path);
-  cv::Mat raw = ReadRaw(path, cv::IMREAD_UNCHANGED);
+  cv::Mat raw = ReadRaw(path, cv::IMREAD_UNCHANGED, Formats::kPng);
   if (raw.type() != CV_16UC1) {
     throw InputError(path.string() + ": depth must be a 16-bit single-channel PNG (got " +
                      std::to_string(raw.channels()) + " channel(s), " +
@@ -152,7 +173,7 @@ cv::Mat ReadDepthPng(const std::filesystem::path& path, double depth_scale) {
 
 cv::Mat ReadLabelPng(const std::filesystem::path& path) {
   InspectPng(path);
-  cv::Mat raw = ReadRaw(path, cv::IMREAD_UNCHANGED);
+  cv::Mat raw = ReadRaw(path, cv::IMREAD_UNCHANGED, Formats::kPng);
   if (raw.type() == CV_8UC1) {
     cv::Mat wide;
     raw.convertTo(wide, CV_16UC1);

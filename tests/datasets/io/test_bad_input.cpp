@@ -88,7 +88,7 @@ TEST(BadInput, GarbageBytesInAPngAreABadFrame) {
   const auto reasons = BadFrameReasons(seq);
   ASSERT_EQ(reasons.size(), 1u);
   ExpectContains(reasons[0], "labels/000000.png");
-  ExpectContains(reasons[0], "cannot decode");
+  ExpectContains(reasons[0], "not a PNG file");
 }
 
 TEST(BadInput, WrongImageSizeAndTypeAreBadFrames) {

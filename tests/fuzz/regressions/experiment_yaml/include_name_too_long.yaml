@@ -1,0 +1,2 @@
+include: inc.yamlex················phçççççççççççççççççççççççççççççççççççççççççççmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmmçççççççççççççççççççççççççççççççççççççççççççççççççççççççççççççççççççççççççççççççççç_include
+datasevcl;ud
