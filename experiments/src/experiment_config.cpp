@@ -10,6 +10,7 @@
 
 #include "reefmap/core/status.h"
 #include "reefmap/datasets/io/sequence_metadata.h"
+#include "reefmap/datasets/io/quoted_bytes.h"
 #include "reefmap/datasets/io/yaml_load.h"
 #include "reefmap/experiments/config_dir.h"
 #include "reefmap/experiments/limits.h"
@@ -660,8 +661,10 @@ MetricColumnSpec ParseTableColumn(const YAML::Node& entry, const fs::path& file)
 
 }  // namespace
 
-ExperimentConfig LoadExperimentConfig(const fs::path& file_in,
-                                      const std::vector<std::string>& known_mappers) {
+namespace {
+
+ExperimentConfig ParseExperimentConfig(const fs::path& file_in,
+                                       const std::vector<std::string>& known_mappers) {
   const fs::path file = fs::absolute(file_in).lexically_normal();
   std::set<fs::path> visiting;
   const YAML::Node root = LoadWithIncludes(file, &visiting);
@@ -759,6 +762,20 @@ ExperimentConfig LoadExperimentConfig(const fs::path& file_in,
     }
   }
   return c;
+}
+
+}  // namespace
+
+ExperimentConfig LoadExperimentConfig(const fs::path& file_in,
+                                      const std::vector<std::string>& known_mappers) {
+  try {
+    return ParseExperimentConfig(file_in, known_mappers);
+  } catch (const fs::filesystem_error& e) {
+    // A path the file system refuses (a name too long, a loop of links) in a config or one of
+    // its includes: the config's error, not an unexplained end (found by fuzzing).
+    throw InputError(file_in.string() + ": " + QuoteBytes(e.path1().string()) + ": " +
+                     e.code().message());
+  }
 }
 
 }  // namespace reefmap
