@@ -176,6 +176,11 @@ std::vector<Element> OpenChecked(const std::filesystem::path& path, const std::s
     for (const Property& p : e.properties) {
       fixed += static_cast<std::size_t>(p.count_type.empty() ? ScalarSize(p.type) : ScalarSize(p.count_type));
     }
+    if (fixed == 0 && e.count > 0) {
+      // Entries of no bytes: any count fits the file, and reading them would only loop.
+      throw InputError(where + ": element '" + QuoteBytes(e.name) + "' claims " +
+                       std::to_string(e.count) + " entries but has no properties");
+    }
     if (fixed > 0 && e.count > (body_bytes - std::min(needed, body_bytes)) / fixed) {
       throw InputError(where + ": element '" + QuoteBytes(e.name) + "' claims " +
                        std::to_string(e.count) + " entries, more than the file's " +

@@ -84,5 +84,18 @@ TEST(DamagedHeaders, APlyHeaderClaimingMoreThanTheFileHoldsFailsBeforeReading) {
   ExpectInputError([&] { CheckPlyMeshFile(dir / "m.ply"); }, {"truncated or damaged"});
 }
 
+// An element without properties takes no bytes, so no count is too large for the file: the
+// reader looped over 2·10^10 faces of a 607-byte file (found by fuzzing). It is refused.
+TEST(DamagedHeaders, APlyElementWithoutPropertiesIsRefused) {
+  TempDir dir;
+  WriteTextFile(dir / "m.ply",
+                "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                "property float y\nproperty float z\nelement face 20000000050\nend_header\n" +
+                    std::string(36, '\0'));
+  ExpectInputError([&] { ReadPlyMesh(dir / "m.ply"); },
+                   {"m.ply", "face", "20000000050", "no properties"});
+  ExpectInputError([&] { CheckPlyMeshFile(dir / "m.ply"); }, {"no properties"});
+}
+
 }  // namespace
 }  // namespace reefmap
