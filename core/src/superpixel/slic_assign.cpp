@@ -49,33 +49,46 @@ REEFMAP_SLIC_INLINE void AssignBlock(const SlicPlanes& planes, std::size_t row_o
   using V = SlicVec<W>;
   using F = typename V::F;
   using I = typename V::I;
+  constexpr int K = V::kParts;
   std::int32_t labels[kSlicLanes];
-  // One vector of W pixels at a time, all candidates each: minimum and label stay in registers.
-  for (int part = 0; part < V::kParts; ++part) {
+  // The block's K vectors of W pixels take every candidate in turn, so that each candidate's
+  // features are broadcast once per block (SSE2 has no broadcast from memory); minimum and label
+  // stay in registers.
+  F u[K], intensity[K], inv_depth[K], has_depth[K], best[K];
+  I label[K];
+  for (int part = 0; part < K; ++part) {
     const int px = x + part * W;
     const std::size_t p = row_offset + px;
-    const F u = Load<F>(planes.u_feature.data() + px);
-    const F intensity = Load<F>(planes.intensity_feature.data() + p);
-    const F inv_depth = Load<F>(planes.inv_depth_feature.data() + p);
+    u[part] = Load<F>(planes.u_feature.data() + px);
+    intensity[part] = Load<F>(planes.intensity_feature.data() + p);
+    inv_depth[part] = Load<F>(planes.inv_depth_feature.data() + p);
     // 0·dz² = 0 and 1·dz² = dz² exactly: the "has depth ? dz² : 0" of the definition.
-    const F has_depth = Load<F>(planes.depth_m.data() + p) > 0.0f ? Splat<F>(1.0f) : F{};
-    F best = Splat<F>(std::numeric_limits<float>::infinity());
-    I label = {};
-    for (int r = 0; r < c.num_rows; ++r) {
-      const SeedFeatures* row_seeds = c.seeds + c.rows[r] * c.cells_x;
-      for (int cx = c.cx_first; cx < c.cx_first + c.cx_count; ++cx) {
-        const SeedFeatures& seed = row_seeds[cx];
-        const float dv = v - seed.v;
-        const F du = u - seed.u;
-        const F di = intensity - seed.intensity;
-        const F dz = inv_depth - seed.inv_depth;
-        const F d = ((du * du + dv * dv) + di * di) + has_depth * (dz * dz);
-        const I better = d < best;
-        best = better ? d : best;
-        label = better ? I{} + seed.index : label;  // (a sum with zero: one broadcast)
+    has_depth[part] = Load<F>(planes.depth_m.data() + p) > 0.0f ? Splat<F>(1.0f) : F{};
+    best[part] = Splat<F>(std::numeric_limits<float>::infinity());
+    label[part] = I{};
+  }
+  for (int r = 0; r < c.num_rows; ++r) {
+    const SeedFeatures* row_seeds = c.seeds + c.rows[r] * c.cells_x;
+    for (int cx = c.cx_first; cx < c.cx_first + c.cx_count; ++cx) {
+      const SeedFeatures& seed = row_seeds[cx];
+      const float dv = v - seed.v;
+      const float dv2 = dv * dv;
+      const F seed_u = Splat<F>(seed.u), seed_intensity = Splat<F>(seed.intensity),
+              seed_inv_depth = Splat<F>(seed.inv_depth);
+      const I seed_index = I{} + seed.index;  // (a sum with zero: one broadcast)
+      for (int part = 0; part < K; ++part) {
+        const F du = u[part] - seed_u;
+        const F di = intensity[part] - seed_intensity;
+        const F dz = inv_depth[part] - seed_inv_depth;
+        const F d = ((du * du + dv2) + di * di) + has_depth[part] * (dz * dz);
+        const I better = d < best[part];
+        best[part] = better ? d : best[part];
+        label[part] = better ? seed_index : label[part];
       }
     }
-    Store(label, n == kSlicLanes ? out + part * W : labels + part * W);
+  }
+  for (int part = 0; part < K; ++part) {
+    Store(label[part], n == kSlicLanes ? out + part * W : labels + part * W);
   }
   if (n < kSlicLanes) std::memcpy(out, labels, sizeof(std::int32_t) * n);
 }
