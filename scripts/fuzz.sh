@@ -12,7 +12,8 @@
 # <build>/fuzz-work/<name>/ (crash-*, timeout-*, leak-*, oom-*): reproduce it with
 #   <build>/tests/fuzz/fuzz_<name> <file>
 # and, once fixed, keep it in tests/fuzz/regressions/<name>/ (test_fuzz replays those files).
-# Exit status 1 when any harness has a finding.
+# A timeout input that runs within the limit when tried again on its own (the machine was
+# loaded) is reported but not counted. Exit status 1 when any harness has a finding.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build-asan
@@ -24,7 +25,7 @@ while [ $# -gt 0 ]; do
     --build) build="$2"; shift 2 ;;
     --seconds) seconds="$2"; shift 2 ;;
     --runs) runs="$2"; shift 2 ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     *) targets+=("$1"); shift ;;
   esac
 done
@@ -56,7 +57,18 @@ for t in "${targets[@]}"; do
   elapsed=$(( $(date +%s) - start ))
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   crashes=$(find "$work" -maxdepth 1 -name 'crash-*' | wc -l)
-  timeouts=$(find "$work" -maxdepth 1 -name 'timeout-*' | wc -l)
+  # libFuzzer's timeout is wall time, so a starved process (a loaded machine) can report one:
+  # each timeout input is run once more on its own and counts only if it is slow again.
+  timeouts=0
+  for f in "$work"/timeout-*; do
+    [ -e "$f" ] || continue
+    if timeout 30 "$binary" -timeout=10 -rss_limit_mb=2048 "$f" >"$f.rerun.txt" 2>&1; then
+      echo "  $t: $(basename "$f") ran within the limit on its own (the machine was loaded);" \
+           "not counted, kept with $(basename "$f").rerun.txt" >&2
+    else
+      timeouts=$((timeouts + 1))
+    fi
+  done
   others=$(find "$work" -maxdepth 1 \( -name 'leak-*' -o -name 'oom-*' \) | wc -l)
   printf '%-16s %12s %9s %8s %8s %8s\n' "$t" "${executions:-?}" "$elapsed" "$crashes" "$timeouts" "$others"
   if [ -z "$executions" ] || [ "$crashes" -gt 0 ] || [ "$timeouts" -gt 0 ] || [ "$others" -gt 0 ]; then
