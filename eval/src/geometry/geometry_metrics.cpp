@@ -182,9 +182,8 @@ GeometryResult EvaluateGeometry(const MapCloud& map, const GroundTruthSurface& g
   const bool discs = options.completeness_elements == CompletenessElements::kDiscs;
   const std::vector<double> point_radii(discs ? 0 : positions.size(), 0.0);
   const std::vector<double>& radii = discs ? elements.radii : point_radii;
-  const double max_radius = discs ? elements.max_radius_m : 0.0;
   const double max_threshold = options.thresholds_m.back();
-  const PointHashGrid grid(positions, elements.normals, radii, max_threshold + max_radius);
+  const PointHashGrid grid(positions, elements.normals, radii, max_threshold);
   std::vector<double> sample_distances(samples.points.size());
   ParallelFor(0, static_cast<int>(samples.points.size()), 256, 0, [&](int i) {
     sample_distances[i] = grid.NearestDistance(samples.points[i], max_threshold);

@@ -3,9 +3,31 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <numeric>
+#include <stdexcept>
 
 namespace reefmap {
+namespace {
+
+// Cell index of coordinate x / cell, clamped far outside any map so that the cast is defined.
+std::int64_t CellIndex(double x_over_cell) {
+  constexpr double kLimit = 1e15;
+  return static_cast<std::int64_t>(std::floor(std::clamp(x_over_cell, -kLimit, kLimit)));
+}
+
+// 21 bits per axis (±1M cells); farther cells wrap around and merely share a bucket.
+std::uint64_t CellKey(std::int64_t x, std::int64_t y, std::int64_t z) {
+  const auto bits = [](std::int64_t v) { return static_cast<std::uint64_t>(v) & 0x1FFFFFu; };
+  return bits(x) | (bits(y) << 21) | (bits(z) << 42);
+}
+
+// The cells [lo, hi] (inclusive, per axis) that the box of points within `reach` of element i
+// overlaps.
+struct CellRange {
+  std::int64_t lo[3], hi[3];
+  std::int64_t Count() const { return (hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1); }
+};
+
+}  // namespace
 
 double DistanceToDisc(const Eigen::Vector3d& q, const Eigen::Vector3d& centre,
                       const Eigen::Vector3d& normal, double radius) {
@@ -18,101 +40,130 @@ double DistanceToDisc(const Eigen::Vector3d& q, const Eigen::Vector3d& centre,
   return std::sqrt(height * height + outside * outside);
 }
 
-PointHashGrid::PointHashGrid(const std::vector<Eigen::Vector3d>& points, double cell_size_m)
-    : PointHashGrid(points, {}, {}, cell_size_m) {}
+PointHashGrid::PointHashGrid(const std::vector<Eigen::Vector3d>& points,
+                             double max_query_distance_m)
+    : PointHashGrid(points, {}, {}, max_query_distance_m) {}
 
 PointHashGrid::PointHashGrid(const std::vector<Eigen::Vector3d>& centres,
                              const std::vector<Eigen::Vector3d>& normals,
-                             const std::vector<double>& radii, double cell_size_m)
-    : cell_size_m_(cell_size_m) {
-  assert(cell_size_m > 0.0);
+                             const std::vector<double>& radii, double max_query_distance_m)
+    : max_query_distance_m_(max_query_distance_m), points_(centres) {
+  assert(max_query_distance_m >= 0.0);
   assert(normals.size() == radii.size() && (normals.empty() || normals.size() == centres.size()));
-  const std::vector<Eigen::Vector3d>& points = centres;
-  std::vector<std::uint64_t> keys(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) keys[i] = Key(CellOf(points[i]));
-  std::vector<std::uint32_t> order(points.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(),
-            [&keys](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
-  points_.reserve(points.size());
-  input_index_ = order;
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    points_.push_back(points[order[i]]);
-    if (!normals.empty()) {
-      normals_.push_back(normals[order[i]]);
-      radii_.push_back(radii[order[i]]);
-      max_radius_ = std::max(max_radius_, radii[order[i]]);
-    }
-    const std::uint64_t key = keys[order[i]];
-    auto [it, inserted] = cells_.try_emplace(key, static_cast<std::uint32_t>(i),
-                                             static_cast<std::uint32_t>(i + 1));
-    if (!inserted) it->second.second = static_cast<std::uint32_t>(i + 1);
+  if (centres.size() >= std::numeric_limits<std::uint32_t>::max()) {
+    throw std::length_error("PointHashGrid: more than 2^32 - 1 elements");
   }
-}
+  const bool discs = !normals.empty();
+  if (discs) {
+    normals_ = normals;
+    radii_ = radii;
+  }
+  const std::size_t n = points_.size();
+  // Half extent per axis of the points within the query distance of element i.
+  std::vector<Eigen::Vector3d> reach(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Vector3d h = Eigen::Vector3d::Zero();
+    if (discs && radii_[i] > 0.0) {
+      const Eigen::Vector3d& nrm = normals_[i];
+      for (int k = 0; k < 3; ++k) {
+        // A unit vector in the disc's plane has |u_k| ≤ √(1 − n_k²); a ball reaches r.
+        h[k] = nrm.squaredNorm() == 0.0
+                   ? radii_[i]
+                   : radii_[i] * std::sqrt(std::max(0.0, 1.0 - nrm[k] * nrm[k]));
+      }
+    }
+    // Grown by the query distance, and by a margin that covers the rounding of c ± h.
+    for (int k = 0; k < 3; ++k) {
+      reach[i][k] = h[k] + max_query_distance_m_ + 1e-9 + 1e-12 * std::abs(points_[i][k]);
+    }
+  }
+  const auto range_of = [&](std::size_t i, double cell) {
+    CellRange r;
+    for (int k = 0; k < 3; ++k) {
+      r.lo[k] = CellIndex((points_[i][k] - reach[i][k]) / cell);
+      r.hi[k] = CellIndex((points_[i][k] + reach[i][k]) / cell);
+    }
+    return r;
+  };
 
-Eigen::Vector3i PointHashGrid::CellOf(const Eigen::Vector3d& p) const {
-  return (p / cell_size_m_).array().floor().cast<int>();
-}
+  // Cell size: the query distance plus the median radius, grown until the elements make at most
+  // 64 entries each on average (a few large discs among many small ones enter many cells; many
+  // large ones make the cells larger instead).
+  double median_radius = 0.0;
+  if (discs && n > 0) {
+    std::vector<double> sorted(radii_);
+    std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+    median_radius = sorted[n / 2];
+  }
+  cell_size_m_ = std::max(max_query_distance_m_ + median_radius, 1e-3);
+  const std::int64_t budget = 64 * static_cast<std::int64_t>(n) + 4096;
+  for (;;) {
+    std::int64_t total = 0;
+    for (std::size_t i = 0; i < n && total <= budget; ++i) total += range_of(i, cell_size_m_).Count();
+    if (total <= budget) break;
+    cell_size_m_ *= 1.5;
+  }
 
-std::uint64_t PointHashGrid::Key(const Eigen::Vector3i& cell) {
-  // 21 bits per axis (±1M cells); farther cells wrap around and merely share a bucket.
-  const auto bits = [](int v) { return static_cast<std::uint64_t>(v) & 0x1FFFFFu; };
-  return bits(cell.x()) | (bits(cell.y()) << 21) | (bits(cell.z()) << 42);
+  // (cell key, element) pairs, sorted: the entries of one cell are then contiguous and in
+  // ascending element order.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
+  for (std::size_t i = 0; i < n; ++i) {
+    const CellRange r = range_of(i, cell_size_m_);
+    for (std::int64_t z = r.lo[2]; z <= r.hi[2]; ++z) {
+      for (std::int64_t y = r.lo[1]; y <= r.hi[1]; ++y) {
+        for (std::int64_t x = r.lo[0]; x <= r.hi[0]; ++x) {
+          keyed.emplace_back(CellKey(x, y, z), static_cast<std::uint32_t>(i));
+        }
+      }
+    }
+  }
+  std::sort(keyed.begin(), keyed.end());
+  // A wrapped key can name two cells that share an element: keep it once.
+  keyed.erase(std::unique(keyed.begin(), keyed.end()), keyed.end());
+  entries_.resize(keyed.size());
+  cells_.reserve(keyed.size() / 8 + 1);
+  for (std::size_t e = 0; e < keyed.size(); ++e) {
+    entries_[e] = keyed[e].second;
+    auto [it, inserted] = cells_.try_emplace(keyed[e].first, static_cast<std::uint32_t>(e),
+                                             static_cast<std::uint32_t>(e + 1));
+    if (!inserted) it->second.second = static_cast<std::uint32_t>(e + 1);
+  }
 }
 
 double PointHashGrid::NearestDistance(const Eigen::Vector3d& q, double max_distance_m,
                                      std::size_t* index) const {
-  assert(max_distance_m + max_radius_ <= cell_size_m_ * (1.0 + 1e-12));
-  const Eigen::Vector3i centre = CellOf(q);
-  // Distance from q to the lower and upper faces of its own cell, per axis: the lower bound of
-  // the distance to any centre in a neighbouring cell (less the largest disc radius for discs),
-  // which prunes most of the 26 neighbours once the own cell has produced a close point.
-  const Eigen::Vector3d to_lower = q - centre.cast<double>() * cell_size_m_;
-  const Eigen::Vector3d to_upper = Eigen::Vector3d::Constant(cell_size_m_) - to_lower;
+  assert(max_distance_m <= max_query_distance_m_ * (1.0 + 1e-12));
+  const auto it = cells_.find(CellKey(CellIndex(q.x() / cell_size_m_),
+                                      CellIndex(q.y() / cell_size_m_),
+                                      CellIndex(q.z() / cell_size_m_)));
+  if (it == cells_.end()) return std::numeric_limits<double>::infinity();
+  const bool discs = !normals_.empty();
   double best_sq = max_distance_m * max_distance_m;
   double best_centre_sq = std::numeric_limits<double>::infinity();  // tie-break between discs
   std::uint32_t best = 0;
   bool found = false;
-  const bool discs = !normals_.empty();
-  const auto scan = [&](const Eigen::Vector3i& offset) {
-    double bound_sq = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      if (offset[k] < 0) bound_sq += to_lower[k] * to_lower[k];
-      if (offset[k] > 0) bound_sq += to_upper[k] * to_upper[k];
-    }
+  for (std::uint32_t e = it->second.first; e < it->second.second; ++e) {
+    const std::uint32_t i = entries_[e];
+    const double centre_sq = (points_[i] - q).squaredNorm();
+    double d_sq = centre_sq;
     if (discs) {
-      const double bound = std::max(0.0, std::sqrt(bound_sq) - max_radius_);
-      bound_sq = bound * bound;
+      // No point of the disc is nearer than |q − c| − r.
+      const double lower = std::sqrt(centre_sq) - radii_[i];
+      if (radii_[i] > 0.0 && lower > 0.0 && lower * lower > best_sq) continue;
+      const double d = DistanceToDisc(q, points_[i], normals_[i], radii_[i]);
+      d_sq = d * d;
     }
-    if (bound_sq > best_sq) return;
-    const auto it = cells_.find(Key(centre + offset));
-    if (it == cells_.end()) return;
-    for (std::uint32_t i = it->second.first; i < it->second.second; ++i) {
-      const double centre_sq = (points_[i] - q).squaredNorm();
-      double d_sq = centre_sq;
-      if (discs) {
-        const double d = DistanceToDisc(q, points_[i], normals_[i], radii_[i]);
-        d_sq = d * d;
-      }
-      // Overlapping discs all contain q at distance 0: the nearest centre decides among them.
-      if (d_sq < best_sq || (d_sq == best_sq && centre_sq < best_centre_sq)) {
-        best_sq = d_sq;
-        best_centre_sq = centre_sq;
-        best = i;
-        found = true;
-      }
-    }
-  };
-  scan(Eigen::Vector3i::Zero());
-  for (int dz = -1; dz <= 1; ++dz) {
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dx != 0 || dy != 0 || dz != 0) scan(Eigen::Vector3i(dx, dy, dz));
-      }
+    // Overlapping discs all contain q at distance 0: the nearest centre decides among them, and
+    // the lowest index among equals (entries ascend, so the first one found).
+    if (d_sq < best_sq || (d_sq == best_sq && centre_sq < best_centre_sq)) {
+      best_sq = d_sq;
+      best_centre_sq = centre_sq;
+      best = i;
+      found = true;
     }
   }
   if (!found) return std::numeric_limits<double>::infinity();
-  if (index) *index = input_index_[best];
+  if (index) *index = best;
   return std::sqrt(best_sq);
 }
 

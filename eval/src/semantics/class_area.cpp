@@ -49,7 +49,7 @@ void MeasureCoverage(const MapCloud& map, const GroundTruthSurface& ground_truth
   if (samples.points.empty()) return;
   const ElementDiscs discs = CollectElementDiscs(map, true, options.max_disc_radius_m);
   const PointHashGrid grid(discs.centres, discs.normals, discs.radii,
-                           options.coverage_threshold_m + discs.max_radius_m);
+                           options.coverage_threshold_m);
   const double sample_area = samples.area_m2 / static_cast<double>(samples.points.size());
   std::vector<std::int64_t> nearest(samples.points.size(), -1);
 ParallelFor(0, static_cast<int>(samples.points.size()), 256, 0, [&](int i) {

@@ -94,8 +94,7 @@ FusionGainResult FusionGainEvaluator::Evaluate(const MapCloud& map) const {
   result.class_names = scored_names_;
   result.num_frames = kept_.size();
   const ElementDiscs discs = CollectElementDiscs(map, true, options_.max_disc_radius_m);
-  const PointHashGrid grid(discs.centres, discs.normals, discs.radii,
-                           options_.match_distance_m + discs.max_radius_m);
+  const PointHashGrid grid(discs.centres, discs.normals, discs.radii, options_.match_distance_m);
   for (const Kept& k : kept_) {
     // Per pixel: the scored truth, and the map element labelling its surface point (−1: none).
     const int W = camera_.width, H = camera_.height;

@@ -1,10 +1,14 @@
 #pragma once
-// Static uniform hash grid over a point set for "nearest point within r" queries, r ≤ cell size.
-// The points may be discs (centre, unit normal, radius: surfels, voxel faces); distances are
-// then to the nearest point of a disc, and the cell size must be ≥ r + the largest radius.
+// Static uniform hash grid over a point set for "nearest point within r" queries, r no larger than
+// the distance given at construction. The points may be discs (centre, unit normal, radius:
+// surfels, voxel faces); distances are then to the nearest point of a disc.
 //
-// Points are sorted by cell into one contiguous array; a query scans the 3×3×3 cells around it.
-// Hash collisions only add candidates (true distances are always computed), never wrong answers.
+// Each element is entered in every cell that the box of points within the query distance of it
+// overlaps (for a disc: the disc's own axis-aligned extent, r·√(1 − n_k²) along axis k, grown by
+// the query distance), so a query reads the one cell it falls in. The cell size follows the
+// elements, not the largest of them: one 25 cm surfel among thousands of 1 cm ones enters many
+// cells itself instead of making every query scan the neighbourhood of a 30 cm cell. Hash
+// collisions only add candidates (true distances are always computed), never wrong answers.
 
 #include <cstdint>
 #include <limits>
@@ -24,33 +28,33 @@ double DistanceToDisc(const Eigen::Vector3d& q, const Eigen::Vector3d& centre,
 
 class PointHashGrid {
  public:
-  // `cell_size_m` must be positive: the largest radius later queries will use.
-  PointHashGrid(const std::vector<Eigen::Vector3d>& points, double cell_size_m);
-  // Discs: one normal (zero = a ball) and radius (≥ 0, 0 = a point) per centre; `cell_size_m` must be at
-  // least the largest query radius plus the largest disc radius.
+  // Points, for queries up to `max_query_distance_m` (≥ 0).
+  PointHashGrid(const std::vector<Eigen::Vector3d>& points, double max_query_distance_m);
+  // Discs: one normal (zero = a ball) and radius (≥ 0, 0 = a point) per centre.
   PointHashGrid(const std::vector<Eigen::Vector3d>& centres,
                 const std::vector<Eigen::Vector3d>& normals, const std::vector<double>& radii,
-                double cell_size_m);
+                double max_query_distance_m);
 
-  // Distance from q to its nearest point (or disc) if that is ≤ max_distance_m, else infinity.
-  // With `index`, the input index of that point (unchanged when none is that close); among
-  // discs at the same distance (q inside several), the one with the nearest centre.
+  // Distance from q to its nearest point (or disc) if that is ≤ max_distance_m (at most the
+  // construction's query distance), else infinity. With `index`, the input index of that point
+  // (unchanged when none is that close); among discs at the same distance (q inside several),
+  // the one with the nearest centre, then the lowest index.
   double NearestDistance(const Eigen::Vector3d& q, double max_distance_m,
                          std::size_t* index = nullptr) const;
 
   double cell_size_m() const { return cell_size_m_; }
+  double max_query_distance_m() const { return max_query_distance_m_; }
   std::size_t size() const { return points_.size(); }
+  // Cell entries in all (each element counts once per cell it is entered in).
+  std::size_t num_entries() const { return entries_.size(); }
 
  private:
-  Eigen::Vector3i CellOf(const Eigen::Vector3d& p) const;
-  static std::uint64_t Key(const Eigen::Vector3i& cell);
-
-  double cell_size_m_;
-  std::vector<Eigen::Vector3d> points_;  // sorted by cell key
-  std::vector<Eigen::Vector3d> normals_;  // discs only, same order
-  std::vector<double> radii_;             // discs only, same order
-  double max_radius_ = 0.0;
-  std::vector<std::uint32_t> input_index_;  // input index of each sorted point
+  double max_query_distance_m_;
+  double cell_size_m_ = 1.0;
+  std::vector<Eigen::Vector3d> points_;   // input order
+  std::vector<Eigen::Vector3d> normals_;  // discs only
+  std::vector<double> radii_;             // discs only
+  std::vector<std::uint32_t> entries_;    // element indices by cell, ascending within a cell
   std::unordered_map<std::uint64_t, std::pair<std::uint32_t, std::uint32_t>> cells_;  // [begin, end)
 };
 
