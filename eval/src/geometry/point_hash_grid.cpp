@@ -53,11 +53,21 @@ PointHashGrid::PointHashGrid(const std::vector<Eigen::Vector3d>& centres,
   if (centres.size() >= std::numeric_limits<std::uint32_t>::max()) {
     throw std::length_error("PointHashGrid: more than 2^32 - 1 elements");
   }
-  const bool discs = !normals.empty();
-  if (discs) {
+  if (!normals.empty()) {
     normals_ = normals;
     radii_ = radii;
   }
+  if (max_query_distance_m_ > 0.0) {
+    levels_.emplace_back();
+    BuildLevel(0.25 * max_query_distance_m_, &levels_.back());
+  }
+  levels_.emplace_back();
+  BuildLevel(max_query_distance_m_, &levels_.back());
+}
+
+void PointHashGrid::BuildLevel(double query_distance_m, Level* level) const {
+  level->query_distance_m = query_distance_m;
+  const bool discs = !normals_.empty();
   const std::size_t n = points_.size();
   // Half extent per axis of the points within the query distance of element i.
   std::vector<Eigen::Vector3d> reach(n);
@@ -74,7 +84,7 @@ PointHashGrid::PointHashGrid(const std::vector<Eigen::Vector3d>& centres,
     }
     // Grown by the query distance, and by a margin that covers the rounding of c ± h.
     for (int k = 0; k < 3; ++k) {
-      reach[i][k] = h[k] + max_query_distance_m_ + 1e-9 + 1e-12 * std::abs(points_[i][k]);
+      reach[i][k] = h[k] + query_distance_m + 1e-9 + 1e-12 * std::abs(points_[i][k]);
     }
   }
   const auto range_of = [&](std::size_t i, double cell) {
@@ -95,20 +105,21 @@ PointHashGrid::PointHashGrid(const std::vector<Eigen::Vector3d>& centres,
     std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
     median_radius = sorted[n / 2];
   }
-  cell_size_m_ = std::max(max_query_distance_m_ + median_radius, 1e-3);
+  double cell = std::max(query_distance_m + median_radius, 1e-3);
   const std::int64_t budget = 64 * static_cast<std::int64_t>(n) + 4096;
   for (;;) {
     std::int64_t total = 0;
-    for (std::size_t i = 0; i < n && total <= budget; ++i) total += range_of(i, cell_size_m_).Count();
+    for (std::size_t i = 0; i < n && total <= budget; ++i) total += range_of(i, cell).Count();
     if (total <= budget) break;
-    cell_size_m_ *= 1.5;
+    cell *= 1.5;
   }
+  level->cell_size_m = cell;
 
   // (cell key, element) pairs, sorted: the entries of one cell are then contiguous and in
   // ascending element order.
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
   for (std::size_t i = 0; i < n; ++i) {
-    const CellRange r = range_of(i, cell_size_m_);
+    const CellRange r = range_of(i, cell);
     for (std::int64_t z = r.lo[2]; z <= r.hi[2]; ++z) {
       for (std::int64_t y = r.lo[1]; y <= r.hi[1]; ++y) {
         for (std::int64_t x = r.lo[0]; x <= r.hi[0]; ++x) {
@@ -120,31 +131,31 @@ PointHashGrid::PointHashGrid(const std::vector<Eigen::Vector3d>& centres,
   std::sort(keyed.begin(), keyed.end());
   // A wrapped key can name two cells that share an element: keep it once.
   keyed.erase(std::unique(keyed.begin(), keyed.end()), keyed.end());
-  entries_.resize(keyed.size());
-  cells_.reserve(keyed.size() / 8 + 1);
+  level->entries.resize(keyed.size());
+  level->cells.reserve(keyed.size() / 8 + 1);
   for (std::size_t e = 0; e < keyed.size(); ++e) {
-    entries_[e] = keyed[e].second;
-    auto [it, inserted] = cells_.try_emplace(keyed[e].first, static_cast<std::uint32_t>(e),
-                                             static_cast<std::uint32_t>(e + 1));
+    level->entries[e] = keyed[e].second;
+    auto [it, inserted] = level->cells.try_emplace(keyed[e].first, static_cast<std::uint32_t>(e),
+                                                   static_cast<std::uint32_t>(e + 1));
     if (!inserted) it->second.second = static_cast<std::uint32_t>(e + 1);
   }
 }
 
-double PointHashGrid::NearestDistance(const Eigen::Vector3d& q, double max_distance_m,
-                                     std::size_t* index) const {
-  assert(max_distance_m <= max_query_distance_m_ * (1.0 + 1e-12));
-  const auto it = cells_.find(CellKey(CellIndex(q.x() / cell_size_m_),
-                                      CellIndex(q.y() / cell_size_m_),
-                                      CellIndex(q.z() / cell_size_m_)));
-  if (it == cells_.end()) return std::numeric_limits<double>::infinity();
+bool PointHashGrid::Scan(const Level& level, const Eigen::Vector3d& q, double max_distance_m,
+                         double* d_sq_out, std::uint32_t* nearest, bool want_index) const {
+  const double cell = level.cell_size_m;
+  const auto it = level.cells.find(
+      CellKey(CellIndex(q.x() / cell), CellIndex(q.y() / cell), CellIndex(q.z() / cell)));
+  if (it == level.cells.end()) return false;
   const bool discs = !normals_.empty();
   double best_sq = max_distance_m * max_distance_m;
   double best_centre_sq = std::numeric_limits<double>::infinity();  // tie-break between discs
-  std::uint32_t best = 0;
   bool found = false;
   for (std::uint32_t e = it->second.first; e < it->second.second; ++e) {
-    const std::uint32_t i = entries_[e];
+    const std::uint32_t i = level.entries[e];
     const double centre_sq = (points_[i] - q).squaredNorm();
+    // Once q lies on an element (distance 0), only a nearer centre can still win.
+    if (best_sq == 0.0 && !(centre_sq < best_centre_sq)) continue;
     double d_sq = centre_sq;
     if (discs) {
       // No point of the disc is nearer than |q − c| − r.
@@ -158,13 +169,31 @@ double PointHashGrid::NearestDistance(const Eigen::Vector3d& q, double max_dista
     if (d_sq < best_sq || (d_sq == best_sq && centre_sq < best_centre_sq)) {
       best_sq = d_sq;
       best_centre_sq = centre_sq;
-      best = i;
+      *nearest = i;
       found = true;
+      // Without an index to report, no later element can change the distance 0.
+      if (best_sq == 0.0 && !want_index) break;
     }
   }
-  if (!found) return std::numeric_limits<double>::infinity();
-  if (index) *index = best;
-  return std::sqrt(best_sq);
+  *d_sq_out = best_sq;
+  return found;
+}
+
+double PointHashGrid::NearestDistance(const Eigen::Vector3d& q, double max_distance_m,
+                                     std::size_t* index) const {
+  assert(max_distance_m <= max_query_distance_m_ * (1.0 + 1e-12));
+  for (const Level& level : levels_) {
+    const bool last = &level == &levels_.back() || level.query_distance_m >= max_distance_m;
+    double d_sq = 0.0;
+    std::uint32_t nearest = 0;
+    if (Scan(level, q, last ? max_distance_m : level.query_distance_m, &d_sq, &nearest,
+             index != nullptr)) {
+      if (index) *index = nearest;
+      return std::sqrt(d_sq);
+    }
+    if (last) break;
+  }
+  return std::numeric_limits<double>::infinity();
 }
 
 }  // namespace reefmap

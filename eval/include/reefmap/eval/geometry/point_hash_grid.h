@@ -9,6 +9,11 @@
 // elements, not the largest of them: one 25 cm surfel among thousands of 1 cm ones enters many
 // cells itself instead of making every query scan the neighbourhood of a 30 cm cell. Hash
 // collisions only add candidates (true distances are always computed), never wrong answers.
+//
+// Two such grids are kept: one for a quarter of the query distance and one for all of it. Most
+// queries of a scored map lie within millimetres of it, and the fine grid's cells hold far fewer
+// candidates; a query it does not answer goes on to the coarse one. Every element within the fine
+// distance of q is in q's fine cell, so an answer found there is the answer.
 
 #include <cstdint>
 #include <limits>
@@ -42,20 +47,31 @@ class PointHashGrid {
   double NearestDistance(const Eigen::Vector3d& q, double max_distance_m,
                          std::size_t* index = nullptr) const;
 
-  double cell_size_m() const { return cell_size_m_; }
+  // Of the grid for the whole query distance.
+  double cell_size_m() const { return levels_.back().cell_size_m; }
   double max_query_distance_m() const { return max_query_distance_m_; }
   std::size_t size() const { return points_.size(); }
-  // Cell entries in all (each element counts once per cell it is entered in).
-  std::size_t num_entries() const { return entries_.size(); }
+  // Cell entries of the grid for the whole query distance (an element counts once per cell).
+  std::size_t num_entries() const { return levels_.back().entries.size(); }
 
  private:
+  // The elements within query_distance_m of any point of a cell, by cell.
+  struct Level {
+    double query_distance_m = 0.0;
+    double cell_size_m = 1.0;
+    std::vector<std::uint32_t> entries;  // element indices by cell, ascending within a cell
+    std::unordered_map<std::uint64_t, std::pair<std::uint32_t, std::uint32_t>> cells;  // [begin, end)
+  };
+  void BuildLevel(double query_distance_m, Level* level) const;
+  // The nearest element within max_distance_m among q's candidates in `level`.
+  bool Scan(const Level& level, const Eigen::Vector3d& q, double max_distance_m, double* d_sq,
+            std::uint32_t* nearest, bool want_index) const;
+
   double max_query_distance_m_;
-  double cell_size_m_ = 1.0;
   std::vector<Eigen::Vector3d> points_;   // input order
   std::vector<Eigen::Vector3d> normals_;  // discs only
   std::vector<double> radii_;             // discs only
-  std::vector<std::uint32_t> entries_;    // element indices by cell, ascending within a cell
-  std::unordered_map<std::uint64_t, std::pair<std::uint32_t, std::uint32_t>> cells_;  // [begin, end)
+  std::vector<Level> levels_;             // ascending query distance; the last one's is the maximum
 };
 
 }  // namespace reefmap
