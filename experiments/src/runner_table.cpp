@@ -1,0 +1,96 @@
+#include "reefmap/experiments/runner.h"
+
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <set>
+
+#include "reefmap/eval/report/metrics_report.h"
+#include "reefmap/eval/table/metric_columns.h"
+
+// The results table over the complete runs below run folders (CollectResultsTable).
+
+namespace reefmap {
+namespace fs = std::filesystem;
+
+std::set<std::string> RunIds(const ExperimentConfig& config) {
+  std::set<std::string> ids;
+  for (const RunSpec& run : config.Runs()) ids.insert(run.RelativeFolder().generic_string());
+  return ids;
+}
+
+ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const TableSpec& spec,
+                                 const std::set<std::string>* only_runs) {
+  const bool per_dataset = spec.rows != "method";
+  std::map<std::pair<std::string, std::string>, RunGroup> groups;  // rows: dataset/method
+  std::map<std::string, std::vector<DatasetSeedRun>> method_runs;  // rows: method
+  std::set<std::string> seen;
+  for (const fs::path& root : run_folders) {
+    if (!fs::is_directory(root)) throw InputError(root.string() + ": runs folder not found");
+    for (const fs::path& folder : FindCompleteRuns(root)) {
+      YAML::Node config = LoadRunConfig(folder);
+      const std::string dataset = config["dataset"]["name"].as<std::string>("?");
+      const std::string method = config["method"]["name"].as<std::string>("?");
+      const std::string id = config["experiment"].as<std::string>("?") + "/" + dataset + "/" +
+                             method + "/" + config["seed"].as<std::string>("?");
+      if (only_runs && only_runs->count(id) == 0) continue;  // not in the config's matrix
+      if (!seen.insert(id).second) continue;  // the same run merged from two shard copies
+      std::ifstream in(folder / "metrics.json");
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      auto metrics = FlattenMetricsJson(text, (folder / "metrics.json").string());
+      if (per_dataset) {
+        RunGroup& g = groups[{dataset, method}];
+        g.keys = {dataset, method};
+        g.seeds.push_back(std::move(metrics));
+      } else {
+        // Datasets of different experiments are different datasets of the average.
+        method_runs[method].push_back({config["experiment"].as<std::string>("?") + "/" + dataset,
+                                       config["seed"].as<std::string>("?"), std::move(metrics)});
+      }
+    }
+  }
+  const std::vector<MetricColumnSpec> columns = spec.columns.empty() ? DefaultTableColumns() : spec.columns;
+  std::vector<RunGroup> list;
+  if (per_dataset) {
+    for (auto& [key, g] : groups) list.push_back(std::move(g));
+    ResultsTable table = BuildResultsTable({"dataset", "method"}, columns, list);
+    table.group_key_count = 1;  // bold: the best method per dataset
+    return table;
+  }
+  // A method row of a config's table averages over its whole matrix: every run must be there.
+  if (only_runs) {
+    std::size_t missing = 0;
+    std::string first_missing;
+    for (const std::string& id : *only_runs) {
+      if (seen.count(id) == 0 && missing++ == 0) first_missing = id;
+    }
+    if (missing > 0) {
+      throw IncompleteTableError("table rows: method averages over every run of the config, and " +
+                       std::to_string(missing) + " of " + std::to_string(only_runs->size()) +
+                       " are not here (e.g. " + first_missing + ")");
+    }
+  }
+  // Method rows compare like with like only when every method covers the same datasets.
+  std::set<std::string> first_datasets;
+  for (const auto& [method, runs] : method_runs) {
+    std::set<std::string> datasets;
+    for (const DatasetSeedRun& run : runs) datasets.insert(run.dataset);
+    if (list.empty()) first_datasets = datasets;
+    if (datasets != first_datasets) {
+      std::string only_one;  // a dataset one of the two methods lacks
+      for (const std::string& d : datasets) {
+        if (first_datasets.count(d) == 0) only_one = d + " (only " + method + ")";
+      }
+      for (const std::string& d : first_datasets) {
+        if (datasets.count(d) == 0) only_one = d + " (only " + method_runs.begin()->first + ")";
+      }
+      throw InputError("table rows: method: methods " + method_runs.begin()->first + " and " +
+                       method + " ran on different datasets, e.g. " + only_one +
+                       "; use rows: dataset/method");
+    }
+    list.push_back(AverageSeedsOverDatasets(method, runs));
+  }
+  return BuildResultsTable({"method"}, columns, list);
+}
+
+}  // namespace reefmap
