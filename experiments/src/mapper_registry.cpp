@@ -6,6 +6,7 @@
 #include "reefmap/core/baselines/voxel_mapper.h"
 #include "reefmap/core/mapping/surfel_mapper.h"
 #include "reefmap/core/semantics/semantic_options.h"
+#include "reefmap/datasets/io/yaml_load.h"
 
 namespace reefmap {
 namespace {
@@ -131,9 +132,7 @@ YAML::Node ResolveAndValidate(const YAML::Node& block, const OptionsSource& sour
       const std::string& m = status.message();
       if (m.rfind(key, 0) == 0 && (m.size() == key.size() || m[key.size()] == ' ' ||
                                    m[key.size()] == '.' || m[key.size()] == ':')) {
-        if (kv.first.Mark().line >= 0) {
-          where = source.file.string() + ":" + std::to_string(kv.first.Mark().line + 1);
-        }
+        if (kv.first.Mark().line >= 0) where = YamlWhere(source.file, kv.first);
         break;
       }
     }
