@@ -6,6 +6,7 @@
 #include <fstream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -25,12 +26,15 @@ enum class Formats { kPng, kPngOrJpeg };
 
 constexpr unsigned char kPngSignature[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
 
-void CheckFormat(const std::filesystem::path& path, Formats formats) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char head[8] = {};
-  in.read(reinterpret_cast<char*>(head), sizeof(head));
-  if (in.gcount() == 8 && std::equal(head, head + 8, kPngSignature)) return;
-  const bool jpeg = in.gcount() >= 3 && head[0] == 0xFF && head[1] == 0xD8 && head[2] == 0xFF;
+using Bytes = std::vector<unsigned char>;
+
+bool IsPng(const Bytes& bytes) {
+  return bytes.size() >= 8 && std::equal(bytes.begin(), bytes.begin() + 8, kPngSignature);
+}
+
+void CheckFormat(const std::filesystem::path& path, const Bytes& head, Formats formats) {
+  if (IsPng(head)) return;
+  const bool jpeg = head.size() >= 3 && head[0] == 0xFF && head[1] == 0xD8 && head[2] == 0xFF;
   if (formats == Formats::kPngOrJpeg && jpeg) return;
   throw InputError(path.string() + ": not a " +
                    (formats == Formats::kPng ? "PNG file" : "PNG or JPEG file") +
@@ -38,14 +42,35 @@ void CheckFormat(const std::filesystem::path& path, Formats formats) {
                    (formats == Formats::kPng ? "PNG signature)" : "PNG or JPEG signature)"));
 }
 
-cv::Mat ReadRaw(const std::filesystem::path& path, int flags, Formats formats) {
+// The bytes of an image file, read once: a missing file is reported as missing, a file whose
+// first bytes are not of `formats` is refused before the rest of it is read. An unreadable
+// file reads as no bytes (refused as not an image).
+Bytes ReadImageBytes(const std::filesystem::path& path, Formats formats) {
   if (!std::filesystem::is_regular_file(path)) {
     throw InputError(path.string() + ": file not found");
   }
-  CheckFormat(path, formats);
+  std::ifstream in(path, std::ios::binary);
+  Bytes bytes(8);
+  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  CheckFormat(path, bytes, formats);
+  in.clear();
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size > static_cast<std::streamoff>(bytes.size())) {
+    const std::size_t head = bytes.size();
+    bytes.resize(static_cast<std::size_t>(size));
+    in.seekg(static_cast<std::streamoff>(head));
+    in.read(reinterpret_cast<char*>(bytes.data() + head), static_cast<std::streamsize>(size) - head);
+    bytes.resize(head + static_cast<std::size_t>(in.gcount()));
+  }
+  return bytes;
+}
+
+cv::Mat Decode(const std::filesystem::path& path, const Bytes& bytes, int flags) {
   cv::Mat image;
   try {
-    image = cv::imread(path.string(), flags);
+    image = cv::imdecode(bytes, flags);
   } catch (const cv::Exception& e) {
     throw InputError(path.string() + ": cannot decode image (" + e.what() + ")");
   }
@@ -65,29 +90,21 @@ std::uint32_t BigEndian32(const unsigned char* p) {
   return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | p[3];
 }
 
-// The IHDR of a PNG file (nullopt when the file is not PNG: CheckFormat decides then). Checks, before
-// anything is decoded, that the file is complete (libpng accepts some truncated files and fills
-// the missing rows; the IEND chunk tells) and that its size is within max_image_pixels (a small
-// file can claim a huge image).
-std::optional<PngHeader> InspectPng(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char head[33] = {};
-  in.read(reinterpret_cast<char*>(head), sizeof(head));
-  const std::streamsize got = in.gcount();
-  if (got < 8 || !std::equal(head, head + 8, kPngSignature)) return std::nullopt;
-  in.clear();
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (got < 33 || size < 45) {
+// The IHDR of a PNG file's bytes (nullopt when they are not PNG: CheckFormat decides then).
+// Checks, before anything is decoded, that the file is complete (libpng accepts some truncated
+// files and fills the missing rows; the IEND chunk tells) and that its size is within
+// max_image_pixels (a small file can claim a huge image).
+std::optional<PngHeader> InspectPng(const std::filesystem::path& path, const Bytes& bytes) {
+  if (!IsPng(bytes)) return std::nullopt;
+  const std::size_t size = bytes.size();
+  if (size < 45) {
     throw InputError(path.string() + ": truncated PNG (" + std::to_string(size) + " bytes)");
   }
+  const unsigned char* head = bytes.data();
   if (std::string(reinterpret_cast<const char*>(head + 12), 4) != "IHDR") {
     throw InputError(path.string() + ": malformed PNG (the first chunk is not IHDR)");
   }
-  in.seekg(size - 8);
-  char tail[4] = {};
-  in.read(tail, 4);
-  if (std::string(tail, 4) != "IEND") {
+  if (std::string(reinterpret_cast<const char*>(head + size - 8), 4) != "IEND") {
     throw InputError(path.string() + ": truncated PNG (no IEND chunk at the end of the file)");
   }
   PngHeader h;
@@ -100,6 +117,17 @@ std::optional<PngHeader> InspectPng(const std::filesystem::path& path) {
   return h;
 }
 
+// Reads `path` once and decodes it with `flags`. Errors come in this order: a missing file,
+// a format its first bytes do not show, a damaged PNG structure, `check_png`'s (what the
+// caller requires of the PNG's header), and last the decoder's.
+cv::Mat ReadRaw(const std::filesystem::path& path, int flags, Formats formats,
+                void (*check_png)(const std::filesystem::path&, const PngHeader&) = nullptr) {
+  const Bytes bytes = ReadImageBytes(path, formats);
+  const std::optional<PngHeader> png = InspectPng(path, bytes);
+  if (png && check_png != nullptr) check_png(path, *png);
+  return Decode(path, bytes, flags);
+}
+
 const char* PngColourTypeName(int colour_type) {
   switch (colour_type) {
     case 0: return "grey";
@@ -109,6 +137,15 @@ const char* PngColourTypeName(int colour_type) {
     case 6: return "RGBA";
   }
   return "unknown colour type";
+}
+
+// A colour frame is 8-bit RGB (or RGBA): a grey, palette or 16-bit file is almost always the
+// wrong file (a depth or label image listed as rgb), and would be converted without a word.
+void CheckRgbPng(const std::filesystem::path& path, const PngHeader& png) {
+  if ((png.colour_type != 2 && png.colour_type != 6) || png.bit_depth != 8) {
+    throw InputError(path.string() + ": an rgb frame must be an 8-bit RGB PNG, this one is " +
+                     std::to_string(png.bit_depth) + "-bit " + PngColourTypeName(png.colour_type));
+  }
 }
 
 void WriteAtomically(const std::filesystem::path& path, const cv::Mat& image) {
@@ -126,15 +163,7 @@ void WriteAtomically(const std::filesystem::path& path, const cv::Mat& image) {
 }  // namespace
 
 cv::Mat ReadRgbImage(const std::filesystem::path& path) {
-  // A colour frame is 8-bit RGB (or RGBA): a grey, palette or 16-bit file is almost always the
-  // wrong file (a depth or label image listed as rgb), and would be converted without a word.
-  if (const auto png = InspectPng(path)) {
-    if ((png->colour_type != 2 && png->colour_type != 6) || png->bit_depth != 8) {
-      throw InputError(path.string() + ": an rgb frame must be an 8-bit RGB PNG, this one is " +
-                       std::to_string(png->bit_depth) + "-bit " + PngColourTypeName(png->colour_type));
-    }
-  }
-  cv::Mat image = ReadRaw(path, cv::IMREAD_COLOR, Formats::kPngOrJpeg);
+  cv::Mat image = ReadRaw(path, cv::IMREAD_COLOR, Formats::kPngOrJpeg, CheckRgbPng);
   if (image.depth() != CV_8U) {
     throw InputError(path.string() + ": expected an 8-bit colour image");
   }
@@ -144,7 +173,6 @@ cv::Mat ReadRgbImage(const std::filesystem::path& path) {
 }
 
 cv::Mat ReadMaskImage(const std::filesystem::path& path) {
-  InspectPng(path);
   cv::Mat image = ReadRaw(path, cv::IMREAD_COLOR, Formats::kPngOrJpeg);
   if (image.depth() != CV_8U) throw InputError(path.string() + ": expected an 8-bit image");
   cv::Mat rgb;
@@ -153,7 +181,6 @@ cv::Mat ReadMaskImage(const std::filesystem::path& path) {
 }
 
 cv::Mat ReadDepthPng(const std::filesystem::path& path, double depth_scale) {
-  InspectPng(path);
   cv::Mat raw = ReadRaw(path, cv::IMREAD_UNCHANGED, Formats::kPng);
   if (raw.type() != CV_16UC1) {
     throw InputError(path.string() + ": depth must be a 16-bit single-channel PNG (got " +
@@ -172,7 +199,6 @@ cv::Mat ReadDepthPng(const std::filesystem::path& path, double depth_scale) {
 }
 
 cv::Mat ReadLabelPng(const std::filesystem::path& path) {
-  InspectPng(path);
   cv::Mat raw = ReadRaw(path, cv::IMREAD_UNCHANGED, Formats::kPng);
   if (raw.type() == CV_8UC1) {
     cv::Mat wide;
