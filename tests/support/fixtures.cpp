@@ -12,6 +12,24 @@ SE3d SyntheticPose(double t) {
   return MakeSE3(R, Eigen::Vector3d(std::cos(a), std::sin(a), 0.2 * t));
 }
 
+Frame StripedPlaneFrame(const PinholeCamera& camera, float depth_m, int stripe_px,
+                        std::size_t index, const SE3d& T_W_C) {
+  Frame f;
+  f.index = index;
+  f.stamp = 0.1 * static_cast<double>(index);
+  f.T_W_C = T_W_C;
+  f.has_pose = true;
+  f.depth_m = cv::Mat(camera.height, camera.width, CV_32FC1, cv::Scalar(depth_m));
+  f.rgb = cv::Mat(camera.height, camera.width, CV_8UC3);
+  for (int y = 0; y < camera.height; ++y) {
+    for (int x = 0; x < camera.width; ++x) {
+      const std::uint8_t v = (x / stripe_px) % 2 ? 200 : 60;
+      f.rgb.at<cv::Vec3b>(y, x) = cv::Vec3b(v, 100, 255 - v);
+    }
+  }
+  return f;
+}
+
 ClassList TwoClasses() {
   return ClassList({{0, "background", 120, 120, 120}, {1, "blue_object", 20, 40, 220}});
 }

@@ -19,6 +19,11 @@ Frame MakeSyntheticFrame(const PinholeCamera& camera, std::size_t index, double 
 // Pose of MakeSyntheticFrame at a continuous time t (seconds).
 SE3d SyntheticPose(double t);
 
+// A view of the fronto-parallel plane z = depth_m (camera frame) with vertical colour stripes
+// `stripe_px` wide, texture for SLIC: frame `index` (stamp 0.1 s per index) at pose T_W_C.
+Frame StripedPlaneFrame(const PinholeCamera& camera, float depth_m, int stripe_px,
+                        std::size_t index = 0, const SE3d& T_W_C = SE3d::Identity());
+
 ClassList TwoClasses();  // {0 "background", 1 "blue_object"}
 
 // The quickstart camera: a Kinect at half resolution (320×240, f = 262.5 px, centred).

@@ -9,6 +9,7 @@
 #include "core/surfel/synthetic_superpixels.h"
 #include "reefmap/core/mapping/surfel_mapper.h"
 #include "reefmap/core/superpixel/slic.h"
+#include "support/fixtures.h"
 
 namespace reefmap {
 namespace {
@@ -19,16 +20,7 @@ using testing::SmallCamera;
 
 // Fronto-parallel plane at z = depth_m with vertical colour stripes (so SLIC has some texture).
 Frame PlaneFrame(const PinholeCamera& camera, float depth_m) {
-  Frame f = PosedFrame(0, SE3d::Identity(), camera);
-  f.depth_m = cv::Mat(camera.height, camera.width, CV_32FC1, cv::Scalar(depth_m));
-  f.rgb = cv::Mat(camera.height, camera.width, CV_8UC3);
-  for (int y = 0; y < camera.height; ++y) {
-    for (int x = 0; x < camera.width; ++x) {
-      const std::uint8_t v = (x / 20) % 2 ? 200 : 60;
-      f.rgb.at<cv::Vec3b>(y, x) = cv::Vec3b(v, 100, 255 - v);
-    }
-  }
-  return f;
+  return testing::StripedPlaneFrame(camera, depth_m, 20);
 }
 
 TEST(SurfelMapper, SameStaticViewFusedNTimesKeepsCountAndCountsN) {
