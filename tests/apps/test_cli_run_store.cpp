@@ -169,7 +169,12 @@ TEST(RunStore, KillNineAtSeveralPointsThenResumeReproducesEveryResult) {
   EXPECT_GE(killed, 3) << "the sweep should have been killed at most of the points";
   ASSERT_EQ(RunCliWith(RunArgs(config, runs), {}, &out), 0) << out;
   ExpectContains(out, "unfinished folder(s) left by processes that died");
-  EXPECT_TRUE(StagingFolders(runs).empty());
+  // Every staging folder with content (a marker) is gone. A kill that lands between creating a
+  // staging folder and its marker (the kill after a run completed can) leaves it empty, and an
+  // empty one is stale only at ten minutes' age (staged_folder.cpp): it may stay, empty.
+  for (const fs::path& folder : StagingFolders(runs)) {
+    EXPECT_TRUE(fs::is_empty(folder)) << folder << " was left with content";
+  }
   const std::vector<fs::path> resumed = CompleteRuns(runs);
   ASSERT_EQ(resumed.size(), reference.size());
   for (std::size_t i = 0; i < reference.size(); ++i) {
