@@ -122,8 +122,12 @@ std::unique_ptr<SequenceReader> OpenRunSequence(const RunSpec& run, const fs::pa
 }  // namespace
 
 void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& runs_root,
-                bool replace_existing, std::vector<std::string>* notes_out, int threads) {
+                bool replace_existing, std::vector<std::string>* notes_out, int threads,
+                bool alone_in_process) {
   const auto start = std::chrono::steady_clock::now();
+  // The peak resident set is the process's: it is this run's only when the run is alone, and
+  // then only once the peaks of earlier runs are forgotten.
+  const bool measure_peak_rss = alone_in_process && ResetPeakRss();
   auto reader = OpenRunSequence(run, sequence);
   const SequenceInfo& info = reader->info();
   const OptionsSource source{run.dataset.generate.empty() ? sequence : run.dataset.generate,
@@ -186,7 +190,8 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   std::vector<StageTimings> timings;
   for (const FrameRecord& f : result.frames) timings.push_back(f.timings);
   if (Wants(run, "runtime") || Wants(run, "memory")) {
-    report.runtime = SummariseRuntime(timings, created.mapper->Stats(), ReadPeakRssBytes());
+    report.runtime = SummariseRuntime(timings, created.mapper->Stats(),
+                                      measure_peak_rss ? ReadPeakRssBytes() : -1);
   }
   const auto evaluation_start = std::chrono::steady_clock::now();
   const MapCloud cloud = created.mapper->ExportCloud();
@@ -225,7 +230,13 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
   log << "sequence " << sequence.string() << "\nframes integrated " << result.frames.size()
       << ", bad " << result.bad_frames << ", rejected " << result.rejected_frames << "\nwall time "
       << result.wall_time_s << " s\nevaluation time " << evaluation_s << " s\n";
-  const std::vector<std::string> notes = RunNotes(run, info);
+  std::vector<std::string> notes = RunNotes(run, info);
+  if (!measure_peak_rss && (Wants(run, "runtime") || Wants(run, "memory"))) {
+    notes.push_back(alone_in_process
+                        ? "peak RSS not measured: this system cannot reset a process's peak"
+                        : "peak RSS not measured: runs shared one process (--jobs > 1); run "
+                          "with --jobs 1, or one shard per process, to measure it");
+  }
   for (const std::string& n : notes) log << "note: " << n << "\n";
   for (const std::string& w : warnings) log << "warning: " << w << "\n";
   for (const std::string& p : result.problems) log << p << "\n";
@@ -239,7 +250,8 @@ void ExecuteRun(const RunSpec& run, const fs::path& sequence, const fs::path& ru
 }
 
 void ExecuteExternalRun(const RunSpec& run, const fs::path& sequence, const fs::path& runs_root,
-                        bool replace_existing, std::vector<std::string>* notes_out, int threads) {
+                        bool replace_existing, std::vector<std::string>* notes_out, int threads,
+                        bool /*alone_in_process: nothing is mapped here*/) {
   const auto start = std::chrono::steady_clock::now();
   auto reader = OpenRunSequence(run, sequence);
   const SequenceInfo& info = reader->info();

@@ -301,7 +301,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
     std::vector<std::string> notes;
     const auto execute = run.method.external.enabled() ? ExecuteExternalRun : ExecuteRun;
     execute(run, sequences.at(run.dataset.name + "#" + std::to_string(run.seed)),
-            options.runs_root, options.replace_changed, &notes, ThreadsPerJob(jobs));
+            options.runs_root, options.replace_changed, &notes, ThreadsPerJob(jobs), jobs == 1);
     std::lock_guard<std::mutex> lock(mutex);
     ++summary.completed;
     for (const std::string& n : notes) summary.notes.insert("dataset " + run.dataset.name + ": " + n);

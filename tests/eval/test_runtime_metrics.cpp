@@ -132,5 +132,19 @@ TEST(RuntimeMetrics, PeakRssIsAHighWaterMark) {
   EXPECT_GE(after, static_cast<std::int64_t>(block.size()));
 }
 
+// After the block is freed, a reset lowers the peak below the block's size again, and a new
+// allocation raises it: the peak of one run, not of everything the process did before it.
+TEST(RuntimeMetrics, ResetPeakRssForgetsWhatWasFreed) {
+  {
+    std::vector<char> block(256 << 20, 1);
+    ASSERT_GE(ReadPeakRssBytes(), static_cast<std::int64_t>(block.size()));
+  }
+  if (!ResetPeakRss()) GTEST_SKIP() << "this kernel cannot reset the peak resident set";
+  const std::int64_t after_reset = ReadPeakRssBytes();
+  EXPECT_LT(after_reset, std::int64_t{256} << 20);
+  std::vector<char> smaller(64 << 20, 1);
+  EXPECT_GE(ReadPeakRssBytes(), after_reset + (std::int64_t{48} << 20));
+}
+
 }  // namespace
 }  // namespace reefmap

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "reefmap/eval/report/metrics_report.h"
+#include "reefmap/eval/runtime/runtime_metrics.h"
 #include "reefmap/experiments/generate/generator_spec.h"
 #include "reefmap/experiments/mapper_registry.h"
 #include "reefmap/experiments/runner.h"
@@ -323,6 +324,46 @@ TEST(Runner, OlderLayoutsAreRegeneratedOrNamed) {
   for (const char* part : {"user_sequence", "scene_visible.bin", "regenerate"}) {
     EXPECT_NE(s.failures[0].find(part), std::string::npos) << s.failures[0];
   }
+}
+
+
+// A run's peak RSS is its own: with one run at a time it does not carry an earlier peak of the
+// process (here a 512 MiB block the test freed), and with runs sharing the process (--jobs 2)
+// it is not measured, with a note, rather than being whichever run peaked first.
+TEST(Runner, PeakRssIsTheRunsOwnOrNotMeasuredWhenRunsShareTheProcess) {
+  TempDir dir;
+  const ExperimentConfig config = LoadExperimentConfig(WriteTinyExperiment(dir), MapperNames());
+  {
+    std::vector<char> block(std::size_t{512} << 20, 1);
+    ASSERT_GE(ReadPeakRssBytes(), static_cast<std::int64_t>(block.size()));
+  }
+  const std::int64_t process_peak = ReadPeakRssBytes();
+  const std::string key = "/runtime/peak_rss_bytes";
+
+  const RunnerSummary alone = RunExperiment(config, Quiet(dir / "alone"));
+  ASSERT_TRUE(alone.failures.empty()) << alone.failures.front();
+  const std::vector<fs::path> alone_runs = FindCompleteRuns(dir / "alone");
+  ASSERT_EQ(alone_runs.size(), 4u);
+  if (!ResetPeakRss()) GTEST_SKIP() << "this kernel cannot reset the peak resident set";
+  for (const fs::path& run : alone_runs) {
+    const auto m = ReadMetrics(run);
+    ASSERT_EQ(m.count(key), 1u) << run;
+    EXPECT_GT(m.at(key), 0.0) << run;
+    EXPECT_LT(m.at(key), static_cast<double>(process_peak - (std::int64_t{256} << 20))) << run;
+  }
+
+  RunnerOptions shared = Quiet(dir / "shared");
+  shared.jobs = 2;
+  const RunnerSummary together = RunExperiment(config, shared);
+  ASSERT_TRUE(together.failures.empty()) << together.failures.front();
+  for (const fs::path& run : FindCompleteRuns(dir / "shared")) {
+    const auto m = ReadMetrics(run);
+    EXPECT_TRUE(m.count(key) == 0 || std::isnan(m.at(key))) << run << ": " << m.at(key);
+    ExpectContains(testing::ReadTextFile(run / "log.txt"), "peak RSS not measured");
+  }
+  bool noted = false;
+  for (const std::string& n : together.notes) noted |= n.find("peak RSS not measured") != std::string::npos;
+  EXPECT_TRUE(noted);
 }
 
 }  // namespace

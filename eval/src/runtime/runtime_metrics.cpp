@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <fstream>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -95,6 +98,17 @@ RuntimeResult SummariseRuntime(const std::vector<StageTimings>& frames, const Ma
   result.bytes_per_element = stats.bytes_per_element;
   result.peak_rss_bytes = peak_rss_bytes;
   return result;
+}
+
+bool ResetPeakRss() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+  std::ofstream clear_refs("/proc/self/clear_refs");
+  if (!clear_refs) return false;
+  clear_refs << "5";
+  clear_refs.flush();
+  return static_cast<bool>(clear_refs);
 }
 
 std::int64_t ReadPeakRssBytes() {

@@ -60,10 +60,14 @@ std::filesystem::path PrepareDataset(const DatasetSpec& dataset, std::uint64_t s
 
 // Executes one run into its folder (staged and renamed). Its notes (metrics it could not score
 // on this sequence and why) go to log.txt and are appended to `notes` when given; its run.json
-// records its wall time and `threads`, the threads its parallel regions were given.
+// records its wall time and `threads`, the threads its parallel regions were given. With
+// `alone_in_process` (no other run maps in this process meanwhile), /runtime/peak_rss_bytes is
+// the process's peak while this run mapped (ResetPeakRss at its start); otherwise the peak is
+// shared with the other runs and is recorded as not measured (null), with a note.
 void ExecuteRun(const RunSpec& run, const std::filesystem::path& sequence,
                 const std::filesystem::path& runs_root, bool replace_existing,
-                std::vector<std::string>* notes = nullptr, int threads = 1);
+                std::vector<std::string>* notes = nullptr, int threads = 1,
+                bool alone_in_process = true);
 
 // What a `reefmap run` is about to do, before it starts: the matrix, this shard's part of it,
 // and the CPU time of the runs still to do, estimated from the run.json timings of complete
@@ -95,7 +99,8 @@ std::string DescribeSweepPlan(const std::string& experiment, const Shard& shard,
 // surface samples), trajectory.tum (when given, as scored: with the time offset), log.txt.
 void ExecuteExternalRun(const RunSpec& run, const std::filesystem::path& sequence,
                         const std::filesystem::path& runs_root, bool replace_existing,
-                        std::vector<std::string>* notes = nullptr, int threads = 1);
+                        std::vector<std::string>* notes = nullptr, int threads = 1,
+                        bool alone_in_process = true);
 
 // Before anything runs: every external run's files must exist — an InputError lists each
 // missing file once, with the runs it belongs to — and each run gets the fingerprint of its

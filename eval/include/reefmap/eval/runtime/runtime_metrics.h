@@ -43,6 +43,12 @@ RuntimeResult SummariseRuntime(const std::vector<StageTimings>& frames, const Ma
 // VmHWM of this process from /proc/self/status in bytes, -1 where unavailable.
 std::int64_t ReadPeakRssBytes();
 
+// Lowers this process's peak resident set to what it holds now, after handing freed heap back to
+// the system (Linux: malloc_trim, then "5" written to /proc/self/clear_refs), so that a later
+// ReadPeakRssBytes() is the peak since this call rather than since the process started. False
+// where the kernel does not offer it; the peak then stays the process's.
+bool ResetPeakRss();
+
 // One row per frame (`frame,<stage>_ms…,total_ms,<stage>_cpu_ms…,total_cpu_ms`): wall times, then
 // CPU times of the mapping thread(s), stages in order of first appearance; a stage a frame did
 // not run, or a CPU time that was not measured, is an empty cell.
