@@ -85,11 +85,9 @@ struct Job {
       try {
         fn(body, static_cast<int>(b), static_cast<int>(std::min<std::int64_t>(end, b + grain)));
       } catch (...) {
-        {
-          std::lock_guard<std::mutex> lock(error_mutex);
-          if (!error) error = std::current_exception();
-        }
-        next.store(end, std::memory_order_relaxed);
+        next.store(end, std::memory_order_relaxed);  // first: no thread starts another chunk
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
         return;
       }
     }

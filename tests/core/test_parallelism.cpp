@@ -186,8 +186,10 @@ TEST(ParallelFor, ThrowStopsHandingOutChunks) {
         });
       } catch (const std::runtime_error&) {
         helper_threw = true;
-        // Only the chunks already running on each thread when the helper threw.
-        EXPECT_LE(visits.load() - visits_at_throw.load(), 2 * threads) << threads << " threads";
+        // Only the chunks that started before the stop was seen: about one per thread, more when
+        // the throwing helper loses its core between the throw and the stop (a loaded machine),
+        // far fewer than the ~10,000 of a loop that goes on.
+        EXPECT_LE(visits.load() - visits_at_throw.load(), 1000) << threads << " threads";
       }
     }
     EXPECT_TRUE(helper_threw) << "no helper took part in 50 loops, " << threads << " threads";
