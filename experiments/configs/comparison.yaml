@@ -1,9 +1,12 @@
 # The full comparison: the semantic surfel mapper against its pixel-surfel ablation (one surfel
 # per 4- or 8-px block), semantic OctoMap and the voxel TSDF (and Open3D where installed) on the
 # room, the coral reef and the sinusoidal seabed, at three depth-noise levels, three resolutions
-# for the baselines, every fusion model for the surfels, three seeds. Hours on 2 cores: split
-# it with --shard i/N and merge with `reefmap table`.
-#   ./build/reefmap run experiments/configs/comparison.yaml --jobs 2
+# for the baselines, every fusion model for the surfels, three seeds: 351 runs, many CPU-hours
+# (OctoMap at 2 cm alone maps a 300-frame 640x480 room in about 190 CPU-s). Run one shard per core,
+# each one run at a time, so that every run's peak RSS is its own (runs sharing a process with
+# --jobs 2 record it as not measured), and merge with `reefmap table`; a stopped shard resumes:
+#   for i in 1 2; do OMP_NUM_THREADS=1 ./build/reefmap run experiments/configs/comparison.yaml --shard $i/2 & done; wait
+#   ./build/reefmap table runs/comparison --config experiments/configs/comparison.yaml
 # The room and the reef get CNN-like label noise (segmentation_noise preset cnn_like: similar
 # classes confused in persisting patches, wandering boundaries, drifting false blobs; per-frame
 # mIoU about 0.7), so that fusing many views has errors to correct: the "fusion gain" column is
