@@ -106,7 +106,9 @@ void PointHashGrid::BuildLevel(double query_distance_m, Level* level) const {
     median_radius = sorted[n / 2];
   }
   double cell = std::max(query_distance_m + median_radius, 1e-3);
-  const std::int64_t budget = 64 * static_cast<std::int64_t>(n) + 4096;
+  const std::int64_t budget =
+      std::min<std::int64_t>(64 * static_cast<std::int64_t>(n) + 4096,
+                             std::numeric_limits<std::uint32_t>::max());  // entries index in 32 bits
   for (;;) {
     std::int64_t total = 0;
     for (std::size_t i = 0; i < n && total <= budget; ++i) total += range_of(i, cell).Count();
@@ -115,43 +117,61 @@ void PointHashGrid::BuildLevel(double query_distance_m, Level* level) const {
   }
   level->cell_size_m = cell;
 
-  // (cell key, element) pairs, sorted: the entries of one cell are then contiguous and in
-  // ascending element order.
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
+  // Counting sort by cell, elements in ascending order: one pass gives every entry its cell's
+  // slot and counts the slots, the other places the elements (4 bytes an entry, twice, instead
+  // of sorting 16-byte key and element pairs).
+  std::unordered_map<std::uint64_t, std::uint32_t> slot_of;
+  std::vector<std::uint32_t> slot_count, last_element, entry_slot;
+  std::vector<std::size_t> element_first(n + 1, 0);  // element i's entries in entry_slot
   for (std::size_t i = 0; i < n; ++i) {
+    const auto element = static_cast<std::uint32_t>(i);
     const CellRange r = range_of(i, cell);
     for (std::int64_t z = r.lo[2]; z <= r.hi[2]; ++z) {
       for (std::int64_t y = r.lo[1]; y <= r.hi[1]; ++y) {
         for (std::int64_t x = r.lo[0]; x <= r.hi[0]; ++x) {
-          keyed.emplace_back(CellKey(x, y, z), static_cast<std::uint32_t>(i));
+          const auto [it, inserted] = slot_of.try_emplace(
+              CellKey(x, y, z), static_cast<std::uint32_t>(slot_count.size()));
+          if (inserted) {
+            slot_count.push_back(0);
+            last_element.push_back(std::numeric_limits<std::uint32_t>::max());
+          }
+          const std::uint32_t slot = it->second;
+          // A wrapped key can name two cells of one element: it enters the slot once.
+          if (last_element[slot] == element) continue;
+          last_element[slot] = element;
+          ++slot_count[slot];
+          entry_slot.push_back(slot);
         }
       }
     }
+    element_first[i + 1] = entry_slot.size();
   }
-  std::sort(keyed.begin(), keyed.end());
-  // A wrapped key can name two cells that share an element: keep it once.
-  keyed.erase(std::unique(keyed.begin(), keyed.end()), keyed.end());
-  level->entries.resize(keyed.size());
-  level->cells.reserve(keyed.size() / 8 + 1);
-  for (std::size_t e = 0; e < keyed.size(); ++e) {
-    level->entries[e] = keyed[e].second;
-    auto [it, inserted] = level->cells.try_emplace(keyed[e].first, static_cast<std::uint32_t>(e),
-                                                   static_cast<std::uint32_t>(e + 1));
-    if (!inserted) it->second.second = static_cast<std::uint32_t>(e + 1);
+  level->slot_begin.assign(slot_count.size() + 1, 0);
+  for (std::size_t s = 0; s < slot_count.size(); ++s) {
+    level->slot_begin[s + 1] = level->slot_begin[s] + slot_count[s];
   }
+  level->entries.resize(entry_slot.size());
+  std::vector<std::uint32_t> fill(level->slot_begin.begin(), level->slot_begin.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t e = element_first[i]; e < element_first[i + 1]; ++e) {
+      level->entries[fill[entry_slot[e]]++] = static_cast<std::uint32_t>(i);
+    }
+  }
+  level->slot_of = std::move(slot_of);
 }
 
 bool PointHashGrid::Scan(const Level& level, const Eigen::Vector3d& q, double max_distance_m,
                          double* d_sq_out, std::uint32_t* nearest, bool want_index) const {
   const double cell = level.cell_size_m;
-  const auto it = level.cells.find(
+  const auto it = level.slot_of.find(
       CellKey(CellIndex(q.x() / cell), CellIndex(q.y() / cell), CellIndex(q.z() / cell)));
-  if (it == level.cells.end()) return false;
+  if (it == level.slot_of.end()) return false;
+  const std::uint32_t first = level.slot_begin[it->second], last = level.slot_begin[it->second + 1];
   const bool discs = !normals_.empty();
   double best_sq = max_distance_m * max_distance_m;
   double best_centre_sq = std::numeric_limits<double>::infinity();  // tie-break between discs
   bool found = false;
-  for (std::uint32_t e = it->second.first; e < it->second.second; ++e) {
+  for (std::uint32_t e = first; e < last; ++e) {
     const std::uint32_t i = level.entries[e];
     const double centre_sq = (points_[i] - q).squaredNorm();
     // Once q lies on an element (distance 0), only a nearer centre can still win.

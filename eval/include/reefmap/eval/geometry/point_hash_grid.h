@@ -59,8 +59,9 @@ class PointHashGrid {
   struct Level {
     double query_distance_m = 0.0;
     double cell_size_m = 1.0;
-    std::vector<std::uint32_t> entries;  // element indices by cell, ascending within a cell
-    std::unordered_map<std::uint64_t, std::pair<std::uint32_t, std::uint32_t>> cells;  // [begin, end)
+    std::vector<std::uint32_t> entries;     // element indices by cell, ascending within a cell
+    std::vector<std::uint32_t> slot_begin;  // a cell's entries: [slot_begin[s], slot_begin[s + 1])
+    std::unordered_map<std::uint64_t, std::uint32_t> slot_of;  // cell key -> slot s
   };
   void BuildLevel(double query_distance_m, Level* level) const;
   // The nearest element within max_distance_m among q's candidates in `level`.
