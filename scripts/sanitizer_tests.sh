@@ -13,6 +13,8 @@
 #   test_datasets_io       PNG, .npy, TUM, ICL-NUIM, sequence.yaml and YAML loading, output
 #                          paths, staging folders and locks
 #   test_datasets_map_io   PLY and PCD readers and writers, damaged files
+#   test_eval              scoring: the coverage grid, closest points on the mesh, class area,
+#                          fusion gain, semantic and trajectory metrics, tables (32 s)
 #   test_experiments       experiment configs, the one YAML loader's call sites, limits,
 #                          preflight, options binding, segmentation files and the run store —
 #                          without the suites that run whole experiments (Runner, EvaluateFiles,
@@ -31,7 +33,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build-asan}"
 shift || true
-tests=(test_fuzz test_datasets_io test_datasets_map_io
+tests=(test_fuzz test_datasets_io test_datasets_map_io test_eval
        "test_experiments=-Runner.*:EvaluateFiles.*:Figures.*:InterruptDeathTest*:LoadWarning.*:LoadMonitor.*"
        test_core_geometry test_core_superpixel test_core_surfel test_core_semantics
        test_core_segmentation test_core_baselines)
