@@ -52,7 +52,6 @@ ElementDiscs CollectElementDiscs(const MapCloud& map, bool as_discs, double max_
     out.normals.push_back(oriented ? n.normalized() : Eigen::Vector3d::Zero());
     out.radii.push_back(r);
     out.element.push_back(i);
-    out.max_radius_m = std::max(out.max_radius_m, r);
   }
   return out;
 }

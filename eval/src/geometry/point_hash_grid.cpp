@@ -57,34 +57,45 @@ PointHashGrid::PointHashGrid(const std::vector<Eigen::Vector3d>& centres,
     normals_ = normals;
     radii_ = radii;
   }
-  if (max_query_distance_m_ > 0.0) {
-    levels_.emplace_back();
-    BuildLevel(0.25 * max_query_distance_m_, &levels_.back());
-  }
-  levels_.emplace_back();
-  BuildLevel(max_query_distance_m_, &levels_.back());
-}
-
-void PointHashGrid::BuildLevel(double query_distance_m, Level* level) const {
-  level->query_distance_m = query_distance_m;
   const bool discs = !normals_.empty();
   const std::size_t n = points_.size();
-  // Half extent per axis of the points within the query distance of element i.
-  std::vector<Eigen::Vector3d> reach(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    Eigen::Vector3d h = Eigen::Vector3d::Zero();
-    if (discs && radii_[i] > 0.0) {
+  // Each element's own half extent per axis (a disc's or a ball's; 0 for a point), and the
+  // median radius, shared by both grids.
+  std::vector<Eigen::Vector3d> extent(n, Eigen::Vector3d::Zero());
+  double median_radius = 0.0;
+  if (discs && n > 0) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(radii_[i] > 0.0)) continue;
       const Eigen::Vector3d& nrm = normals_[i];
       for (int k = 0; k < 3; ++k) {
         // A unit vector in the disc's plane has |u_k| ≤ √(1 − n_k²); a ball reaches r.
-        h[k] = nrm.squaredNorm() == 0.0
-                   ? radii_[i]
-                   : radii_[i] * std::sqrt(std::max(0.0, 1.0 - nrm[k] * nrm[k]));
+        extent[i][k] = nrm.squaredNorm() == 0.0
+                           ? radii_[i]
+                           : radii_[i] * std::sqrt(std::max(0.0, 1.0 - nrm[k] * nrm[k]));
       }
     }
-    // Grown by the query distance, and by a margin that covers the rounding of c ± h.
+    std::vector<double> sorted(radii_);
+    std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+    median_radius = sorted[n / 2];
+  }
+  if (max_query_distance_m_ > 0.0) {
+    levels_.emplace_back();
+    BuildLevel(0.25 * max_query_distance_m_, extent, median_radius, &levels_.back());
+  }
+  levels_.emplace_back();
+  BuildLevel(max_query_distance_m_, extent, median_radius, &levels_.back());
+}
+
+void PointHashGrid::BuildLevel(double query_distance_m, const std::vector<Eigen::Vector3d>& extent,
+                               double median_radius, Level* level) const {
+  level->query_distance_m = query_distance_m;
+  const std::size_t n = points_.size();
+  // Half extent per axis of the points within the query distance of element i: its own grown by
+  // the distance, and by a margin that covers the rounding of c ± h.
+  std::vector<Eigen::Vector3d> reach(n);
+  for (std::size_t i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k) {
-      reach[i][k] = h[k] + query_distance_m + 1e-9 + 1e-12 * std::abs(points_[i][k]);
+      reach[i][k] = extent[i][k] + query_distance_m + 1e-9 + 1e-12 * std::abs(points_[i][k]);
     }
   }
   const auto range_of = [&](std::size_t i, double cell) {
@@ -99,12 +110,6 @@ void PointHashGrid::BuildLevel(double query_distance_m, Level* level) const {
   // Cell size: the query distance plus the median radius, grown until the elements make at most
   // 64 entries each on average (a few large discs among many small ones enter many cells; many
   // large ones make the cells larger instead).
-  double median_radius = 0.0;
-  if (discs && n > 0) {
-    std::vector<double> sorted(radii_);
-    std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
-    median_radius = sorted[n / 2];
-  }
   double cell = std::max(query_distance_m + median_radius, 1e-3);
   const std::int64_t budget =
       std::min<std::int64_t>(64 * static_cast<std::int64_t>(n) + 4096,

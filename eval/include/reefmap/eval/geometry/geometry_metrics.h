@@ -112,7 +112,6 @@ struct ElementDiscs {
   std::vector<double> radii;
   std::vector<std::size_t> element;
   std::size_t num_invalid = 0;  // non-finite (or beyond 1e6 m) position, left out
-  double max_radius_m = 0.0;    // largest radius kept
 };
 ElementDiscs CollectElementDiscs(const MapCloud& map, bool as_discs, double max_radius_m);
 

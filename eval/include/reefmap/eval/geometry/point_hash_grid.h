@@ -63,7 +63,9 @@ class PointHashGrid {
     std::vector<std::uint32_t> slot_begin;  // a cell's entries: [slot_begin[s], slot_begin[s + 1])
     std::unordered_map<std::uint64_t, std::uint32_t> slot_of;  // cell key -> slot s
   };
-  void BuildLevel(double query_distance_m, Level* level) const;
+  // `extent`: each element's own half extent per axis.
+  void BuildLevel(double query_distance_m, const std::vector<Eigen::Vector3d>& extent,
+                  double median_radius, Level* level) const;
   // The nearest element within max_distance_m among q's candidates in `level`.
   bool Scan(const Level& level, const Eigen::Vector3d& q, double max_distance_m, double* d_sq,
             std::uint32_t* nearest, bool want_index) const;
