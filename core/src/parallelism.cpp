@@ -58,15 +58,27 @@ int ProcessDefaultThreads() {
   return threads;
 }
 
-// One parallel loop, owned by the calling thread's stack frame. Fields below `next` are guarded
-// by the pool's mutex.
+// One parallel loop, owned by the calling thread's stack frame. The chunks are split into one
+// contiguous segment per participant (the caller and each helper it asked for): participant i
+// works through segment i first, front to back, and then takes chunks from the other segments.
+// Loops of one frame mostly cover the image top to bottom, so the caller keeps the top part and
+// a helper the same lower part loop after loop, and their data stays in their own core's cache;
+// a helper that never starts costs nothing, as its segment is taken over. Which thread runs a
+// chunk never changes the chunks themselves. Fields below `segments` are guarded by the pool's
+// mutex.
 struct Job {
+  struct alignas(64) Segment {
+    std::atomic<std::int64_t> next{0};
+    std::int64_t end = 0;
+  };
+
   parallel_internal::ChunkFn fn;
   const void* body;
   std::int64_t end;
   int grain;
-  std::atomic<std::int64_t> next;
+  std::vector<Segment> segments;
   int helpers_wanted = 0;  // helpers that may still join
+  int helpers_joined = 0;  // helpers that joined, in order: helper j works segment j first
   int helpers_active = 0;  // helpers inside RunChunks
   bool withdrawn = false;  // the caller has no chunks left and waits for helpers_active == 0
   std::int64_t helper_cpu_ns = 0;
@@ -76,19 +88,34 @@ struct Job {
   std::mutex error_mutex;
   std::exception_ptr error;
 
-  // Runs chunks until none is left, or until a chunk throws: then no further chunk starts on any
-  // thread (chunks already running finish) and the exception is kept for the caller.
-  void RunChunks() {
-    for (;;) {
-      const std::int64_t b = next.fetch_add(grain, std::memory_order_relaxed);
-      if (b >= end) return;
-      try {
-        fn(body, static_cast<int>(b), static_cast<int>(std::min<std::int64_t>(end, b + grain)));
-      } catch (...) {
-        next.store(end, std::memory_order_relaxed);  // first: no thread starts another chunk
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        return;
+  void Split(std::int64_t begin, int participants) {
+    const std::int64_t chunks = (end - begin + grain - 1) / grain;
+    segments = std::vector<Segment>(static_cast<std::size_t>(participants));
+    for (int i = 0; i < participants; ++i) {
+      segments[i].next.store(begin + chunks * i / participants * grain, std::memory_order_relaxed);
+      segments[i].end = std::min(end, begin + chunks * (i + 1) / participants * grain);
+    }
+  }
+
+  // Runs chunks, its own segment's first, until none is left, or until a chunk throws: then no
+  // further chunk starts on any thread (chunks already running finish) and the exception is kept
+  // for the caller.
+  void RunChunks(int participant) {
+    const int n = static_cast<int>(segments.size());
+    for (int i = 0; i < n; ++i) {
+      Segment& segment = segments[static_cast<std::size_t>((participant + i) % n)];
+      for (;;) {
+        const std::int64_t b = segment.next.fetch_add(grain, std::memory_order_relaxed);
+        if (b >= segment.end) break;
+        try {
+          fn(body, static_cast<int>(b), static_cast<int>(std::min(segment.end, b + grain)));
+        } catch (...) {
+          // First: no thread starts another chunk.
+          for (Segment& s : segments) s.next.store(s.end, std::memory_order_relaxed);
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (!error) error = std::current_exception();
+          return;
+        }
       }
     }
   }
@@ -127,7 +154,7 @@ class Pool {
         }
       }
     }
-    job->RunChunks();
+    job->RunChunks(0);
     // Helpers already inside the job finish the chunks they took; usually within microseconds.
     const auto spin_until = std::chrono::steady_clock::now() + kCallerSpin;
     std::unique_lock<std::mutex> lock(mutex_);
@@ -191,9 +218,10 @@ class Pool {
         pending_.fetch_sub(1, std::memory_order_relaxed);
       }
       ++job->helpers_active;
+      const int participant = ++job->helpers_joined;
       lock.unlock();
       const std::int64_t cpu_start = ThreadCpuNs();
-      job->RunChunks();
+      job->RunChunks(participant);
       const std::int64_t cpu_ns = ThreadCpuNs() - cpu_start;
       lock.lock();
       job->helper_cpu_ns += cpu_ns;
@@ -245,7 +273,7 @@ void RunParallel(int begin, int end, int grain, int num_threads, ChunkFn fn, con
   job.body = body;
   job.end = end;
   job.grain = grain;
-  job.next.store(begin, std::memory_order_relaxed);
+  job.Split(begin, helpers + 1);
   Pool::Instance().Run(&job, helpers);
 }
 

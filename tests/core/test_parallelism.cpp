@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <mutex>
@@ -99,6 +101,35 @@ TEST(ParallelFor, UsesHelpersWhenAskedAndOnlyTheCallerForOneThread) {
   std::size_t most = 0;
   for (int attempt = 0; attempt < 50 && most < 2; ++attempt) most = std::max(most, ThreadsUsed(64, 2));
   EXPECT_EQ(most, 2u);
+}
+
+// The caller works through the first half of the chunks in order and a helper starts at the
+// second half's first chunk, so that loop after loop each thread touches the same part of the
+// data (and keeps it in its own core's cache). A helper that joins late starts where the
+// second half has got to; one that never joins leaves the caller every chunk.
+TEST(ParallelFor, CallerTakesTheFirstHalfInOrderAndAHelperStartsTheSecond) {
+  bool helper_joined = false;
+  for (int attempt = 0; attempt < 20 && !helper_joined; ++attempt) {
+    std::mutex mutex;
+    std::vector<int> by_caller, by_helper;
+    const std::thread::id caller = std::this_thread::get_id();
+    ParallelForChunks(0, 20, 1, 2, [&](int b, int) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        (std::this_thread::get_id() == caller ? by_caller : by_helper).push_back(b);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    });
+    ASSERT_EQ(by_caller.size() + by_helper.size(), 20u);
+    ASSERT_GE(by_caller.size(), 10u) << "the caller finishes its own half";
+    for (int i = 0; i < 10; ++i) EXPECT_EQ(by_caller[std::size_t(i)], i) << "attempt " << attempt;
+    if (!by_helper.empty()) {
+      helper_joined = true;
+      EXPECT_GE(by_helper.front(), 10) << "attempt " << attempt;
+      EXPECT_TRUE(std::is_sorted(by_helper.begin(), by_helper.end()));
+    }
+  }
+  EXPECT_TRUE(helper_joined) << "no helper joined in 20 loops of 20 ms";
 }
 
 // Loops started concurrently from several threads (runner workers) and loops nested in a chunk

@@ -101,8 +101,12 @@ TEST(BinaryLogOdds, ThePrintedLogOddsChangeNoHardLabel) {
       ++ties;
       EXPECT_EQ(a.Label(slot), 0);
     }
-    if (walk > 1e-3) EXPECT_EQ(a.Label(slot), 1);
-    if (walk < -1e-3) EXPECT_EQ(a.Label(slot), 0);
+    if (walk > 1e-3) {
+      EXPECT_EQ(a.Label(slot), 1);
+    }
+    if (walk < -1e-3) {
+      EXPECT_EQ(a.Label(slot), 0);
+    }
     confidence_differs += a.Confidence(slot) != b.Confidence(slot);
   }
   EXPECT_GT(ties, 500);
