@@ -5,10 +5,15 @@
 // how a loop waits decides its speed on a shared machine. With OpenMP's barriers every team
 // member must arrive: when one is descheduled (a second `--jobs` worker, a compile, any busy
 // process on a 2-core machine) the others spin or sleep until it runs again, and the surfel
-// mapper took 60–100 ms instead of 6 ms per frame. ParallelFor instead hands out chunks of the
-// range one at a time from a shared counter, and the calling thread takes chunks like every
-// helper: a helper that has not started yet is simply not waited for, so a loop is never slower
-// than the calling thread doing it alone, plus the chunks already running on helpers. Helpers are
+// mapper took 60–100 ms instead of 6 ms per frame. ParallelFor instead cuts the range into one
+// contiguous segment of chunks per thread, each handed out one chunk at a time from its own
+// counter; the calling thread works through the first segment, a helper through the next, and a
+// thread whose segment is done takes chunks from the others'. A helper that has not started yet
+// is simply not waited for, so a loop is never slower than the calling thread doing it alone,
+// plus the chunks already running on helpers. The loops of one frame mostly walk the image top
+// to bottom, so each thread handles the same part of it loop after loop, and the data stays in
+// that core's cache: on a 2-core machine this took SLIC from 1.32x to 1.57x faster than one
+// thread, where a single shared counter scattered the chunks over both cores. Helpers are
 // a small persistent pool that sleeps on a condition variable (after a spin of a few
 // microseconds, which catches the next loop of the same frame).
 //
