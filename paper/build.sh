@@ -68,7 +68,7 @@ run_config() {
   local i pid pids=() threads=$(( $(nproc) / jobs ))
   [ "$threads" -ge 1 ] || threads=1
   for i in $(seq 1 "$jobs"); do
-    OMP_NUM_THREADS=$threads "$reefmap" run "$config" --runs "$runs" --shard "$i/$jobs" \
+    "$reefmap" run "$config" --runs "$runs" --shard "$i/$jobs" --threads "$threads" \
       --replace-changed --quiet > "$gen/run_${name}_$i.log" 2>&1 &
     pids+=("$!")
   done

@@ -32,6 +32,7 @@ struct RunArgs {
   std::string config;
   std::string runs = "runs";
   int jobs = 1;
+  int threads = 0;
   std::string shard = "1/1";
   std::string format = "md";
   bool replace_changed = false;
@@ -72,6 +73,7 @@ int RunRun(const RunArgs& a) {
   RunnerOptions options;
   options.runs_root = a.runs;
   options.jobs = a.jobs;
+  options.threads = a.threads;
   options.shard = ParseShard(a.shard);
   options.replace_changed = a.replace_changed;
   options.show_progress = !a.quiet;
@@ -170,6 +172,12 @@ void RegisterRunCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--runs", a->runs, "Root of runs/<experiment>/<dataset>/<method>/<seed>/")
       ->capture_default_str();
   cmd->add_option("--jobs", a->jobs, "Runs in parallel")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--threads", a->threads,
+                  "Threads per run (0 = the cores, or OMP_NUM_THREADS if set, divided among the "
+                  "--jobs; give 1 to each of several shard processes sharing a machine); no "
+                  "result but the timings depends on it")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--shard", a->shard, "Run shard i of N (e.g. a Slurm array index), as i/N")
       ->capture_default_str();
   cmd->add_option("--format", a->format, "Table format")

@@ -252,7 +252,7 @@ int HardwareThreads() {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-int ThreadsPerJob(int jobs) { return std::max(1, HardwareThreads() / std::max(1, jobs)); }
+int ThreadsPerJob(int jobs) { return std::max(1, ProcessDefaultThreads() / std::max(1, jobs)); }
 
 double ThreadCpuMs() { return (ThreadCpuNs() + t_helper_cpu_ns) * 1e-6; }
 

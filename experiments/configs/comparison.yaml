@@ -5,7 +5,7 @@
 # (OctoMap at 2 cm alone maps a 300-frame 640x480 room in about 190 CPU-s). Run one shard per core,
 # each one run at a time, so that every run's peak RSS is its own (runs sharing a process with
 # --jobs 2 record it as not measured), and merge with `reefmap table`; a stopped shard resumes:
-#   for i in 1 2; do OMP_NUM_THREADS=1 ./build/reefmap run experiments/configs/comparison.yaml --shard $i/2 & done; wait
+#   for i in 1 2; do ./build/reefmap run experiments/configs/comparison.yaml --shard $i/2 --threads 1 & done; wait
 #   ./build/reefmap table runs/comparison --config experiments/configs/comparison.yaml
 # The room and the reef get CNN-like label noise (segmentation_noise preset cnn_like: similar
 # classes confused in persisting patches, wandering boundaries, drifting false blobs; per-frame

@@ -283,6 +283,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
   std::mutex mutex;
   std::vector<const RunSpec*> deferred;  // locked by another process when their turn came
   const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(pending.size())));
+  const int threads_per_run = options.threads > 0 ? options.threads : ThreadsPerJob(jobs);
   // Runs `run` under its lock: a run another process completed meanwhile is not redone.
   auto execute_locked = [&](const RunSpec& run) {
     std::string on_disk;
@@ -301,7 +302,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
     std::vector<std::string> notes;
     const auto execute = run.method.external.enabled() ? ExecuteExternalRun : ExecuteRun;
     execute(run, sequences.at(run.dataset.name + "#" + std::to_string(run.seed)),
-            options.runs_root, options.replace_changed, &notes, ThreadsPerJob(jobs), jobs == 1);
+            options.runs_root, options.replace_changed, &notes, threads_per_run, jobs == 1);
     std::lock_guard<std::mutex> lock(mutex);
     ++summary.completed;
     for (const std::string& n : notes) summary.notes.insert("dataset " + run.dataset.name + ": " + n);
@@ -333,7 +334,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
   auto worker = [&] {
     // Each concurrent run gets its share of the cores; a parallel loop never waits for a helper
     // that another process holds (core/parallelism.h).
-    ConfigureParallelismForThisThread(ThreadsPerJob(jobs));
+    ConfigureParallelismForThisThread(threads_per_run);
     for (std::size_t i = next++; i < pending.size(); i = next++) {
       if (InterruptRequested()) break;
       if (attempt(*pending[i], false)) progress.Advance();

@@ -2,11 +2,15 @@
 // macro average, so it notes that the table waits and still exits 0; the full matrix, or
 // `reefmap table` over every shard, prints one row per method.
 
+#include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
 #include "support/expect_error.h"
+#include "support/process.h"
 #include "support/temp_dir.h"
 
 namespace reefmap {
@@ -107,6 +111,51 @@ TEST(CliRun, MethodTableWaitsForEveryShardAndThenAveragesOverDatasets) {
             1)
       << out;
   ExpectContains(out, "metrics.json");
+}
+
+// The threads a run used are in its run.json: by default the cores (or OMP_NUM_THREADS, the
+// process default) divided among the --jobs; --threads sets them, so that several shard
+// processes on one machine can each take one core.
+int RunThreads(const std::filesystem::path& runs) {
+  for (const auto& e : std::filesystem::recursive_directory_iterator(runs)) {
+    if (e.path().filename() != "run.json") continue;
+    const std::string text = testing::ReadTextFile(e.path());
+    const std::size_t at = text.find("\"threads\": ");
+    if (at == std::string::npos) return -1;
+    return std::stoi(text.substr(at + 11));
+  }
+  return -1;
+}
+
+TEST(CliRun, ThreadsPerRunComeFromTheFlagOrTheProcessDefaultDividedAmongJobs) {
+  TempDir dir;
+  WriteExperiment(dir);
+  WriteTextFile(dir / "one.yaml", R"(experiment: one
+datasets: [{name: room, generate: room.yaml}]
+methods: [{name: voxel, mapper: voxel, options: {voxel_size_m: 0.1, truncation_distance_m: 0.3}}]
+seeds: [1]
+metrics: [runtime]
+)");
+  const std::string config = (dir / "one.yaml").string();
+  const char* env = std::getenv("OMP_NUM_THREADS");
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  const int process_default = env && std::atoi(env) > 0 ? std::atoi(env) : std::max(1, cores);
+  std::string output;
+  ASSERT_EQ(RunCli("run " + config + " --runs " + (dir / "a").string() + " --quiet", &output), 0)
+      << output;
+  EXPECT_EQ(RunThreads(dir / "a"), process_default);
+  ASSERT_EQ(RunCli("run " + config + " --runs " + (dir / "b").string() + " --quiet --threads 3",
+                   &output),
+            0)
+      << output;
+  EXPECT_EQ(RunThreads(dir / "b"), 3);
+  testing::CliOptions one_thread;
+  one_thread.env = {"OMP_NUM_THREADS=1"};
+  ASSERT_EQ(testing::RunCliWith({"run", config, "--runs", (dir / "c").string(), "--quiet"},
+                                one_thread, &output),
+            0)
+      << output;
+  EXPECT_EQ(RunThreads(dir / "c"), 1) << "OMP_NUM_THREADS sets the process default";
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <mutex>
 #include <new>
 #include <set>
@@ -58,10 +59,17 @@ TEST(Parallelism, ConfiguresTheCallingThreadOnly) {
   EXPECT_EQ(untouched, MaxThreadsForThisThread());
 }
 
-TEST(Parallelism, ThreadsPerJobShareTheCores) {
-  EXPECT_EQ(ThreadsPerJob(1), HardwareThreads());
-  EXPECT_EQ(ThreadsPerJob(0), HardwareThreads());
-  EXPECT_EQ(ThreadsPerJob(HardwareThreads()), 1);
+// The jobs share the process default (the cores, or OMP_NUM_THREADS when it is set; the CLI test
+// CliRun.ThreadsPerRun… sets it).
+TEST(Parallelism, ThreadsPerJobShareTheProcessDefault) {
+  ConfigureParallelismForThisThread(0);
+  const int process_default = MaxThreadsForThisThread();
+  const char* env = std::getenv("OMP_NUM_THREADS");
+  EXPECT_EQ(process_default, env && std::atoi(env) > 0 ? std::atoi(env) : HardwareThreads());
+  EXPECT_EQ(ThreadsPerJob(1), process_default);
+  EXPECT_EQ(ThreadsPerJob(0), process_default);
+  EXPECT_EQ(ThreadsPerJob(2), std::max(1, process_default / 2));
+  EXPECT_EQ(ThreadsPerJob(process_default), 1);
   EXPECT_EQ(ThreadsPerJob(1000), 1);
 }
 

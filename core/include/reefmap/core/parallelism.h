@@ -42,7 +42,8 @@ int MaxThreadsForThisThread();
 // Hardware threads of the machine (std::thread::hardware_concurrency), ≥ 1.
 int HardwareThreads();
 
-// Threads per loop for each of `jobs` concurrent workers on this machine: ⌊cores / jobs⌋, ≥ 1.
+// Threads per loop for each of `jobs` concurrent workers of this process: ⌊threads / jobs⌋, ≥ 1,
+// of the process default's threads (OMP_NUM_THREADS when set, else the machine's cores).
 int ThreadsPerJob(int jobs);
 
 // CPU time in milliseconds of the calling thread, plus what pool helpers spent on the loops it

@@ -19,6 +19,7 @@ namespace reefmap {
 struct RunnerOptions {
   std::filesystem::path runs_root = "runs";
   int jobs = 1;                 // runs executed in parallel
+  int threads = 0;              // threads per run; 0 = ThreadsPerJob(jobs) (core/parallelism.h)
   Shard shard;                  // this process runs shard i of N
   bool replace_changed = false; // re-run complete runs whose resolved config differs
   bool show_progress = true;
