@@ -123,7 +123,8 @@ void VoxelMapper::IntegrateBlock(const Frame& frame, VoxelBlock* block, bool wit
                                  std::vector<VoxelObservation>* observations) {
   const float voxel = options_.voxel_size_m;
   const float trunc = options_.truncation_distance_m;
-  const float band = options_.semantic_band_voxels * voxel;
+  const float band =
+      options_.semantic_band_voxels > 0.0f ? options_.semantic_band_voxels * voxel : trunc;
   const float max_weight = options_.max_weight;
   const float min_depth = options_.min_depth_m, max_depth = options_.max_depth_m;
   const bool inverse_square = options_.weighting == TsdfWeighting::kInverseSquareDepth;

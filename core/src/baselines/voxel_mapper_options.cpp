@@ -35,8 +35,8 @@ Status VoxelMapperOptions::Validate() const {
     return Status::Error("min_surface_weight must be ≥ 0, got " +
                          std::to_string(min_surface_weight));
   }
-  if (!(semantic_band_voxels > 0.0f)) {
-    return Status::Error("semantic_band_voxels must be > 0, got " +
+  if (!(semantic_band_voxels >= 0.0f)) {
+    return Status::Error("semantic_band_voxels must be ≥ 0 (0: the truncation band), got " +
                          std::to_string(semantic_band_voxels));
   }
   return semantics.Validate().WithContext("semantics.");

@@ -185,6 +185,76 @@ TEST(VoxelMapper, EveryFusionModelLabelsTheHalvesOfThePlane) {
   }
 }
 
+// A plane nearly halfway between two layers of voxel centres (they lie at ±2.5 cm), as a floor
+// often is: its nearest voxels are 0.46 voxel from it.
+constexpr double kGrazingPlaneZ = 0.002;
+
+// That plane seen from 0.5 m above it, looking across it at 60–85° from its normal (a floor
+// seen by a walking camera), labels by half as in PlaneFrame.
+Frame GrazingPlaneFrame(const PinholeCamera& camera, int i) {
+  const double a = 0.32 + 0.01 * i;  // depression of the optical axis, rad (≈ 72° from the normal)
+  const Eigen::Vector3d forward(std::cos(a), 0.0, -std::sin(a));
+  const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
+  Frame f;
+  f.index = std::size_t(i);
+  f.T_W_C = SE3d::Identity();
+  f.T_W_C.linear().col(0) = right;
+  f.T_W_C.linear().col(1) = forward.cross(right);
+  f.T_W_C.linear().col(2) = forward;
+  f.T_W_C.translation() = Eigen::Vector3d(-1.5 + 0.02 * i, 0.01 * i, kGrazingPlaneZ + 0.5);
+  f.has_pose = true;
+  f.depth_m = cv::Mat(camera.height, camera.width, CV_32FC1, cv::Scalar(0.0f));
+  f.labels = cv::Mat(camera.height, camera.width, CV_16UC1, cv::Scalar(0));
+  for (int v = 0; v < camera.height; ++v) {
+    for (int u = 0; u < camera.width; ++u) {
+      const Eigen::Vector3d r_W = f.T_W_C.linear() * camera.RayZ1(u, v);
+      const double t = (kGrazingPlaneZ - f.T_W_C.translation().z()) / r_W.z();
+      if (!(t > 0.0)) continue;
+      f.depth_m.at<float>(v, u) = float(t);
+      f.labels.at<std::uint16_t>(v, u) = (f.T_W_C.translation() + t * r_W).x() >= 0.0 ? 1 : 0;
+    }
+  }
+  return f;
+}
+
+// Every surface element of a plane seen only at grazing angles is labelled, and correctly; with
+// a band of one voxel most of it stays unlabelled: its voxels lie more than one voxel of
+// projective distance from the measured surface along such rays.
+TEST(VoxelMapper, SurfaceSeenAtGrazingAnglesIsLabelled) {
+  const PinholeCamera camera = PlaneCamera();
+  const auto label_counts = [&](float band_voxels, std::size_t* judged, std::size_t* unlabelled,
+                                std::size_t* correct) {
+    VoxelMapperOptions o = PlaneOptions();
+    o.max_depth_m = 3.0f;
+    o.semantic_band_voxels = band_voxels;
+    o.semantics.model = FusionModel::kMulticlassLogOdds;
+    VoxelMapper mapper(camera, TwoClasses(), o);
+    for (int i = 0; i < 4; ++i) {
+      ASSERT_TRUE(mapper.Integrate(GrazingPlaneFrame(camera, i)).status.ok());
+    }
+    *judged = *unlabelled = *correct = 0;
+    for (const MapElement& e : mapper.ExportCloud().elements) {
+      if (std::abs(e.p_W.z() - kGrazingPlaneZ) > kVoxel || std::abs(e.p_W.x()) < 2 * kVoxel) {
+        continue;
+      }
+      ++*judged;
+      if (e.label == kUnknownClassId) {
+        ++*unlabelled;
+      } else {
+        *correct += e.label == (e.p_W.x() > 0.0f ? 1 : 0) ? 1 : 0;
+      }
+    }
+  };
+  std::size_t judged = 0, unlabelled = 0, correct = 0;
+  label_counts(0.0f, &judged, &unlabelled, &correct);
+  ASSERT_GT(judged, 100u);
+  EXPECT_EQ(unlabelled, 0u) << "of " << judged;
+  EXPECT_GT(double(correct) / double(judged), 0.95) << correct << " of " << judged;
+  label_counts(1.0f, &judged, &unlabelled, &correct);
+  ASSERT_GT(judged, 100u);
+  EXPECT_GT(double(unlabelled) / double(judged), 0.5) << unlabelled << " of " << judged;
+}
+
 TEST(VoxelMapper, InvalidOptionsNameTheField) {
   const PinholeCamera camera = PlaneCamera();
   const auto expect = [&](VoxelMapperOptions o, const std::string& field) {

@@ -39,8 +39,13 @@ struct VoxelMapperOptions {
   int allocation_pixel_stride = 4;
   // Voxels whose weight is at most this are unobserved for surface extraction.
   float min_surface_weight = 0.0f;
-  // Voxels with |signed distance| ≤ this many voxel sizes receive the pixel's label.
-  float semantic_band_voxels = 1.0f;
+  // Voxels with |signed distance| ≤ this many voxel sizes receive the pixel's label; 0 (the
+  // default): every voxel the measurement updates within the truncation distance, as
+  // Kimera-Semantics and voxblox label. With 1 (the earlier default) a surface seen only at
+  // grazing angles stays unlabelled: the voxel nearest it lies up to half a voxel from it, which
+  // is more than one voxel of projective distance along rays over 60° from its normal (on the
+  // noiseless comparison room at 5 cm, 7 of 77 m² of the surface were unlabelled; README).
+  float semantic_band_voxels = 0.0f;
   SemanticOptions semantics;            // per-voxel label fusion (thesis §4.4)
 
   // Checks every field; the message names it.
