@@ -129,12 +129,15 @@ TEST(ParallelFor, CallerTakesTheFirstHalfInOrderAndAHelperStartsTheSecond) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     });
     ASSERT_EQ(by_caller.size() + by_helper.size(), 20u);
-    ASSERT_GE(by_caller.size(), 10u) << "the caller finishes its own half";
-    for (int i = 0; i < 10; ++i) EXPECT_EQ(by_caller[std::size_t(i)], i) << "attempt " << attempt;
+    // The caller runs its segment from the front and then, if any is left, the helper's: an
+    // ascending sequence from chunk 0 (a descheduled caller may leave part of its segment to
+    // the helper, which takes it after its own).
+    ASSERT_FALSE(by_caller.empty());
+    EXPECT_EQ(by_caller.front(), 0) << "attempt " << attempt;
+    EXPECT_TRUE(std::is_sorted(by_caller.begin(), by_caller.end())) << "attempt " << attempt;
     if (!by_helper.empty()) {
       helper_joined = true;
       EXPECT_GE(by_helper.front(), 10) << "attempt " << attempt;
-      EXPECT_TRUE(std::is_sorted(by_helper.begin(), by_helper.end()));
     }
   }
   EXPECT_TRUE(helper_joined) << "no helper joined in 20 loops of 20 ms";
