@@ -233,10 +233,13 @@ std::vector<RunSpec> ExperimentConfig::Runs() const {
   // so runs scored the old way are re-run instead of mixed into new tables.
   YAML::Node scoring;
   ReadEvaluationOptions(evaluation, file, &scoring);
+  // Seed by seed: a sweep stopped part way (a session's or a job's time limit) has the first
+  // seeds of every dataset × method done, a table with every row, rather than every seed of
+  // the first datasets only; shards (every N-th run) stay balanced across datasets too.
   std::vector<RunSpec> runs;
-  for (const DatasetSpec& d : datasets) {
-    for (const MethodSpec& m : methods) {
-      for (std::uint64_t s : seeds) {
+  for (std::uint64_t s : seeds) {
+    for (const DatasetSpec& d : datasets) {
+      for (const MethodSpec& m : methods) {
         RunSpec r{experiment, d, m, s, metrics, clone(scoring)};
         // reset(), not `=`: assigning to a copied YAML::Node writes through to the node it
         // shares with d and m (yaml-cpp's set_ref), so every run would still share one tree.

@@ -52,6 +52,13 @@ seeds: [3, 4]
   EXPECT_EQ(c.datasets[1].overrides["noise.depth.preset"].as<std::string>(), "kinect_v1");
   const auto runs = c.Runs();
   EXPECT_EQ(runs.size(), 2u * 4u * 2u);
+  // Seed by seed, then dataset by dataset: the first 8 runs are every dataset × method of the
+  // first seed.
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    EXPECT_EQ(runs[i].seed, runs[0].seed + (i < 8 ? 0 : 1)) << i;
+    EXPECT_EQ(runs[i].dataset.name, c.datasets[(i / 4) % 2].name) << i;
+    EXPECT_EQ(runs[i].method.name, c.methods[i % 4].name) << i;
+  }
   std::set<std::string> folders, hashes;
   for (const RunSpec& r : runs) {
     folders.insert(r.RelativeFolder().string());

@@ -147,12 +147,12 @@ TEST(Runner, PlanEstimatesCpuTimeFromEarlierTimings) {
   EXPECT_EQ(empty.timed, 0u);
   ExpectContains(DescribeSweepPlan("tiny", Shard{}, empty), "no earlier timings");
 
-  // Matrix order: surfel 1 2 3, voxel 1 2 3.
+  // Matrix order, seed by seed: surfel 1, voxel 1, surfel 2, voxel 2, surfel 3, voxel 3.
   const std::vector<RunSpec> matrix = config.Runs();
-  ASSERT_EQ(matrix[3].method.name, "voxel");
-  ASSERT_EQ(matrix[3].seed, 1u);
+  ASSERT_EQ(matrix[1].method.name, "voxel");
+  ASSERT_EQ(matrix[1].seed, 1u);
   const fs::path tiny = runs / "tiny";
-  WriteRunJson(tiny / "room/voxel/1", matrix[3].Hash(), 4.0, 2);  // complete: 8 CPU s, skipped
+  WriteRunJson(tiny / "room/voxel/1", matrix[1].Hash(), 4.0, 2);  // complete: 8 CPU s, skipped
   WriteRunJson(tiny / "room/voxel/2", "0123", 2.0, 1);  // changed config: its own 2 s
   // voxel 3: the mean of voxel on room, (8 + 2) / 2.
   WriteRunJson(tiny / "room/surfel/1", "0123", -1.0, 0);  // no timing recorded
@@ -169,16 +169,16 @@ TEST(Runner, PlanEstimatesCpuTimeFromEarlierTimings) {
   EXPECT_EQ(plan.earlier_timings, 4u);
   EXPECT_DOUBLE_EQ(plan.estimated_cpu_s, 3 * 8.0 + 2.0 + 5.0);
 
-  // Shard 2/2 holds surfel 2, voxel 1 (complete) and voxel 3.
+  // Shard 2/2 holds voxel 1 (complete), voxel 2 and voxel 3.
   options.shard = ParseShard("2/2");
   const SweepPlan shard = PlanSweep(config, options);
   EXPECT_EQ(shard.shard_runs, 3u);
   EXPECT_EQ(shard.complete, 1u);
   EXPECT_EQ(shard.to_run, 2u);
-  EXPECT_DOUBLE_EQ(shard.estimated_cpu_s, 8.0 + 5.0);
+  EXPECT_DOUBLE_EQ(shard.estimated_cpu_s, 2.0 + 5.0);
   const std::string text = DescribeSweepPlan("tiny", options.shard, shard);
   ExpectContains(text, "tiny: 6 runs; shard 2/2: 3 runs (50.0 %), 1 complete, 2 to run");
-  ExpectContains(text, "estimated CPU time 13 s");
+  ExpectContains(text, "estimated CPU time 7 s");
   ExpectContains(text, "from 4 earlier runs' timings");
 
   // Without any surfel timing, surfel runs are untimed and the line says how many.

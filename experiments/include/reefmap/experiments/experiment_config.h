@@ -139,7 +139,8 @@ struct ExperimentConfig {
   TableSpec table;
   ResourceLimits limits;  // the process-wide limits with the config's limits: block applied
 
-  // The full matrix, in a stable order (dataset, method, seed).
+  // The full matrix, in a stable order: seed, then dataset, then method (a sweep stopped part
+  // way has whole seeds done).
   std::vector<RunSpec> Runs() const;
 };
 
