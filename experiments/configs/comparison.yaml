@@ -37,6 +37,7 @@ methods:
     semantics: {model: binary_logodds, ism_log_odds: thesis_printed}
   - name: pixel_surfel  # the ablation: one surfel per pixel block instead of per superpixel
     mapper: pixel_surfel
+    semantics: {model: multiclass_logodds}  # the model of the baselines and of one surfel row
     sweep: {options.pixel_stride: [4, 8]}
   - name: octomap
     mapper: octomap
@@ -51,3 +52,18 @@ methods:
       options.voxel_size_m: [0.02, 0.05, 0.1]
 seeds: [1, 2, 3]
 metrics: [geometry, semantics, class_area, runtime, memory, trajectory]
+# Every run maps from ground-truth poses, so the trajectory columns would read 0 in every row
+# (they stay in metrics.json); frame CPU time, not the wall-clock frame time, because shards
+# share the machine.
+table:
+  metrics:
+    - accuracy
+    - {name: precision@2cm, pointer: /geometry/thresholds/0.02/precision, unit: "%", scale: 100, better: higher, decimals: 1}
+    - completeness@2cm
+    - F@2cm
+    - mIoU
+    - fusion gain
+    - class area error
+    - frame CPU time
+    - map
+    - peak RSS

@@ -38,8 +38,29 @@ void InsertScan(octomap::OcTree* tree, const octomap::Pointcloud& scan,
   const octomap::OcTree& reader = *tree;
   const int n = static_cast<int>(points->size());
   CellSets cells;
+  // The cells of points [first, last) into `out`.
+  const auto trace = [&](int first, int last, octomap::KeyRay* ray, CellSets* out) {
+    for (int i = first; i < last; ++i) {
+      const octomap::point3d& p = (*points)[i];
+      if (max_range_m < 0.0 || (p - origin).norm() <= max_range_m) {
+        if (reader.computeRayKeys(origin, p, *ray)) out->free_cells.insert(ray->begin(), ray->end());
+        octomap::OcTreeKey key;
+        if (reader.coordToKeyChecked(p, key)) out->occupied_cells.insert(key);
+      } else {
+        const octomap::point3d cut = origin + (p - origin).normalized() * float(max_range_m);
+        if (reader.computeRayKeys(origin, cut, *ray)) out->free_cells.insert(ray->begin(), ray->end());
+      }
+    }
+  };
   std::vector<CellSets> task_cells;
-  for (int block = 0; block < n; block += kPointsPerBlock) {
+  // On one thread every ray goes straight into the scan's sets, as in octomap's own update;
+  // per-task sets merged afterwards would insert every cell twice.
+  const bool one_thread = MaxThreadsForThisThread() == 1;
+  if (one_thread) {
+    thread_local octomap::KeyRay ray;
+    trace(0, n, &ray, &cells);
+  }
+  for (int block = 0; block < n && !one_thread; block += kPointsPerBlock) {
     const int block_end = std::min(n, block + kPointsPerBlock);
     const int tasks = (block_end - block + kPointsPerTask - 1) / kPointsPerTask;
     task_cells.clear();
@@ -48,19 +69,8 @@ void InsertScan(octomap::OcTree* tree, const octomap::Pointcloud& scan,
       // Scratch only (a KeyRay allocates room for 100000 keys): the result does not depend on
       // which thread runs the task.
       thread_local octomap::KeyRay ray;
-      CellSets& out = task_cells[t];
-      const int end = std::min(block_end, block + (t + 1) * kPointsPerTask);
-      for (int i = block + t * kPointsPerTask; i < end; ++i) {
-        const octomap::point3d& p = (*points)[i];
-        if (max_range_m < 0.0 || (p - origin).norm() <= max_range_m) {
-          if (reader.computeRayKeys(origin, p, ray)) out.free_cells.insert(ray.begin(), ray.end());
-          octomap::OcTreeKey key;
-          if (reader.coordToKeyChecked(p, key)) out.occupied_cells.insert(key);
-        } else {
-          const octomap::point3d cut = origin + (p - origin).normalized() * float(max_range_m);
-          if (reader.computeRayKeys(origin, cut, ray)) out.free_cells.insert(ray.begin(), ray.end());
-        }
-      }
+      trace(block + t * kPointsPerTask,
+            std::min(block_end, block + (t + 1) * kPointsPerTask), &ray, &task_cells[t]);
     });
     for (const CellSets& t : task_cells) {
       cells.free_cells.insert(t.free_cells.begin(), t.free_cells.end());
