@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -113,7 +115,8 @@ int RunRun(const RunArgs& a) {
                  s.completed + s.skipped);
     return kExitInterrupted;
   }
-  const std::set<std::string> ids = RunIds(config);
+  const std::map<std::string, std::string> ids = RunHashes(config);
+  std::vector<std::string> left_out;
   const int status = s.failures.empty() ? kExitOk : kExitInputError;
   if (FindCompleteRuns(options.runs_root / config.experiment).empty()) {
     std::fprintf(stderr, "note: no complete run of %s to tabulate\n", config.experiment.c_str());
@@ -121,7 +124,8 @@ int RunRun(const RunArgs& a) {
   }
   ResultsTable table;
   try {
-    table = CollectResultsTable({options.runs_root / config.experiment}, config.table, &ids);
+    table = CollectResultsTable({options.runs_root / config.experiment}, config.table, &ids,
+                                &left_out);
   } catch (const IncompleteTableError& e) {
     // A method table averages over the whole matrix: one shard, or a run that failed, cannot
     // fill it. The runs themselves are fine; the table waits for the rest. Any other error
@@ -132,6 +136,7 @@ int RunRun(const RunArgs& a) {
                  e.what(), a.config.c_str());
     return status;
   }
+  std::fputs(DescribeLeftOutRuns(left_out).c_str(), stderr);
   NoteEmptyColumns(table);
   std::cout << RenderTable(table, TableFormatFromName(a.format));
   return status;
@@ -141,15 +146,22 @@ int RunTable(const TableArgs& a) {
   std::vector<std::filesystem::path> folders(a.folders.begin(), a.folders.end());
   TableSpec spec;
   std::string name = a.name;
+  // With a config: its matrix only, and only runs of its current resolved configs.
+  std::optional<std::map<std::string, std::string>> matrix;
   if (!a.config.empty()) {
     const ExperimentConfig config = LoadExperimentConfig(a.config, MapperNames());
     spec = config.table;
+    matrix = RunHashes(config);
     if (name.empty()) name = config.experiment;
   }
   if (name.empty()) name = std::filesystem::path(a.folders.front()).lexically_normal().filename().string();
   if (name.empty()) name = std::filesystem::path(a.folders.front()).lexically_normal().parent_path().filename().string();
   if (a.missions && !a.config.empty()) throw InputError("--missions takes no --config");
-  const ResultsTable table = a.missions ? CollectMissionTable(folders) : CollectResultsTable(folders, spec);
+  std::vector<std::string> left_out;
+  const ResultsTable table =
+      a.missions ? CollectMissionTable(folders)
+                 : CollectResultsTable(folders, spec, matrix ? &*matrix : nullptr, &left_out);
+  std::fputs(DescribeLeftOutRuns(left_out).c_str(), stderr);
   NoteEmptyColumns(table);
   const std::string text = a.format == "macros" ? RenderLatexMacros(table, name)
                                                 : RenderTable(table, TableFormatFromName(a.format));

@@ -17,7 +17,9 @@ namespace {
 
 constexpr const char* kRunFile = "run.json";
 
-std::string ReadHash(const fs::path& folder) {
+}  // namespace
+
+std::string ReadRunHash(const fs::path& folder) {
   std::ifstream in(folder / kRunFile);
   if (!in) return {};
   try {
@@ -28,12 +30,10 @@ std::string ReadHash(const fs::path& folder) {
   }
 }
 
-}  // namespace
-
 RunState InspectRun(const fs::path& root, const RunSpec& run, std::string* hash_on_disk) {
   const fs::path folder = root / run.RelativeFolder();
   if (!fs::exists(folder / kRunFile)) return RunState::kMissing;
-  const std::string hash = ReadHash(folder);
+  const std::string hash = ReadRunHash(folder);
   if (hash_on_disk != nullptr) *hash_on_disk = hash;
   return hash == run.Hash() ? RunState::kComplete : RunState::kDifferentConfig;
 }

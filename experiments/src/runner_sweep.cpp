@@ -184,7 +184,7 @@ std::string DescribeSweepPlan(const std::string& experiment, const Shard& shard,
   return out.str();
 }
 
-void PrepareExternalInputs(std::vector<RunSpec>* runs) {
+void PrepareExternalInputs(std::vector<RunSpec>* runs, std::set<std::string>* unreadable) {
   std::map<std::string, std::vector<std::string>> missing;  // file → the runs that need it
   for (RunSpec& run : *runs) {
     if (!run.method.external.enabled()) continue;
@@ -205,6 +205,10 @@ void PrepareExternalInputs(std::vector<RunSpec>* runs) {
     run.method.external.inputs_hash = fingerprint;
   }
   if (missing.empty()) return;
+  if (unreadable) {
+    for (const auto& entry : missing) unreadable->insert(entry.second.begin(), entry.second.end());
+    return;
+  }
   std::string text = std::to_string(missing.size()) + " file(s) of external methods not found:";
   for (const auto& [file, ids] : missing) {
     text += "\n  " + file + " (run" + (ids.size() > 1 ? "s " : " ");

@@ -13,14 +13,29 @@
 namespace reefmap {
 namespace fs = std::filesystem;
 
-std::set<std::string> RunIds(const ExperimentConfig& config) {
-  std::set<std::string> ids;
-  for (const RunSpec& run : config.Runs()) ids.insert(run.RelativeFolder().generic_string());
-  return ids;
+std::map<std::string, std::string> RunHashes(const ExperimentConfig& config) {
+  std::vector<RunSpec> runs = config.Runs();
+  // External methods' hashes include their input files; without the files, any hash goes.
+  std::set<std::string> unreadable;
+  PrepareExternalInputs(&runs, &unreadable);
+  std::map<std::string, std::string> hashes;
+  for (const RunSpec& run : runs) {
+    const std::string id = run.RelativeFolder().generic_string();
+    hashes[id] = unreadable.count(id) ? std::string() : run.Hash();
+  }
+  return hashes;
+}
+
+std::string DescribeLeftOutRuns(const std::vector<std::string>& left_out) {
+  if (left_out.empty()) return {};
+  return "note: left out " + std::to_string(left_out.size()) + " complete run(s) of another " +
+         "config (an option or a default changed since they ran), e.g. " + left_out.front() +
+         "; `reefmap run <config> --replace-changed` re-runs them\n";
 }
 
 ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const TableSpec& spec,
-                                 const std::set<std::string>* only_runs) {
+                                 const std::map<std::string, std::string>* only_runs,
+                                 std::vector<std::string>* left_out) {
   const bool per_dataset = spec.rows != "method";
   std::map<std::pair<std::string, std::string>, RunGroup> groups;  // rows: dataset/method
   std::map<std::string, std::vector<DatasetSeedRun>> method_runs;  // rows: method
@@ -33,7 +48,14 @@ ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const
       const std::string method = config["method"]["name"].as<std::string>("?");
       const std::string id = config["experiment"].as<std::string>("?") + "/" + dataset + "/" +
                              method + "/" + config["seed"].as<std::string>("?");
-      if (only_runs && only_runs->count(id) == 0) continue;  // not in the config's matrix
+      if (only_runs) {
+        const auto expected = only_runs->find(id);
+        if (expected == only_runs->end()) continue;  // not in the config's matrix
+        if (!expected->second.empty() && ReadRunHash(folder) != expected->second) {
+          if (left_out) left_out->push_back(id);
+          continue;
+        }
+      }
       if (!seen.insert(id).second) continue;  // the same run merged from two shard copies
       std::ifstream in(folder / "metrics.json");
       const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -61,8 +83,8 @@ ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const
   if (only_runs) {
     std::size_t missing = 0;
     std::string first_missing;
-    for (const std::string& id : *only_runs) {
-      if (seen.count(id) == 0 && missing++ == 0) first_missing = id;
+    for (const auto& entry : *only_runs) {
+      if (seen.count(entry.first) == 0 && missing++ == 0) first_missing = entry.first;
     }
     if (missing > 0) {
       throw IncompleteTableError("table rows: method averages over every run of the config, and " +

@@ -134,6 +134,34 @@ void WriteRunJson(const fs::path& folder, const std::string& hash, double wall_s
   WriteTextFile(folder / "run.json", text + "}\n");
 }
 
+// A table of a config tabulates only runs of that config as it is now: after an option of one
+// method changed, its old runs are left out (and named) rather than averaged with new ones,
+// while the unchanged method's runs stay; without the config every complete run is tabled.
+TEST(Runner, TableOfAConfigLeavesOutRunsOfAnotherConfig) {
+  TempDir dir;
+  const ExperimentConfig before = LoadExperimentConfig(WriteTinyExperiment(dir), MapperNames());
+  ASSERT_TRUE(RunExperiment(before, Quiet(dir / "runs")).failures.empty());
+  const ExperimentConfig after =
+      LoadExperimentConfig(WriteTinyExperiment(dir, 0.2), MapperNames());  // voxel size changed
+  const auto hashes = RunHashes(after);
+  ASSERT_EQ(hashes.size(), 4u);
+  std::vector<std::string> left_out;
+  const ResultsTable table = CollectResultsTable({dir / "runs"}, after.table, &hashes, &left_out);
+  ASSERT_EQ(table.rows.size(), 1u);
+  EXPECT_EQ(table.rows[0].keys, (std::vector<std::string>{"room", "surfel"}));
+  EXPECT_EQ(left_out, (std::vector<std::string>{"tiny/room/voxel/1", "tiny/room/voxel/2"}));
+  ExpectContains(DescribeLeftOutRuns(left_out), "left out 2 complete run(s) of another config");
+  ExpectContains(DescribeLeftOutRuns(left_out), "--replace-changed");
+  EXPECT_EQ(DescribeLeftOutRuns({}), "");
+  // The config they ran with tables all four.
+  const auto hashes_before = RunHashes(before);
+  left_out.clear();
+  EXPECT_EQ(CollectResultsTable({dir / "runs"}, before.table, &hashes_before, &left_out).rows.size(),
+            2u);
+  EXPECT_TRUE(left_out.empty());
+  EXPECT_EQ(CollectResultsTable({dir / "runs"}).rows.size(), 2u);
+}
+
 TEST(Runner, PlanEstimatesCpuTimeFromEarlierTimings) {
   TempDir dir;
   fs::path file = WriteTinyExperiment(dir);

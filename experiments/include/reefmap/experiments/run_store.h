@@ -70,6 +70,10 @@ std::vector<RunSpec> SelectShard(const std::vector<RunSpec>& runs, const Shard& 
 // before timings were kept) or the file is unreadable.
 bool ReadRunTiming(const std::filesystem::path& run_folder, RunTiming* timing);
 
+// The resolved-config hash a complete run's run.json records; empty when it records none or the
+// file is unreadable.
+std::string ReadRunHash(const std::filesystem::path& run_folder);
+
 // Every complete run folder (one holding run.json) below `root`.
 std::vector<std::filesystem::path> FindCompleteRuns(const std::filesystem::path& root);
 

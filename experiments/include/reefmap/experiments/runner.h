@@ -6,6 +6,7 @@
 // skipped; each run is staged and renamed, so a crash or Ctrl-C loses only the runs in flight.
 
 #include <filesystem>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -105,16 +106,20 @@ void ExecuteExternalRun(const RunSpec& run, const std::filesystem::path& sequenc
 
 // Before anything runs: every external run's files must exist — an InputError lists each
 // missing file once, with the runs it belongs to — and each run gets the fingerprint of its
-// files (ExternalSpec::inputs_hash), so that a changed file makes its complete run stale.
-void PrepareExternalInputs(std::vector<RunSpec>* runs);
+// files (ExternalSpec::inputs_hash), so that a changed file makes its complete run stale. With
+// `unreadable`, missing files are no error: the ids of the runs that need them go there.
+void PrepareExternalInputs(std::vector<RunSpec>* runs, std::set<std::string>* unreadable = nullptr);
 
 // A results table over every complete run below the given folders, mean ± std over seeds: one
 // row per (dataset, method), best per dataset in bold; with spec.rows = "method" one row per
 // method whose value per seed is the mean over the datasets (AverageSeedsOverDatasets), so its
 // ± is the spread over seeds; methods must cover the same datasets and every seed every dataset
 // (InputError otherwise). Columns: spec.columns, or DefaultTableColumns().
-// With `only_runs`, runs whose "<experiment>/<dataset>/<method>/<seed>" is not in the set are
-// left out (a config's current matrix, not stale folders of an earlier sweep).
+// With `only_runs` (RunHashes(config): run id "<experiment>/<dataset>/<method>/<seed>" → the
+// hash of its resolved config), runs not in the map are left out (a config's current matrix, not
+// folders of an earlier sweep), and so are runs of a matrix id whose run.json records another
+// hash: an option or a default changed since they ran, and averaging them with current runs
+// would mix two configs in one cell. Their ids go to `left_out` when it is not null.
 // Thrown by CollectResultsTable when a method table (rows: method) of a config's matrix lacks
 // some of its runs (another shard, or a failed run): the table waits, nothing is wrong.
 class IncompleteTableError : public InputError {
@@ -124,9 +129,13 @@ class IncompleteTableError : public InputError {
 
 ResultsTable CollectResultsTable(const std::vector<std::filesystem::path>& run_folders,
                                  const TableSpec& spec = {},
-                                 const std::set<std::string>* only_runs = nullptr);
+                                 const std::map<std::string, std::string>* only_runs = nullptr,
+                                 std::vector<std::string>* left_out = nullptr);
 
-// The ids of `config`'s runs, for CollectResultsTable's only_runs.
-std::set<std::string> RunIds(const ExperimentConfig& config);
+// The ids of `config`'s runs with their resolved-config hashes, for CollectResultsTable.
+std::map<std::string, std::string> RunHashes(const ExperimentConfig& config);
+
+// "note: …" lines for runs CollectResultsTable left out as runs of another config (empty: none).
+std::string DescribeLeftOutRuns(const std::vector<std::string>& left_out);
 
 }  // namespace reefmap
