@@ -1,8 +1,10 @@
 # The full comparison: the semantic surfel mapper against its pixel-surfel ablation (one surfel
-# per 4- or 8-px block), semantic OctoMap and the voxel TSDF (and Open3D where installed) on the
+# per 4- or 8-px block), semantic OctoMap and the voxel TSDF on the
 # room, the coral reef and the sinusoidal seabed, at three depth-noise levels, three resolutions
-# for the baselines, every fusion model for the surfels, three seeds: 351 runs, many CPU-hours
-# (OctoMap at 2 cm alone maps a 300-frame 640x480 room in about 190 CPU-s). Run one shard per core,
+# for the baselines, every fusion model for the surfels, three seeds: 351 runs, about 10 CPU-hours,
+# half of them OctoMap at 2 cm (1.0-1.5 s per 640x480 frame on one thread, 5-14 min per 300-frame
+# run; the surfel runs take about 20 s with their scoring). Runs go seed by seed, so a stopped
+# sweep tables every row over the seeds it finished. Run one shard per core,
 # each one run at a time, so that every run's peak RSS is its own (runs sharing a process with
 # --jobs 2 record it as not measured), and merge with `reefmap table`; a stopped shard resumes:
 #   for i in 1 2; do ./build/reefmap run experiments/configs/comparison.yaml --shard $i/2 --threads 1 & done; wait
