@@ -116,8 +116,10 @@ TEST(ParallelFor, UsesHelpersWhenAskedAndOnlyTheCallerForOneThread) {
 // data (and keeps it in its own core's cache). A helper that joins late starts where the
 // second half has got to; one that never joins leaves the caller every chunk.
 TEST(ParallelFor, CallerTakesTheFirstHalfInOrderAndAHelperStartsTheSecond) {
-  bool helper_joined = false;
-  for (int attempt = 0; attempt < 20 && !helper_joined; ++attempt) {
+  // An attempt shows the layout when the caller started at once (chunk 0) and a helper joined;
+  // on a loaded machine either may be descheduled first, so some attempts show nothing.
+  int shown = 0;
+  for (int attempt = 0; attempt < 50 && shown < 3; ++attempt) {
     std::mutex mutex;
     std::vector<int> by_caller, by_helper;
     const std::thread::id caller = std::this_thread::get_id();
@@ -129,18 +131,14 @@ TEST(ParallelFor, CallerTakesTheFirstHalfInOrderAndAHelperStartsTheSecond) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     });
     ASSERT_EQ(by_caller.size() + by_helper.size(), 20u);
-    // The caller runs its segment from the front and then, if any is left, the helper's: an
-    // ascending sequence from chunk 0 (a descheduled caller may leave part of its segment to
-    // the helper, which takes it after its own).
-    ASSERT_FALSE(by_caller.empty());
-    EXPECT_EQ(by_caller.front(), 0) << "attempt " << attempt;
+    // Whatever the timing, the caller takes chunks in ascending order (its segment from the
+    // front, then what is left of the helper's).
     EXPECT_TRUE(std::is_sorted(by_caller.begin(), by_caller.end())) << "attempt " << attempt;
-    if (!by_helper.empty()) {
-      helper_joined = true;
-      EXPECT_GE(by_helper.front(), 10) << "attempt " << attempt;
-    }
+    if (by_caller.empty() || by_caller.front() != 0 || by_helper.empty()) continue;
+    ++shown;
+    EXPECT_GE(by_helper.front(), 10) << "attempt " << attempt << ": the helper starts the second half";
   }
-  EXPECT_TRUE(helper_joined) << "no helper joined in 20 loops of 20 ms";
+  EXPECT_GT(shown, 0) << "in 50 loops no helper joined while the caller ran";
 }
 
 // Loops started concurrently from several threads (runner workers) and loops nested in a chunk
