@@ -74,7 +74,6 @@ struct Job {
 
   parallel_internal::ChunkFn fn;
   const void* body;
-  std::int64_t end;
   int grain;
   std::vector<Segment> segments;
   int helpers_wanted = 0;  // helpers that may still join
@@ -88,7 +87,7 @@ struct Job {
   std::mutex error_mutex;
   std::exception_ptr error;
 
-  void Split(std::int64_t begin, int participants) {
+  void Split(std::int64_t begin, std::int64_t end, int participants) {
     const std::int64_t chunks = (end - begin + grain - 1) / grain;
     segments = std::vector<Segment>(static_cast<std::size_t>(participants));
     for (int i = 0; i < participants; ++i) {
@@ -271,9 +270,8 @@ void RunParallel(int begin, int end, int grain, int num_threads, ChunkFn fn, con
   Job job;
   job.fn = fn;
   job.body = body;
-  job.end = end;
   job.grain = grain;
-  job.Split(begin, helpers + 1);
+  job.Split(begin, end, helpers + 1);
   Pool::Instance().Run(&job, helpers);
 }
 

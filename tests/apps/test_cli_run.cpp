@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "reefmap/experiments/run_store.h"
 #include "support/expect_error.h"
 #include "support/process.h"
 #include "support/temp_dir.h"
@@ -117,14 +118,10 @@ TEST(CliRun, MethodTableWaitsForEveryShardAndThenAveragesOverDatasets) {
 // process default) divided among the --jobs; --threads sets them, so that several shard
 // processes on one machine can each take one core.
 int RunThreads(const std::filesystem::path& runs) {
-  for (const auto& e : std::filesystem::recursive_directory_iterator(runs)) {
-    if (e.path().filename() != "run.json") continue;
-    const std::string text = testing::ReadTextFile(e.path());
-    const std::size_t at = text.find("\"threads\": ");
-    if (at == std::string::npos) return -1;
-    return std::stoi(text.substr(at + 11));
-  }
-  return -1;
+  const std::vector<std::filesystem::path> complete = FindCompleteRuns(runs);
+  RunTiming timing;
+  if (complete.size() != 1 || !ReadRunTiming(complete.front(), &timing)) return -1;
+  return timing.threads;
 }
 
 TEST(CliRun, ThreadsPerRunComeFromTheFlagOrTheProcessDefaultDividedAmongJobs) {

@@ -52,29 +52,29 @@ void InsertScan(octomap::OcTree* tree, const octomap::Pointcloud& scan,
       }
     }
   };
-  std::vector<CellSets> task_cells;
-  // On one thread every ray goes straight into the scan's sets, as in octomap's own update;
-  // per-task sets merged afterwards would insert every cell twice.
-  const bool one_thread = MaxThreadsForThisThread() == 1;
-  if (one_thread) {
+  if (MaxThreadsForThisThread() == 1) {
+    // On one thread every ray goes straight into the scan's sets, as in octomap's own update;
+    // per-task sets merged afterwards would insert every cell twice.
     thread_local octomap::KeyRay ray;
     trace(0, n, &ray, &cells);
-  }
-  for (int block = 0; block < n && !one_thread; block += kPointsPerBlock) {
-    const int block_end = std::min(n, block + kPointsPerBlock);
-    const int tasks = (block_end - block + kPointsPerTask - 1) / kPointsPerTask;
-    task_cells.clear();
-    task_cells.resize(tasks);
-    ParallelFor(0, tasks, 1, 0, [&](int t) {
-      // Scratch only (a KeyRay allocates room for 100000 keys): the result does not depend on
-      // which thread runs the task.
-      thread_local octomap::KeyRay ray;
-      trace(block + t * kPointsPerTask,
-            std::min(block_end, block + (t + 1) * kPointsPerTask), &ray, &task_cells[t]);
-    });
-    for (const CellSets& t : task_cells) {
-      cells.free_cells.insert(t.free_cells.begin(), t.free_cells.end());
-      cells.occupied_cells.insert(t.occupied_cells.begin(), t.occupied_cells.end());
+  } else {
+    std::vector<CellSets> task_cells;
+    for (int block = 0; block < n; block += kPointsPerBlock) {
+      const int block_end = std::min(n, block + kPointsPerBlock);
+      const int tasks = (block_end - block + kPointsPerTask - 1) / kPointsPerTask;
+      task_cells.clear();
+      task_cells.resize(tasks);
+      ParallelFor(0, tasks, 1, 0, [&](int t) {
+        // Scratch only (a KeyRay allocates room for 100000 keys): the result does not depend
+        // on which thread runs the task.
+        thread_local octomap::KeyRay ray;
+        trace(block + t * kPointsPerTask,
+              std::min(block_end, block + (t + 1) * kPointsPerTask), &ray, &task_cells[t]);
+      });
+      for (const CellSets& t : task_cells) {
+        cells.free_cells.insert(t.free_cells.begin(), t.free_cells.end());
+        cells.occupied_cells.insert(t.occupied_cells.begin(), t.occupied_cells.end());
+      }
     }
   }
   for (auto it = cells.free_cells.begin(); it != cells.free_cells.end();) {
