@@ -279,6 +279,11 @@ TEST(VoxelMapper, InvalidOptionsNameTheField) {
   o.allocation_pixel_stride = 0;
   expect(o, "allocation_pixel_stride");
   o = PlaneOptions();
+  o.semantic_band_voxels = -1.0f;  // 0 is the truncation band; below it nothing is meant
+  expect(o, "semantic_band_voxels");
+  o.semantic_band_voxels = std::nanf("");
+  expect(o, "semantic_band_voxels");
+  o = PlaneOptions();
   o.semantics.num_classes = 3;
   ExpectInputError([&] { VoxelMapper(camera, TwoClasses(), o); },
                    {"semantics.num_classes", "3", "2 classes"});
