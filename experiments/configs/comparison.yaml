@@ -1,9 +1,10 @@
 # The full comparison: the semantic surfel mapper against its pixel-surfel ablation (one surfel
 # per 4- or 8-px block), semantic OctoMap and the voxel TSDF on the
 # room, the coral reef and the sinusoidal seabed, at three depth-noise levels, three resolutions
-# for the baselines, every fusion model for the surfels, three seeds: 351 runs, about 10 CPU-hours,
-# half of them OctoMap at 2 cm (1.0-1.5 s per 640x480 frame on one thread, 5-14 min per 300-frame
-# run; the surfel runs take about 20 s with their scoring). Runs go seed by seed, so a stopped
+# for the baselines, every fusion model for the surfels, three seeds: 378 runs. Measured on one
+# thread per run: about 7 CPU-hours for all but OctoMap at 2 cm on the reef and the seabed, whose
+# 18 runs take more than 50 min each (1.0-1.5 s per 640x480 frame, 1.2-1.7 GB); the room's OctoMap
+# 2 cm runs take 5-14 min, the surfel runs 20-40 s with their scoring. Runs go seed by seed, so a stopped
 # sweep tables every row over the seeds it finished. Run one shard per core,
 # each one run at a time, so that every run's peak RSS is its own (runs sharing a process with
 # --jobs 2 record it as not measured), and merge with `reefmap table`; a stopped shard resumes:
@@ -37,6 +38,13 @@ methods:
   - name: surfel_thesis
     mapper: surfel
     semantics: {model: binary_logodds, ism_log_odds: thesis_printed}
+  # The local map of the graph alone (the default) misses a survey's neighbouring lane, many hops
+  # back; keyframes within 4 m bring it in (on exact poses: with drift it costs completeness,
+  # README "Drift and loop closure").
+  - name: surfel_nearby
+    mapper: surfel
+    options: {local_map_radius_m: 4.0}
+    semantics: {model: multiclass_logodds}
   - name: pixel_surfel  # the ablation: one surfel per pixel block instead of per superpixel
     mapper: pixel_surfel
     semantics: {model: multiclass_logodds}  # the model of the baselines and of one surfel row

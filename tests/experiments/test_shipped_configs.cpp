@@ -56,8 +56,8 @@ TEST(ShippedConfigs, EveryExperimentLoadsAndExpands) {
   }
   const ExperimentConfig comparison = LoadExperimentConfig(kConfigs / "comparison.yaml", MapperNames());
   EXPECT_EQ(comparison.datasets.size(), 9u);  // 3 scenes × 3 noise levels
-  // 4 fusion models + thesis preset + 2 pixel strides + 3 + 3 resolutions
-  EXPECT_EQ(comparison.methods.size(), 13u);
+  // 4 fusion models + thesis preset + the nearby local map + 2 pixel strides + 3 + 3 resolutions
+  EXPECT_EQ(comparison.methods.size(), 14u);
   // The room and the reef carry CNN-like label noise, so that fusion has errors to correct; the
   // default table shows the fusion gain.
   int cnn_like = 0;

@@ -17,6 +17,9 @@ Status SurfelMapperOptions::Validate() const {
   REEFMAP_RETURN_IF_ERROR(pruning.Validate().WithContext("pruning."));
   REEFMAP_RETURN_IF_ERROR(keyframes.Validate().WithContext("keyframes."));
   if (local_map_hops < 0) return Status::Error("local_map_hops must be >= 0");
+  if (!(local_map_radius_m >= 0.0 && local_map_radius_m <= 1e6)) {
+    return Status::Error("local_map_radius_m must be in [0, 1e6] m");
+  }
   REEFMAP_RETURN_IF_ERROR(loop_closure.Validate().WithContext("loop_closure."));
   REEFMAP_RETURN_IF_ERROR(optimizer.Validate().WithContext("optimizer."));
   if (!(odometry_translation_sigma_m > 0.0 && std::isfinite(odometry_translation_sigma_m))) {
@@ -215,7 +218,8 @@ void SurfelMapper::OptimizeAndDeform() {
 
 void SurfelMapper::UpdateLocalMap() {
   const ActivationChange change =
-      map_.UpdateActiveKeyframes(graph_.LocalMap(current_keyframe_, options_.local_map_hops));
+      map_.UpdateActiveKeyframes(graph_.LocalMap(current_keyframe_, options_.local_map_hops,
+                                                 options_.local_map_radius_m));
   summary_.deactivated += change.deactivated;
   summary_.reactivated += change.reactivated;
 }

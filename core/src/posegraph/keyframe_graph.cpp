@@ -48,4 +48,17 @@ std::vector<KeyframeId> KeyframeGraph::LocalMap(KeyframeId start, int max_hops) 
   return order;
 }
 
+std::vector<KeyframeId> KeyframeGraph::LocalMap(KeyframeId start, int max_hops,
+                                                double radius_m) const {
+  std::vector<KeyframeId> order = LocalMap(start, max_hops);  // marks its keyframes visited
+  if (order.empty() || !(radius_m > 0.0)) return order;
+  const Eigen::Vector3d centre = keyframes_[start].T_W_K.translation();
+  const double radius2 = radius_m * radius_m;
+  for (KeyframeId k = 0; k < keyframes_.size(); ++k) {
+    if (visited_[k] == generation_) continue;
+    if ((keyframes_[k].T_W_K.translation() - centre).squaredNorm() <= radius2) order.push_back(k);
+  }
+  return order;
+}
+
 }  // namespace reefmap

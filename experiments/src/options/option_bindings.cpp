@@ -95,6 +95,7 @@ void BindSurfelPipeline(FieldBinder& b, SurfelMapperOptions& o) {
   b.Nested("pruning", [&](FieldBinder& c) { Bind(c, o.pruning); });
   b.Nested("keyframes", [&](FieldBinder& c) { Bind(c, o.keyframes); });
   b.Field("local_map_hops", o.local_map_hops);
+  b.Field("local_map_radius_m", o.local_map_radius_m);
   b.Nested("loop_closure", [&](FieldBinder& c) { Bind(c, o.loop_closure); });
   b.Nested("optimizer", [&](FieldBinder& c) { Bind(c, o.optimizer); });
   b.Field("optimize_on_loop_closure", o.optimize_on_loop_closure);

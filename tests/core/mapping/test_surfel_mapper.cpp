@@ -185,6 +185,11 @@ TEST(SurfelMapper, InvalidOptionsThrowNamingTheNestedField) {
   options = SurfelMapperOptions();
   options.loop_closure.max_distance_m = 0.0;
   EXPECT_NE(options.Validate().message().find("loop_closure.max_distance_m"), std::string::npos);
+  for (double radius : {-1.0, std::nan("")}) {
+    options = SurfelMapperOptions();
+    options.local_map_radius_m = radius;
+    EXPECT_NE(options.Validate().message().find("local_map_radius_m"), std::string::npos) << radius;
+  }
 }
 
 TEST(SurfelMapper, StageTimingsAndMemoryStatsAreReported) {

@@ -49,6 +49,53 @@ TEST(SurfelMapperFusion, SurfelsFusedAfterANewKeyframeAreAttachedToIt) {
   EXPECT_GT(fused, 50u);
 }
 
+// A survey over the plane: lane 1 flies x = 0 … 4 m at y = 0 (one keyframe per 0.4 m), then the
+// camera starts lane 2 at x = 0, y = 0.6 m: a view that half overlaps lane 1's first views, whose
+// keyframes are 11 hops back in the graph and beyond the loop detector's 0.5 m. Returns the
+// surfels that lane 2's first frame created, and how many it fused.
+struct LaneStart {
+  std::size_t created = 0;
+  std::size_t fused = 0;
+  std::size_t loop_closures = 0;
+};
+LaneStart SecondLaneStart(double local_map_radius_m) {
+  const PinholeCamera camera = SmallCamera();  // 2.4 × 1.8 m of the plane at 2 m
+  SurfelMapperOptions options;
+  options.keyframes.min_translation_m = 0.3;
+  options.local_map_hops = 3;
+  options.local_map_radius_m = local_map_radius_m;
+  SurfelMapper mapper(camera, ClassList(), options);
+  std::size_t index = 0;
+  for (int i = 0; i <= 10; ++i) {
+    const SE3d T = Pose(Eigen::Vector3d(0.4 * i, 0.0, 0.0));
+    EXPECT_TRUE(mapper.IntegrateSuperpixels(PosedFrame(index++, T, camera), PlaneView(camera, T))
+                    .status.ok());
+  }
+  const SE3d T = Pose(Eigen::Vector3d(0.0, 0.6, 0.0));
+  EXPECT_TRUE(mapper.IntegrateSuperpixels(PosedFrame(index++, T, camera), PlaneView(camera, T))
+                  .status.ok());
+  LaneStart out;
+  for (const SurfelObservation& o : mapper.last_observations()) ++(o.created ? out.created : out.fused);
+  out.loop_closures = mapper.summary().loop_closures;
+  return out;
+}
+
+TEST(SurfelMapperFusion, ALocalMapRadiusFusesTheNeighbouringLaneInsteadOfDuplicatingIt) {
+  const LaneStart graph_only = SecondLaneStart(0.0);
+  const LaneStart nearby = SecondLaneStart(3.0);
+  EXPECT_EQ(graph_only.loop_closures, 0u);
+  EXPECT_EQ(nearby.loop_closures, 0u);
+  // The graph alone (3 hops) has deactivated lane 1's start: every superpixel makes a new surfel.
+  EXPECT_EQ(graph_only.fused, 0u);
+  EXPECT_GT(graph_only.created, 200u);
+  // Keyframes within 3 m (lane 1's first eight) bring their surfels back; a surfel belongs to the
+  // last keyframe that fused it, up to x = 2.4 m for the surfels at x ≤ 1.2 m, so a radius of the
+  // footprint's size would miss most. The overlapping two thirds of the view (y from −0.3 to 0.9
+  // of −0.3 to 1.5 m) fuse, the rest is new.
+  EXPECT_GT(nearby.fused, graph_only.created / 2);
+  EXPECT_LT(nearby.created, graph_only.created / 2);
+}
+
 // Every pixel of the frame labelled `id`.
 Frame LabelledFrame(std::size_t index, const PinholeCamera& camera, std::uint16_t id) {
   Frame f = PosedFrame(index, SE3d::Identity(), camera);

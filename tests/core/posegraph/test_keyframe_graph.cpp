@@ -59,6 +59,48 @@ TEST(KeyframeGraph, LocalMapIsInBfsOrderWithoutDuplicates) {
   for (int i = 0; i < 5; ++i) EXPECT_EQ(graph.LocalMap(9, 3), order);
 }
 
+// A lawnmower survey: two lanes of five keyframes, 1 m apart along x, the second lane 2.5 m from
+// the first in y and flown back (keyframe 5 lies beside 4, keyframe 9 beside 0). Only the chain
+// links them: 0 and 9 are nine hops apart.
+KeyframeGraph TwoLaneSurvey() {
+  KeyframeGraph graph;
+  for (int i = 0; i < 10; ++i) {
+    Keyframe k;
+    const double x = i < 5 ? i : 9 - i;
+    k.T_W_K.translation() = Eigen::Vector3d(x, i < 5 ? 0.0 : 2.5, 6.0);
+    graph.AddKeyframe(k);
+  }
+  for (KeyframeId i = 0; i + 1 < 10; ++i) {
+    PoseGraphEdge e;
+    e.from = i;
+    e.to = i + 1;
+    graph.AddEdge(e);
+  }
+  return graph;
+}
+
+TEST(KeyframeGraph, LocalMapWithARadiusAddsTheNeighbouringLane) {
+  const KeyframeGraph graph = TwoLaneSurvey();
+  // From keyframe 9 (x 0, lane 2): two hops give 7, 8, 9; within 3 m lie the keyframes of lane 1
+  // with x ≤ sqrt(9 − 6.25) = 1.66 (0 and 1) and of lane 2 with x ≤ 3 (6–9).
+  const std::vector<KeyframeId> local = graph.LocalMap(9, 2, 3.0);
+  EXPECT_EQ(AsSet(local), (std::set<KeyframeId>{0, 1, 6, 7, 8, 9}));
+  EXPECT_EQ(AsSet(local).size(), local.size()) << "no duplicates";
+  // The graph's part comes first, in BFS order, then the rest in id order.
+  ASSERT_EQ(local.size(), 6u);
+  EXPECT_EQ(std::vector<KeyframeId>(local.begin(), local.begin() + 3),
+            graph.LocalMap(9, 2));
+  EXPECT_EQ(std::vector<KeyframeId>(local.begin() + 3, local.end()),
+            (std::vector<KeyframeId>{0, 1, 6}));
+  // A radius short of the lane spacing adds only the lane's own keyframes; 0 adds nothing.
+  EXPECT_EQ(AsSet(graph.LocalMap(9, 0, 2.4)), (std::set<KeyframeId>{7, 8, 9}));
+  EXPECT_EQ(graph.LocalMap(9, 2, 0.0), graph.LocalMap(9, 2));
+  // The radius is measured on the current estimate: moving keyframe 0 away drops it.
+  KeyframeGraph moved = TwoLaneSurvey();
+  moved[0].T_W_K.translation().z() = 10.0;
+  EXPECT_EQ(AsSet(moved.LocalMap(9, 2, 3.0)), (std::set<KeyframeId>{1, 6, 7, 8, 9}));
+}
+
 TEST(KeyframeGraph, DuplicateEdgesDoNotDuplicateNeighbours) {
   KeyframeGraph graph;
   graph.AddKeyframe(Keyframe());

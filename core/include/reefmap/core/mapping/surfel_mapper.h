@@ -42,6 +42,9 @@ struct SurfelMapperOptions {
   SurfelPruningOptions pruning;        // unstable-surfel removal
   KeyframeSelectionOptions keyframes;  // when a frame becomes a keyframe
   int local_map_hops = 3;              // BFS depth of the local map over the keyframe graph
+  // Keyframes whose cameras lie within this distance of the current keyframe's (estimated poses)
+  // join the local map, hops or not; 0 = the graph alone (the thesis, Wang et al. 2019).
+  double local_map_radius_m = 0.0;
   LoopClosureOptions loop_closure;     // ground-truth place recogniser
   PoseGraphOptimizerOptions optimizer;
   bool optimize_on_loop_closure = true;  // optimise + deform as soon as a loop is closed

@@ -1,6 +1,7 @@
 #pragma once
 // Keyframes and the pose-graph edges between them; the local map is a breadth-first search over
-// this graph from the current keyframe (thesis §4.3.1, Wang et al. 2019).
+// this graph from the current keyframe (thesis §4.3.1, Wang et al. 2019), optionally joined by the
+// keyframes whose cameras are near the current one.
 
 #include <cstddef>
 #include <cstdint>
@@ -52,6 +53,11 @@ class KeyframeGraph {
   // Keyframes reachable from `start` in at most max_hops edges, in BFS order (start first).
   // Cost O(keyframes and edges visited), independent of the graph size.
   std::vector<KeyframeId> LocalMap(KeyframeId start, int max_hops) const;
+  // The same, followed (in id order) by every other keyframe whose estimated camera centre lies
+  // within radius_m of start's: the views of a survey's neighbouring lane, which are many hops
+  // away in the graph until a loop closure links them. radius_m = 0 gives LocalMap(start,
+  // max_hops). Cost O(keyframes) for the distance scan, a few ns each.
+  std::vector<KeyframeId> LocalMap(KeyframeId start, int max_hops, double radius_m) const;
 
  private:
   std::vector<Keyframe> keyframes_;
