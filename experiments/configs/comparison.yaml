@@ -1,10 +1,10 @@
 # The full comparison: the semantic surfel mapper against its pixel-surfel ablation (one surfel
 # per 4- or 8-px block), semantic OctoMap and the voxel TSDF on the
 # room, the coral reef and the sinusoidal seabed, at three depth-noise levels, three resolutions
-# for the baselines, every fusion model for the surfels, three seeds: 378 runs. Measured on one
-# thread per run: about 7 CPU-hours for all but OctoMap at 2 cm on the reef and the seabed, whose
-# 18 runs take more than 50 min each (1.0-1.5 s per 640x480 frame, 1.2-1.7 GB); the room's OctoMap
-# 2 cm runs take 5-14 min, the surfel runs 20-40 s with their scoring. Runs go seed by seed, so a stopped
+# for the baselines (OctoMap at 2 cm on the room only, see below), every fusion model for the
+# surfels, three seeds: 360 runs, about 7 CPU-hours on one thread per run (the room's OctoMap 2 cm
+# runs take 5-14 min each, 1.0-1.5 s per 640x480 frame; the surfel runs 20-40 s with their
+# scoring). Runs go seed by seed, so a stopped
 # sweep tables every row over the seeds it finished. Run one shard per core,
 # each one run at a time, so that every run's peak RSS is its own (runs sharing a process with
 # --jobs 2 record it as not measured), and merge with `reefmap table`; a stopped shard resumes:
@@ -53,7 +53,15 @@ methods:
     mapper: octomap
     options: {max_range_m: 8.0}
     semantics: {model: multiclass_logodds}
-    sweep: {options.resolution_m: [0.02, 0.05, 0.1]}
+    sweep: {options.resolution_m: [0.05, 0.1]}
+  # OctoMap at 2 cm on the room only: on the 40 x 40 m reef and the seabed one run takes more than
+  # 50 min of CPU and 1.2-1.7 GB (18 runs, about 15 CPU-hours more); drop `datasets:` to run them.
+  - name: octomap
+    mapper: octomap
+    options: {max_range_m: 8.0}
+    semantics: {model: multiclass_logodds}
+    sweep: {options.resolution_m: [0.02]}
+    datasets: [room]
   - name: voxel
     mapper: voxel
     options: {max_depth_m: 8.0}

@@ -188,13 +188,25 @@ std::vector<MethodSpec> ParseMethods(const YAML::Node& list, const fs::path& fil
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node m = list[i];
     const std::string ctx = "methods[" + std::to_string(i) + "].";
-    CheckYamlKeys(m, {"name", "mapper", "options", "semantics", "segmentation", "sweep", "external"},
+    CheckYamlKeys(m, {"name", "mapper", "options", "semantics", "segmentation", "sweep", "external",
+                      "datasets"},
               file, ctx);
+    std::vector<std::string> only_on;
+    if (const YAML::Node d = m["datasets"]) {
+      if (!d.IsSequence() || d.size() == 0) {
+        Fail(file, d, ctx + "datasets must be a non-empty list of dataset names");
+      }
+      for (std::size_t j = 0; j < d.size(); ++j) {
+        only_on.push_back(As<std::string>(d[j], file, ctx + "datasets[" + std::to_string(j) + "]"));
+      }
+    }
     if (m["external"]) {
       out.push_back(ParseExternalMethod(m, file, ctx));
+      out.back().datasets = only_on;
       continue;
     }
     MethodSpec base;
+    base.datasets = only_on;
     if (!m["mapper"]) Fail(file, m, ctx + "mapper (or external) is required");
     base.mapper = As<std::string>(m["mapper"], file, ctx + "mapper");
     if (std::find(known_mappers.begin(), known_mappers.end(), base.mapper) == known_mappers.end()) {

@@ -224,6 +224,19 @@ fs::path RunSpec::ExternalTrajectory() const {
   return ExternalSpec::Substitute(method.external.trajectory, dataset.name, seed, method.name);
 }
 
+bool MethodSpec::RunsOn(const DatasetSpec& dataset) const {
+  if (datasets.empty()) return true;
+  for (const std::string& name : datasets) {
+    // The entry's own name, or one variant of its sweep ("room" + "+preset=none").
+    if (dataset.name == name ||
+        (dataset.name.size() > name.size() && dataset.name.compare(0, name.size(), name) == 0 &&
+         dataset.name[name.size()] == '+')) {
+      return true;
+    }
+  }
+  return false;
+}
+
 std::vector<RunSpec> ExperimentConfig::Runs() const {
   // Every run owns deep copies of its YAML: yaml-cpp nodes of one tree share a memory holder
   // that assigning them into another tree (Resolved()) writes to, so runs executed by parallel
@@ -240,6 +253,7 @@ std::vector<RunSpec> ExperimentConfig::Runs() const {
   for (std::uint64_t s : seeds) {
     for (const DatasetSpec& d : datasets) {
       for (const MethodSpec& m : methods) {
+        if (!m.RunsOn(d)) continue;
         RunSpec r{experiment, d, m, s, metrics, clone(scoring)};
         // reset(), not `=`: assigning to a copied YAML::Node writes through to the node it
         // shares with d and m (yaml-cpp's set_ref), so every run would still share one tree.

@@ -300,6 +300,17 @@ ExperimentConfig ParseExperimentConfig(const fs::path& file_in,
       throw InputError(file.string() + ": two methods are both named '" + m.name +
                        "' (give each a distinct name)");
     }
+    for (const std::string& only : m.datasets) {
+      MethodSpec probe;
+      probe.datasets = {only};
+      if (std::none_of(c.datasets.begin(), c.datasets.end(),
+                       [&](const DatasetSpec& d) { return probe.RunsOn(d); })) {
+        std::string known;
+        for (const auto& d : c.datasets) known += (known.empty() ? "" : ", ") + d.name;
+        throw InputError(m.source_where + ": methods[" + m.name + "].datasets: no dataset named '" +
+                         only + "' (datasets: " + known + ")");
+      }
+    }
   }
   return c;
 }

@@ -201,6 +201,7 @@ void PreflightExperiment(const ExperimentConfig& config) {
     const OptionsSource source{config.file, "methods[" + m.name + "]."};
     const YAML::Node options = ResolveMapperOptions(m.mapper, m.options, source, m.source_where);
     for (const auto& [d, region] : regions) {
+      if (!m.RunsOn(*d)) continue;
       CheckMapMemory(WhereOf(config.file, YAML::Node(), m.source_where) + ": methods[" + m.name +
                          "] on dataset " + d->name,
                      m.mapper, options, region, true);

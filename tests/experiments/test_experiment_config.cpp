@@ -68,6 +68,74 @@ seeds: [3, 4]
   EXPECT_EQ(hashes.size(), runs.size());
 }
 
+// A method's `datasets:` keeps it to some datasets: every variant of a named entry's sweep, or
+// one expanded name. The other methods still run everywhere, and the hash of a run that exists
+// does not depend on the filter.
+TEST(ExperimentConfig, AMethodsDatasetsListKeepsItToThoseDatasets) {
+  TempDir dir;
+  const std::string body = R"(
+experiment: only
+datasets:
+  - name: small
+    generate: scene.yaml
+    sweep: {noise.depth.preset: [none, kinect_v1]}
+  - name: big
+    generate: scene.yaml
+methods:
+  - name: octo
+    mapper: octomap
+    sweep: {options.resolution_m: [0.05, 0.1]}
+  - name: octo
+    mapper: octomap
+    options: {resolution_m: 0.02}
+    sweep: {options.max_range_m: [5.0]}
+    datasets: [small]
+  - name: vox
+    mapper: voxel
+    datasets: [big, small+preset=kinect_v1]
+seeds: [1, 2]
+)";
+  const ExperimentConfig c = LoadExperimentConfig(WriteConfig(dir, body), kMappers);
+  ASSERT_EQ(c.datasets.size(), 3u);
+  std::multiset<std::string> pairs;
+  for (const RunSpec& r : c.Runs()) pairs.insert(r.dataset.name + " " + r.method.name);
+  const std::multiset<std::string> expected = {
+      "small+preset=none octo+resolution_m=0.05", "small+preset=none octo+resolution_m=0.1",
+      "small+preset=none octo+max_range_m=5.0",
+      "small+preset=kinect_v1 octo+resolution_m=0.05", "small+preset=kinect_v1 octo+resolution_m=0.1",
+      "small+preset=kinect_v1 octo+max_range_m=5.0", "small+preset=kinect_v1 vox",
+      "big octo+resolution_m=0.05", "big octo+resolution_m=0.1", "big vox"};
+  std::multiset<std::string> twice;
+  for (const std::string& p : expected) twice.insert({p, p});  // two seeds
+  EXPECT_EQ(pairs, twice);
+
+  // The same runs without the filter have the same hashes.
+  std::string unfiltered = body;
+  for (const char* line : {"    datasets: [small]\n", "    datasets: [big, small+preset=kinect_v1]\n"}) {
+    unfiltered.erase(unfiltered.find(line), std::string(line).size());
+  }
+  std::set<std::string> all_hashes;  // same folder: the dataset's spec path enters the hash
+  for (const RunSpec& r : LoadExperimentConfig(WriteConfig(dir, unfiltered), kMappers).Runs()) {
+    all_hashes.insert(r.Hash());
+  }
+  EXPECT_EQ(all_hashes.size(), 3u * 4u * 2u);
+  for (const RunSpec& r : c.Runs()) EXPECT_EQ(all_hashes.count(r.Hash()), 1u) << r.RelativeFolder();
+
+  // A name that matches no dataset is an error naming the method and the datasets there are;
+  // "smal" is not a prefix match.
+  for (const char* bad : {"smal", "big+preset=none"}) {
+    std::string wrong = body;
+    wrong.replace(wrong.find("datasets: [small]"), 17, std::string("datasets: [") + bad + "]");
+    ExpectInputError([&] { LoadExperimentConfig(WriteConfig(dir, wrong), kMappers); },
+                     {"exp.yaml:", "methods[octo+max_range_m=5.0].datasets", std::string("'") + bad + "'",
+                      "small+preset=none, small+preset=kinect_v1, big"});
+  }
+  std::string empty = body;
+  empty.replace(empty.find("datasets: [small]"), 17, "datasets: []");
+  ExpectInputError([&] { LoadExperimentConfig(WriteConfig(dir, empty), kMappers); },
+                   {"exp.yaml:", "methods[1].datasets must be a non-empty list"});
+}
+
 // Parallel workers (reefmap run --jobs) change the YAML of their own run while others read
 // theirs: runs must not share a node with each other or with the config, or yaml-cpp's shared
 // memory is written from two threads at once (it crashed --jobs 2 on sweeps).

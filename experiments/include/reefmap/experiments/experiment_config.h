@@ -95,7 +95,13 @@ struct MethodSpec {
   YAML::Node semantics;   // the semantic fusion block (may be null)
   YAML::Node segmentation;  // where the labels come from (segmentation_source.h; may be null)
   ExternalSpec external;    // enabled(): files of another system, no mapper
+  // The datasets it runs on (`datasets:` of the method entry): names of dataset entries as
+  // written (every variant of their sweep) or expanded names ("room+preset=none"); empty = every
+  // dataset. Decides which runs exist, not what a run computes, so it is not in the run hash.
+  std::vector<std::string> datasets;
   std::string source_where;  // "file:line" of the entry in the config, for messages
+
+  bool RunsOn(const DatasetSpec& dataset) const;
 };
 
 struct RunSpec {
