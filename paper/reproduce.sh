@@ -68,7 +68,8 @@ if [ "$full" = 1 ]; then
   echo "== Full comparison (comparison.yaml)"
   "$reefmap" run experiments/configs/comparison.yaml --runs "$runs" --jobs 2 --quiet --format md \
     | tee "$out/table_comparison.md"
-  "$reefmap" table "$runs/comparison" --format tex --out "$out/table_comparison.tex"
+  "$reefmap" table "$runs/comparison" --config experiments/configs/comparison.yaml --format tex \
+    --out "$out/table_comparison.tex"
   "$reefmap" figures "$runs/comparison" --out "$out/comparison_figures"
 fi
 echo "results in $out"

@@ -98,6 +98,7 @@ std::vector<DatasetSpec> ParseDatasets(const YAML::Node& list, const fs::path& f
       DatasetSpec v = base;
       v.overrides.reset(DeepCopy(base.overrides));  // rebind: `=` would write into base's node
       for (const auto& [key, value] : assign) v.overrides[key] = value;
+      v.entry = base.name;
       v.name = CheckedName(base.name + suffix, file, d, ctx + "name");
       if (v.pose_source == PoseSource::kOdometry && !v.generate.empty() &&
           !LoadGeneratorSpec(v.generate, v.overrides, 1).pose_drift) {
@@ -192,7 +193,9 @@ std::vector<MethodSpec> ParseMethods(const YAML::Node& list, const fs::path& fil
                       "datasets"},
               file, ctx);
     std::vector<std::string> only_on;
+    std::string only_on_where;
     if (const YAML::Node d = m["datasets"]) {
+      only_on_where = YamlWhere(file, d) + ": " + ctx + "datasets";
       if (!d.IsSequence() || d.size() == 0) {
         Fail(file, d, ctx + "datasets must be a non-empty list of dataset names");
       }
@@ -203,10 +206,12 @@ std::vector<MethodSpec> ParseMethods(const YAML::Node& list, const fs::path& fil
     if (m["external"]) {
       out.push_back(ParseExternalMethod(m, file, ctx));
       out.back().datasets = only_on;
+      out.back().datasets_where = only_on_where;
       continue;
     }
     MethodSpec base;
     base.datasets = only_on;
+    base.datasets_where = only_on_where;
     if (!m["mapper"]) Fail(file, m, ctx + "mapper (or external) is required");
     base.mapper = As<std::string>(m["mapper"], file, ctx + "mapper");
     if (std::find(known_mappers.begin(), known_mappers.end(), base.mapper) == known_mappers.end()) {

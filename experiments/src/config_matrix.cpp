@@ -1,5 +1,6 @@
 #include "reefmap/experiments/experiment_config.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -226,15 +227,11 @@ fs::path RunSpec::ExternalTrajectory() const {
 
 bool MethodSpec::RunsOn(const DatasetSpec& dataset) const {
   if (datasets.empty()) return true;
-  for (const std::string& name : datasets) {
-    // The entry's own name, or one variant of its sweep ("room" + "+preset=none").
-    if (dataset.name == name ||
-        (dataset.name.size() > name.size() && dataset.name.compare(0, name.size(), name) == 0 &&
-         dataset.name[name.size()] == '+')) {
-      return true;
-    }
-  }
-  return false;
+  // The entry's name (every variant of its sweep) or one expanded name. Not a prefix match:
+  // entry names may contain '+' themselves (entries "room" and "room+dark").
+  return std::any_of(datasets.begin(), datasets.end(), [&](const std::string& name) {
+    return dataset.name == name || dataset.entry == name;
+  });
 }
 
 std::vector<RunSpec> ExperimentConfig::Runs() const {

@@ -242,12 +242,18 @@ ExperimentConfig ParseExperimentConfig(const fs::path& file_in,
     Fail(file, root["seeds"], "seeds must be distinct");
   }
   {
-    // The whole matrix, before anything is built from it.
-    const double runs = static_cast<double>(c.datasets.size()) * static_cast<double>(c.methods.size()) *
-                        static_cast<double>(c.seeds.size());
+    // The whole matrix, before anything is built from it: the dataset × method pairs that the
+    // methods' `datasets:` keep, times the seeds.
+    double pairs = 0.0;
+    for (const MethodSpec& m : c.methods) {
+      for (const DatasetSpec& d : c.datasets) pairs += m.RunsOn(d) ? 1.0 : 0.0;
+    }
+    const double runs = pairs * static_cast<double>(c.seeds.size());
     if (runs > static_cast<double>(c.limits.max_runs)) {
-      throw InputError(file.string() + ": the matrix has " + std::to_string(c.datasets.size()) +
-                       " datasets × " + std::to_string(c.methods.size()) + " methods × " +
+      throw InputError(file.string() + ": the matrix has " +
+                       std::to_string(static_cast<unsigned long long>(pairs)) + " dataset × method pairs (" +
+                       std::to_string(c.datasets.size()) + " datasets, " +
+                       std::to_string(c.methods.size()) + " methods) × " +
                        std::to_string(c.seeds.size()) + " seeds = " +
                        std::to_string(static_cast<unsigned long long>(runs)) + " runs (" +
                        LimitHint("max_runs", c.limits) + ")");
@@ -307,9 +313,13 @@ ExperimentConfig ParseExperimentConfig(const fs::path& file_in,
                        [&](const DatasetSpec& d) { return probe.RunsOn(d); })) {
         std::string known;
         for (const auto& d : c.datasets) known += (known.empty() ? "" : ", ") + d.name;
-        throw InputError(m.source_where + ": methods[" + m.name + "].datasets: no dataset named '" +
-                         only + "' (datasets: " + known + ")");
+        throw InputError(m.datasets_where + ": no dataset named '" + only + "' (datasets: " +
+                         known + ")");
       }
+    }
+    if (!m.datasets.empty() && c.table.rows == "method") {
+      throw InputError(m.datasets_where + ": table.rows: method averages every method over every " +
+                       "dataset; with a datasets: list give table.rows: dataset/method");
     }
   }
   return c;

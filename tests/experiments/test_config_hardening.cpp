@@ -79,7 +79,7 @@ TEST(ConfigHardening, TheMatrixIsBoundedBeforeItIsBuilt) {
                           "datasets: [{name: r, generate: room.yaml, sweep: {seed: [1, 2, 3]}}]\n"
                           "methods: [{mapper: voxel, sweep: {options.voxel_size_m: [0.1, 0.2]}}]\n"
                           "seeds: [1, 2, 3, 4]\n"));
-  }, {"3 datasets × 2 methods × 4 seeds = 24 runs", "max_runs = 20"});
+  }, {"6 dataset × method pairs (3 datasets, 2 methods) × 4 seeds = 24 runs", "max_runs = 20"});
   // The config's limits block raises the limit.
   const ExperimentConfig c = Load(WriteConfig(
       dir, "experiment: e\nlimits: {max_runs: 24}\n"

@@ -81,6 +81,8 @@ datasets:
     sweep: {noise.depth.preset: [none, kinect_v1]}
   - name: big
     generate: scene.yaml
+  - name: small+dark
+    generate: scene.yaml
 methods:
   - name: octo
     mapper: octomap
@@ -96,7 +98,7 @@ methods:
 seeds: [1, 2]
 )";
   const ExperimentConfig c = LoadExperimentConfig(WriteConfig(dir, body), kMappers);
-  ASSERT_EQ(c.datasets.size(), 3u);
+  ASSERT_EQ(c.datasets.size(), 4u);
   std::multiset<std::string> pairs;
   for (const RunSpec& r : c.Runs()) pairs.insert(r.dataset.name + " " + r.method.name);
   const std::multiset<std::string> expected = {
@@ -104,7 +106,9 @@ seeds: [1, 2]
       "small+preset=none octo+max_range_m=5.0",
       "small+preset=kinect_v1 octo+resolution_m=0.05", "small+preset=kinect_v1 octo+resolution_m=0.1",
       "small+preset=kinect_v1 octo+max_range_m=5.0", "small+preset=kinect_v1 vox",
-      "big octo+resolution_m=0.05", "big octo+resolution_m=0.1", "big vox"};
+      "big octo+resolution_m=0.05", "big octo+resolution_m=0.1", "big vox",
+      // An entry whose own name extends "small" with '+' is not one of small's variants.
+      "small+dark octo+resolution_m=0.05", "small+dark octo+resolution_m=0.1"};
   std::multiset<std::string> twice;
   for (const std::string& p : expected) twice.insert({p, p});  // two seeds
   EXPECT_EQ(pairs, twice);
@@ -118,18 +122,22 @@ seeds: [1, 2]
   for (const RunSpec& r : LoadExperimentConfig(WriteConfig(dir, unfiltered), kMappers).Runs()) {
     all_hashes.insert(r.Hash());
   }
-  EXPECT_EQ(all_hashes.size(), 3u * 4u * 2u);
+  EXPECT_EQ(all_hashes.size(), 4u * 4u * 2u);
   for (const RunSpec& r : c.Runs()) EXPECT_EQ(all_hashes.count(r.Hash()), 1u) << r.RelativeFolder();
 
-  // A name that matches no dataset is an error naming the method and the datasets there are;
-  // "smal" is not a prefix match.
+  // A name that matches no dataset is an error at the line of the list, naming the method entry
+  // and the datasets there are; "smal" is not a prefix match.
   for (const char* bad : {"smal", "big+preset=none"}) {
     std::string wrong = body;
     wrong.replace(wrong.find("datasets: [small]"), 17, std::string("datasets: [") + bad + "]");
     ExpectInputError([&] { LoadExperimentConfig(WriteConfig(dir, wrong), kMappers); },
-                     {"exp.yaml:", "methods[octo+max_range_m=5.0].datasets", std::string("'") + bad + "'",
-                      "small+preset=none, small+preset=kinect_v1, big"});
+                     {"exp.yaml:19", "methods[1].datasets", std::string("'") + bad + "'",
+                      "small+preset=none, small+preset=kinect_v1, big, small+dark"});
   }
+  // Per-method table rows would average a filtered method over fewer datasets than the rest.
+  ExpectInputError(
+      [&] { LoadExperimentConfig(WriteConfig(dir, body + "table: {rows: method}\n"), kMappers); },
+      {"exp.yaml:19", "methods[1].datasets", "table.rows: method", "dataset/method"});
   std::string empty = body;
   empty.replace(empty.find("datasets: [small]"), 17, "datasets: []");
   ExpectInputError([&] { LoadExperimentConfig(WriteConfig(dir, empty), kMappers); },

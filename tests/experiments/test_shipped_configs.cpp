@@ -58,6 +58,13 @@ TEST(ShippedConfigs, EveryExperimentLoadsAndExpands) {
   EXPECT_EQ(comparison.datasets.size(), 9u);  // 3 scenes × 3 noise levels
   // 4 fusion models + thesis preset + the nearby local map + 2 pixel strides + 3 + 3 resolutions
   EXPECT_EQ(comparison.methods.size(), 14u);
+  // OctoMap at 2 cm on the room's three noise levels only: 13 methods × 9 datasets + 3, × 3 seeds.
+  const std::vector<RunSpec> comparison_runs = comparison.Runs();
+  EXPECT_EQ(comparison_runs.size(), (13u * 9u + 3u) * 3u);
+  for (const RunSpec& r : comparison_runs) {
+    if (r.method.name != "octomap+resolution_m=0.02") continue;
+    EXPECT_EQ(r.dataset.name.rfind("room+", 0), 0u) << r.dataset.name;
+  }
   // The room and the reef carry CNN-like label noise, so that fusion has errors to correct; the
   // default table shows the fusion gain.
   int cnn_like = 0;

@@ -22,6 +22,8 @@
 //       options: {resolution_m: 0.05}      # the mapper's options block
 //       sweep: {options.resolution_m: [0.02, 0.05]}
 //       segmentation: {source: colour_threshold, object_class: blue_object, background_class: floor}
+//       datasets: [room]                   # optional: only these dataset entries (every variant of
+//       # their sweep) or expanded names (room+preset=none); default every dataset
 //     - name: their_mapper                 # a system reefmap does not contain: its files are scored
 //       external: {map: "maps/{dataset}/{seed}.ply",   # required; {dataset} {seed} {method}
 //                  trajectory: "maps/{dataset}/{seed}.tum", class_map: their_classes.yaml,
@@ -38,8 +40,9 @@
 //
 // YAML anchors, aliases and merge keys (<<: *block) share blocks. Every unknown key is an
 // error naming the key, the file and the line. Expansion produces one RunSpec per
-// (dataset variant, method variant, seed); the matrix is bounded by max_runs before it is
-// built. Names are folder names: ".", ".." and hidden names are errors.
+// (dataset variant, method variant, seed) that the method's `datasets:` keeps; the matrix is
+// bounded by max_runs before it is built. A `datasets:` filter needs the default table rows
+// (dataset/method): a per-method row averages over every dataset. Names are folder names: ".", ".." and hidden names are errors.
 
 #include <cstdint>
 #include <filesystem>
@@ -56,6 +59,7 @@ namespace reefmap {
 
 struct DatasetSpec {
   std::string name;                  // folder-safe, unique after expansion
+  std::string entry;                 // the name of its `datasets:` entry, before the sweep suffix
   std::filesystem::path generate;    // generator spec file (absolute), or empty
   std::filesystem::path sequence;    // existing sequence folder (absolute), or empty
   std::string format = "auto";       // for `sequence`
@@ -99,6 +103,7 @@ struct MethodSpec {
   // written (every variant of their sweep) or expanded names ("room+preset=none"); empty = every
   // dataset. Decides which runs exist, not what a run computes, so it is not in the run hash.
   std::vector<std::string> datasets;
+  std::string datasets_where;  // "file:line: methods[i].datasets" for messages
   std::string source_where;  // "file:line" of the entry in the config, for messages
 
   bool RunsOn(const DatasetSpec& dataset) const;
