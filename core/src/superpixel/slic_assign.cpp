@@ -82,8 +82,8 @@ REEFMAP_SLIC_INLINE void AssignBlock(const SlicPlanes& planes, std::size_t row_o
         const F dz = inv_depth[part] - seed_inv_depth;
         const F d = ((du * du + dv2) + di * di) + has_depth[part] * (dz * dz);
         const I better = d < best[part];
-        best[part] = better ? d : best[part];
         label[part] = better ? seed_index : label[part];
+        best[part] = Min(d, best[part]);  // = better ? d : best
       }
     }
   }

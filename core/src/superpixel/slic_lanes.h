@@ -111,6 +111,27 @@ REEFMAP_SLIC_INLINE typename SlicVec<W>::F ToFloat(const typename SlicVec<W>::U&
                                  typename SlicVec<W>::F);
 }
 
+// a < b ? a : b and a > b ? a : b, lane by lane. Written as selects, GCC reuses the comparison of
+// a neighbouring select and blends, which SSE2 does in three instructions; for 4 lanes these are
+// one MINPS / MAXPS, whose definition this is (NaN and signed zeros included). With 8 lanes (AVX2
+// functions only) a blend is one instruction, and the AVX builtins are not declared outside them.
+template <typename F>
+REEFMAP_SLIC_INLINE F Min(const F& a, const F& b) {
+  if constexpr (sizeof(F) == 16) {
+    return __builtin_ia32_minps(a, b);
+  } else {
+    return a < b ? a : b;
+  }
+}
+template <typename F>
+REEFMAP_SLIC_INLINE F Max(const F& a, const F& b) {
+  if constexpr (sizeof(F) == 16) {
+    return __builtin_ia32_maxps(a, b);
+  } else {
+    return a > b ? a : b;
+  }
+}
+
 template <typename V>
 REEFMAP_SLIC_INLINE V Abs(const V& v) {
   return v < V{} ? -v : v;

@@ -134,11 +134,11 @@ REEFMAP_SLIC_INLINE WindowSums SumWindow(const Window& window, const SlicPlanes&
           sy[part] += member ? yv : U{};
           si[part] += member ? Load<F>(planes.intensity_feature.data() + p) : F{};
           sz[part] += has_depth ? z : F{};
-          // (z < lo ? z : lo is a single minimum instruction; depths with has_depth are finite.)
-          const F z_lo = z < lo[part] ? z : lo[part];
-          const F z_hi = z > hi[part] ? z : hi[part];
-          lo[part] = has_depth ? z_lo : lo[part];
-          hi[part] = has_depth ? z_hi : hi[part];
+          // Depths with has_depth are finite and > 0, so a lane's maximum may start from the
+          // 0 of the pixels without one: the result is read only when some lane has a depth,
+          // whose maximum is then > 0 and the same as over the depths alone.
+          lo[part] = has_depth ? Min(z, lo[part]) : lo[part];
+          hi[part] = Max(has_depth ? z : F{}, hi[part]);
         }
       }
     }
