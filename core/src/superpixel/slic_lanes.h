@@ -117,19 +117,17 @@ REEFMAP_SLIC_INLINE typename SlicVec<W>::F ToFloat(const typename SlicVec<W>::U&
 // functions only) a blend is one instruction, and the AVX builtins are not declared outside them.
 template <typename F>
 REEFMAP_SLIC_INLINE F Min(const F& a, const F& b) {
-  if constexpr (sizeof(F) == 16) {
-    return __builtin_ia32_minps(a, b);
-  } else {
-    return a < b ? a : b;
-  }
+#if defined(__x86_64__)
+  if constexpr (sizeof(F) == 16) return __builtin_ia32_minps(a, b);
+#endif
+  return a < b ? a : b;
 }
 template <typename F>
 REEFMAP_SLIC_INLINE F Max(const F& a, const F& b) {
-  if constexpr (sizeof(F) == 16) {
-    return __builtin_ia32_maxps(a, b);
-  } else {
-    return a > b ? a : b;
-  }
+#if defined(__x86_64__)
+  if constexpr (sizeof(F) == 16) return __builtin_ia32_maxps(a, b);
+#endif
+  return a > b ? a : b;
 }
 
 template <typename V>
