@@ -45,8 +45,7 @@ table:
   metrics:
     - accuracy
     - completeness@2cm
-    - {name: precision@2cm, pointer: /geometry/thresholds/0.02/precision, unit: "%", scale: 100,
-       better: higher, decimals: 1}
+    - precision@2cm
     - F@2cm
     - mIoU
     - class area error

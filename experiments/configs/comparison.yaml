@@ -76,7 +76,7 @@ metrics: [geometry, semantics, class_area, runtime, memory, trajectory]
 table:
   metrics:
     - accuracy
-    - {name: precision@2cm, pointer: /geometry/thresholds/0.02/precision, unit: "%", scale: 100, better: higher, decimals: 1}
+    - precision@2cm
     - completeness@2cm
     - F@2cm
     - mIoU

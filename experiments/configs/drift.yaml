@@ -81,7 +81,7 @@ table:
     - input ATE      # the odometry every mapper of the dataset was given
     - keyframe ATE   # the surfel mapper's keyframes after optimisation (none for voxel/OctoMap)
     - accuracy
-    - {name: precision@2cm, pointer: /geometry/thresholds/0.02/precision, unit: "%", scale: 100, better: higher, decimals: 1}
+    - precision@2cm
     - completeness@2cm
     - F@2cm
     - mIoU

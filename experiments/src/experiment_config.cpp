@@ -31,9 +31,18 @@ std::vector<MetricColumnSpec> DefaultTableColumns() {
   return columns;
 }
 
+std::vector<MetricColumnSpec> NamedTableColumns() {
+  std::vector<MetricColumnSpec> columns = DefaultTableColumns();
+  // The share of the map within 2 cm of the surface (extent-based by default): F@2cm's other
+  // half, for tables that set precision against completeness.
+  columns.push_back({{"precision@2cm", "%", MetricDirection::kHigherIsBetter, 1},
+                     "/geometry/thresholds/0.02/precision", 100.0});
+  return columns;
+}
+
 std::vector<std::string> TableColumnNames() {
   std::vector<std::string> names;
-  for (const MetricColumnSpec& spec : DefaultTableColumns()) names.push_back(spec.column.name);
+  for (const MetricColumnSpec& spec : NamedTableColumns()) names.push_back(spec.column.name);
   return names;
 }
 
@@ -166,7 +175,7 @@ namespace {
 MetricColumnSpec ParseTableColumn(const YAML::Node& entry, const fs::path& file) {
   if (entry.IsScalar()) {
     const std::string name = entry.as<std::string>();
-    for (const MetricColumnSpec& spec : DefaultTableColumns()) {
+    for (const MetricColumnSpec& spec : NamedTableColumns()) {
       if (spec.column.name == name) return spec;
     }
     std::string known;

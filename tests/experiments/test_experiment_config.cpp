@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -142,6 +143,26 @@ seeds: [1, 2]
   empty.replace(empty.find("datasets: [small]"), 17, "datasets: []");
   ExpectInputError([&] { LoadExperimentConfig(WriteConfig(dir, empty), kMappers); },
                    {"exp.yaml:", "methods[1].datasets must be a non-empty list"});
+}
+
+// precision@2cm is a column by name (F@2cm's other half), shown only when a table asks for it.
+TEST(ExperimentConfig, PrecisionAt2cmIsANamedColumnOutsideTheDefaultTable) {
+  TempDir dir;
+  const ExperimentConfig c = LoadExperimentConfig(
+      WriteConfig(dir, "experiment: x\ndatasets:\n  - {name: a, generate: scene.yaml}\n"
+                       "methods:\n  - {mapper: voxel}\n"
+                       "table: {metrics: [completeness@2cm, precision@2cm]}\n"),
+      kMappers);
+  ASSERT_EQ(c.table.columns.size(), 2u);
+  const MetricColumnSpec& precision = c.table.columns[1];
+  EXPECT_EQ(precision.column.name, "precision@2cm");
+  EXPECT_EQ(precision.json_pointer, "/geometry/thresholds/0.02/precision");
+  EXPECT_EQ(precision.scale, 100.0);
+  EXPECT_EQ(precision.column.unit, "%");
+  EXPECT_EQ(precision.column.direction, MetricDirection::kHigherIsBetter);
+  for (const MetricColumnSpec& d : DefaultTableColumns()) EXPECT_NE(d.column.name, "precision@2cm");
+  const auto names = TableColumnNames();
+  EXPECT_NE(std::find(names.begin(), names.end(), "precision@2cm"), names.end());
 }
 
 // Parallel workers (reefmap run --jobs) change the YAML of their own run while others read

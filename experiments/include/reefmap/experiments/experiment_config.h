@@ -136,7 +136,10 @@ struct TableSpec {
 // The standard columns of `reefmap run` / `table`: StandardMapColumns() and
 // StandardTrajectoryColumns() (the ATE of the poses given and of the optimised keyframes).
 std::vector<MetricColumnSpec> DefaultTableColumns();
-// Header names of DefaultTableColumns(), the names `table.metrics` accepts.
+// The columns `table.metrics` accepts by header name: DefaultTableColumns() and columns that
+// are only shown on request (precision@2cm).
+std::vector<MetricColumnSpec> NamedTableColumns();
+// Header names of NamedTableColumns().
 std::vector<std::string> TableColumnNames();
 
 struct ExperimentConfig {
