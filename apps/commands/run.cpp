@@ -116,6 +116,7 @@ int RunRun(const RunArgs& a) {
     return kExitInterrupted;
   }
   const std::map<std::string, std::string> ids = RunHashes(config);
+  const std::map<std::string, YAML::Node> current = RunMapperOptions(config);
   std::vector<std::string> left_out;
   const int status = s.failures.empty() ? kExitOk : kExitInputError;
   if (FindCompleteRuns(options.runs_root / config.experiment).empty()) {
@@ -125,7 +126,7 @@ int RunRun(const RunArgs& a) {
   ResultsTable table;
   try {
     table = CollectResultsTable({options.runs_root / config.experiment}, config.table, &ids,
-                                &left_out);
+                                &left_out, &current);
   } catch (const IncompleteTableError& e) {
     // A method table averages over the whole matrix: one shard, or a run that failed, cannot
     // fill it. The runs themselves are fine; the table waits for the rest. Any other error
@@ -148,10 +149,12 @@ int RunTable(const TableArgs& a) {
   std::string name = a.name;
   // With a config: its matrix only, and only runs of its current resolved configs.
   std::optional<std::map<std::string, std::string>> matrix;
+  std::optional<std::map<std::string, YAML::Node>> current;
   if (!a.config.empty()) {
     const ExperimentConfig config = LoadExperimentConfig(a.config, MapperNames());
     spec = config.table;
     matrix = RunHashes(config);
+    current = RunMapperOptions(config);
     if (name.empty()) name = config.experiment;
   }
   if (name.empty()) name = std::filesystem::path(a.folders.front()).lexically_normal().filename().string();
@@ -160,7 +163,8 @@ int RunTable(const TableArgs& a) {
   std::vector<std::string> left_out;
   const ResultsTable table =
       a.missions ? CollectMissionTable(folders)
-                 : CollectResultsTable(folders, spec, matrix ? &*matrix : nullptr, &left_out);
+                 : CollectResultsTable(folders, spec, matrix ? &*matrix : nullptr, &left_out,
+                                       current ? &*current : nullptr);
   std::fputs(DescribeLeftOutRuns(left_out).c_str(), stderr);
   NoteEmptyColumns(table);
   const std::string text = a.format == "macros" ? RenderLatexMacros(table, name)

@@ -9,6 +9,7 @@
 
 #include "reefmap/core/status.h"
 #include "reefmap/datasets/io/yaml_load.h"
+#include "reefmap/experiments/mapper_registry.h"
 
 namespace reefmap {
 namespace fs = std::filesystem;
@@ -30,12 +31,69 @@ std::string ReadRunHash(const fs::path& folder) {
   }
 }
 
-RunState InspectRun(const fs::path& root, const RunSpec& run, std::string* hash_on_disk) {
+namespace {
+
+void CollectChanged(const YAML::Node& stored, const YAML::Node& current, const std::string& prefix,
+                    std::vector<std::string>* out) {
+  if (!stored.IsMap() || !current.IsMap()) return;
+  for (const auto& entry : stored) {
+    const std::string key = entry.first.as<std::string>();
+    const YAML::Node now = current[key];
+    if (!now) continue;  // removed since
+    const YAML::Node& then = entry.second;
+    if (then.IsMap()) {
+      CollectChanged(then, now, prefix + key + ".", out);
+    } else if (YAML::Dump(then) != YAML::Dump(now)) {
+      out->push_back(prefix + key + " " + YAML::Dump(then) + " → " + YAML::Dump(now));
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> ChangedMapperOptions(const YAML::Node& stored, const YAML::Node& current) {
+  std::vector<std::string> out;
+  CollectChanged(stored, current, "", &out);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+YAML::Node CurrentMapperOptions(const RunSpec& run) {
+  if (run.method.external.enabled()) return YAML::Node(YAML::NodeType::Map);
+  const OptionsSource source{run.dataset.generate, "methods[" + run.method.name + "]."};
+  return ResolveMapperOptions(run.method.mapper, run.method.options, source, run.method.source_where);
+}
+
+std::string DescribeChangedMapperOptions(const fs::path& run_folder, const YAML::Node& current) {
+  YAML::Node stored;
+  try {
+    stored = LoadRunConfig(run_folder)["method"]["options"];
+  } catch (const std::exception&) {
+    return {};  // no resolved config to compare with: the hash decides alone
+  }
+  std::string text;
+  for (const std::string& c : ChangedMapperOptions(stored, current)) {
+    text += (text.empty() ? "" : "; ") + c;
+  }
+  return text;
+}
+
+RunState InspectRun(const fs::path& root, const RunSpec& run, std::string* hash_on_disk,
+                    std::string* changed_options) {
   const fs::path folder = root / run.RelativeFolder();
   if (!fs::exists(folder / kRunFile)) return RunState::kMissing;
   const std::string hash = ReadRunHash(folder);
   if (hash_on_disk != nullptr) *hash_on_disk = hash;
-  return hash == run.Hash() ? RunState::kComplete : RunState::kDifferentConfig;
+  if (hash != run.Hash()) return RunState::kDifferentConfig;
+  YAML::Node current;
+  try {
+    current = CurrentMapperOptions(run);
+  } catch (const InputError&) {
+    return RunState::kComplete;  // options today's mapper rejects: preflight reports them; the hash decides
+  }
+  const std::string changed = DescribeChangedMapperOptions(folder, current);
+  if (changed_options != nullptr) *changed_options = changed;
+  return changed.empty() ? RunState::kComplete : RunState::kDifferentConfig;
 }
 
 RunStaging::RunStaging(const fs::path& root, const RunSpec& run, bool replace_existing)

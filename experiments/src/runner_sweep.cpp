@@ -234,17 +234,20 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
   // Decide everything before running anything: a stale run folder is an error up front.
   std::vector<const RunSpec*> pending;
   for (const RunSpec& run : runs) {
-    std::string on_disk;
-    switch (InspectRun(options.runs_root, run, &on_disk)) {
+    std::string on_disk, changed;
+    switch (InspectRun(options.runs_root, run, &on_disk, &changed)) {
       case RunState::kComplete:
         ++summary.skipped;
         break;
       case RunState::kDifferentConfig:
         if (!options.replace_changed) {
+          const std::string what =
+              changed.empty() ? "of a different config (hash " + on_disk + ", this config " +
+                                    run.Hash() + ")"
+                              : "made with other mapper defaults (" + changed + ")";
           throw InputError((options.runs_root / run.RelativeFolder()).string() +
-                           ": holds a complete run of a different config (hash " + on_disk +
-                           ", this config " + run.Hash() +
-                           "); use --replace-changed to re-run it, or another runs folder");
+                           ": holds a complete run " + what +
+                           "; use --replace-changed to re-run it, or another runs folder");
         }
         pending.push_back(&run);
         break;

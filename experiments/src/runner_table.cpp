@@ -26,16 +26,25 @@ std::map<std::string, std::string> RunHashes(const ExperimentConfig& config) {
   return hashes;
 }
 
+std::map<std::string, YAML::Node> RunMapperOptions(const ExperimentConfig& config) {
+  std::map<std::string, YAML::Node> options;
+  for (const RunSpec& run : config.Runs()) {
+    options[run.RelativeFolder().generic_string()] = CurrentMapperOptions(run);
+  }
+  return options;
+}
+
 std::string DescribeLeftOutRuns(const std::vector<std::string>& left_out) {
   if (left_out.empty()) return {};
   return "note: left out " + std::to_string(left_out.size()) + " complete run(s) of another " +
-         "config (an option or a default changed since they ran), e.g. " + left_out.front() +
+         "config (an option, or a mapper default, changed since they ran), e.g. " + left_out.front() +
          "; `reefmap run <config> --replace-changed` re-runs them\n";
 }
 
 ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const TableSpec& spec,
                                  const std::map<std::string, std::string>* only_runs,
-                                 std::vector<std::string>* left_out) {
+                                 std::vector<std::string>* left_out,
+                                 const std::map<std::string, YAML::Node>* current_options) {
   const bool per_dataset = spec.rows != "method";
   std::map<std::pair<std::string, std::string>, RunGroup> groups;  // rows: dataset/method
   std::map<std::string, std::vector<DatasetSeedRun>> method_runs;  // rows: method
@@ -54,6 +63,14 @@ ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const
         if (!expected->second.empty() && ReadRunHash(folder) != expected->second) {
           if (left_out) left_out->push_back(id);
           continue;
+        }
+        if (current_options) {
+          const auto now = current_options->find(id);
+          if (now != current_options->end() &&
+              !DescribeChangedMapperOptions(folder, now->second).empty()) {
+            if (left_out) left_out->push_back(id);
+            continue;
+          }
         }
       }
       if (!seen.insert(id).second) continue;  // the same run merged from two shard copies

@@ -11,6 +11,7 @@
 #include "reefmap/eval/runtime/runtime_metrics.h"
 #include "reefmap/experiments/generate/generator_spec.h"
 #include "reefmap/experiments/mapper_registry.h"
+#include "reefmap/experiments/run_store.h"
 #include "reefmap/experiments/runner.h"
 #include "support/expect_error.h"
 #include "support/temp_dir.h"
@@ -160,6 +161,66 @@ TEST(Runner, TableOfAConfigLeavesOutRunsOfAnotherConfig) {
             2u);
   EXPECT_TRUE(left_out.empty());
   EXPECT_EQ(CollectResultsTable({dir / "runs"}).rows.size(), 2u);
+}
+
+// The hash covers the config as written; a mapper default that moved since a run is found in
+// its config.resolved.yaml. Simulated here by editing what an older binary would have written.
+TEST(Runner, RunsMadeWithOtherMapperDefaultsCountAsAnotherConfig) {
+  TempDir dir;
+  const ExperimentConfig config = LoadExperimentConfig(WriteTinyExperiment(dir), MapperNames());
+  ASSERT_TRUE(RunExperiment(config, Quiet(dir / "runs")).failures.empty());
+  const std::vector<RunSpec> runs = config.Runs();
+  const RunSpec* surfel_1 = nullptr;
+  for (const RunSpec& r : runs) {
+    if (r.method.name == "surfel" && r.seed == 1) surfel_1 = &r;
+  }
+  ASSERT_NE(surfel_1, nullptr);
+  const fs::path folder = dir / "runs" / surfel_1->RelativeFolder();
+  const fs::path file = folder / "config.resolved.yaml";
+  YAML::Node stored = YAML::LoadFile(file.string());
+  const float gate = stored["method"]["options"]["fusion"]["max_normal_angle_deg"].as<float>();
+  ASSERT_EQ(InspectRun(dir / "runs", *surfel_1), RunState::kComplete);
+
+  // An option the older binary did not have is no difference (it keeps the old behaviour).
+  stored["method"]["options"].remove("local_map_radius_m");
+  WriteTextFile(file, YAML::Dump(stored) + "\n");
+  EXPECT_EQ(InspectRun(dir / "runs", *surfel_1), RunState::kComplete);
+
+  // A default that moved is: the sweep would refuse or redo it, the table leaves it out.
+  stored["method"]["options"]["fusion"]["max_normal_angle_deg"] = gate + 7.0f;
+  WriteTextFile(file, YAML::Dump(stored) + "\n");
+  std::string hash, changed;
+  EXPECT_EQ(InspectRun(dir / "runs", *surfel_1, &hash, &changed), RunState::kDifferentConfig);
+  EXPECT_EQ(hash, surfel_1->Hash()) << "the config as written is the same";
+  ExpectContains(changed, "fusion.max_normal_angle_deg");
+  ExpectContains(changed, "→");
+  const auto hashes = RunHashes(config);
+  const auto current = RunMapperOptions(config);
+  std::vector<std::string> left_out;
+  const ResultsTable table =
+      CollectResultsTable({dir / "runs"}, config.table, &hashes, &left_out, &current);
+  EXPECT_EQ(left_out, (std::vector<std::string>{"tiny/room/surfel/1"}));
+  ASSERT_EQ(table.rows.size(), 2u);  // surfel keeps seed 2, voxel both
+  // Without the options the table goes by the hash alone, as before.
+  left_out.clear();
+  CollectResultsTable({dir / "runs"}, config.table, &hashes, &left_out);
+  EXPECT_TRUE(left_out.empty());
+  // The sweep refuses it, naming the option, unless told to replace it.
+  ExpectInputError([&] { RunExperiment(config, Quiet(dir / "runs")); },
+                   {"made with other mapper defaults", "fusion.max_normal_angle_deg",
+                    "--replace-changed"});
+  RunnerOptions replace = Quiet(dir / "runs");
+  replace.replace_changed = true;
+  EXPECT_EQ(RunExperiment(config, replace).completed, 1u);
+  EXPECT_EQ(InspectRun(dir / "runs", *surfel_1), RunState::kComplete);
+}
+
+TEST(Runner, ChangedMapperOptionsComparesTheLeavesBothSidesHave) {
+  const YAML::Node stored = YAML::Load("{a: 1, b: {c: 2, d: x, gone: 5}, e: [1, 2]}");
+  const YAML::Node current = YAML::Load("{a: 1, b: {c: 3, d: x, new: 4}, e: [1, 3], f: 9}");
+  EXPECT_EQ(ChangedMapperOptions(stored, current),
+            (std::vector<std::string>{"b.c 2 → 3", "e [1, 2] → [1, 3]"}));
+  EXPECT_TRUE(ChangedMapperOptions(stored, stored).empty());
 }
 
 TEST(Runner, PlanEstimatesCpuTimeFromEarlierTimings) {

@@ -23,8 +23,26 @@ enum class RunState {
 };
 
 // State of `run` under `root` (e.g. "runs"). A run folder is complete when it holds run.json.
+// The hash covers the config as written, so a run whose hash matches is still of a different
+// config when the mapper's defaults moved since it ran: its config.resolved.yaml then holds an
+// option value that the same options resolve differently today (ChangedMapperOptions); those
+// are listed in *changed_options ("fusion.max_normal_angle_deg 30 → 60").
 RunState InspectRun(const std::filesystem::path& root, const RunSpec& run,
-                    std::string* hash_on_disk = nullptr);
+                    std::string* hash_on_disk = nullptr, std::string* changed_options = nullptr);
+
+// The leaves of `stored` (a run's resolved mapper options) whose value `current` (the same
+// options resolved today) holds differently, as "key stored → current", sorted. Keys either
+// side lacks are not differences: an option added since a run takes the default that keeps the
+// old behaviour, and one removed no longer exists to differ.
+std::vector<std::string> ChangedMapperOptions(const YAML::Node& stored, const YAML::Node& current);
+
+// The run's mapper options resolved with today's defaults (an empty map for an external run).
+YAML::Node CurrentMapperOptions(const RunSpec& run);
+
+// ChangedMapperOptions between the run folder's config.resolved.yaml and `current`, joined with
+// "; " (empty: none, or the folder has no readable resolved config).
+std::string DescribeChangedMapperOptions(const std::filesystem::path& run_folder,
+                                         const YAML::Node& current);
 
 // How long a run took, recorded in its run.json so later sweeps can estimate their cost.
 struct RunTiming {

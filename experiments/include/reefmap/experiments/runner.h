@@ -119,7 +119,9 @@ void PrepareExternalInputs(std::vector<RunSpec>* runs, std::set<std::string>* un
 // hash of its resolved config), runs not in the map are left out (a config's current matrix, not
 // folders of an earlier sweep), and so are runs of a matrix id whose run.json records another
 // hash: an option or a default changed since they ran, and averaging them with current runs
-// would mix two configs in one cell. Their ids go to `left_out` when it is not null.
+// would mix two configs in one cell. With `current_options` (RunMapperOptions(config)) a run
+// whose hash matches is left out too when its mapper defaults moved since it ran
+// (DescribeChangedMapperOptions). Their ids go to `left_out` when it is not null.
 // Thrown by CollectResultsTable when a method table (rows: method) of a config's matrix lacks
 // some of its runs (another shard, or a failed run): the table waits, nothing is wrong.
 class IncompleteTableError : public InputError {
@@ -130,10 +132,14 @@ class IncompleteTableError : public InputError {
 ResultsTable CollectResultsTable(const std::vector<std::filesystem::path>& run_folders,
                                  const TableSpec& spec = {},
                                  const std::map<std::string, std::string>* only_runs = nullptr,
-                                 std::vector<std::string>* left_out = nullptr);
+                                 std::vector<std::string>* left_out = nullptr,
+                                 const std::map<std::string, YAML::Node>* current_options = nullptr);
 
 // The ids of `config`'s runs with their resolved-config hashes, for CollectResultsTable.
 std::map<std::string, std::string> RunHashes(const ExperimentConfig& config);
+// The ids of `config`'s runs with their mapper options resolved with today's defaults
+// (CurrentMapperOptions), for CollectResultsTable.
+std::map<std::string, YAML::Node> RunMapperOptions(const ExperimentConfig& config);
 
 // "note: …" lines for runs CollectResultsTable left out as runs of another config (empty: none).
 std::string DescribeLeftOutRuns(const std::vector<std::string>& left_out);
