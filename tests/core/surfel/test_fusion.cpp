@@ -322,7 +322,8 @@ TEST(SurfelFusion, ContradictionsAreUnoccludedViewsThatFailAGate) {
       {"behind the plane (occluded)", 2.0f, 0.0f, false, false, false},
       {"in front, inside the free-space band", -2.0f, 0.0f, false, true, false},
       {"far in front (free-space violation)", -4.0f, 0.0f, false, true, true},
-      {"on the plane, normal 45 degrees off", 0.0f, 45.0f, false, true, false},
+      {"on the plane, normal 15 degrees beyond the gate", 0.0f, o.max_normal_angle_deg + 15.0f,
+       false, true, false},
   };
   for (const Case& c : cases) {
     SurfelMap map;
