@@ -115,8 +115,7 @@ int RunRun(const RunArgs& a) {
                  s.completed + s.skipped);
     return kExitInterrupted;
   }
-  const std::map<std::string, std::string> ids = RunHashes(config);
-  const std::map<std::string, YAML::Node> current = RunMapperOptions(config);
+  const std::map<std::string, ExpectedRun> ids = ExpectedRuns(config);
   std::vector<std::string> left_out;
   const int status = s.failures.empty() ? kExitOk : kExitInputError;
   if (FindCompleteRuns(options.runs_root / config.experiment).empty()) {
@@ -126,7 +125,7 @@ int RunRun(const RunArgs& a) {
   ResultsTable table;
   try {
     table = CollectResultsTable({options.runs_root / config.experiment}, config.table, &ids,
-                                &left_out, &current);
+                                &left_out);
   } catch (const IncompleteTableError& e) {
     // A method table averages over the whole matrix: one shard, or a run that failed, cannot
     // fill it. The runs themselves are fine; the table waits for the rest. Any other error
@@ -148,13 +147,11 @@ int RunTable(const TableArgs& a) {
   TableSpec spec;
   std::string name = a.name;
   // With a config: its matrix only, and only runs of its current resolved configs.
-  std::optional<std::map<std::string, std::string>> matrix;
-  std::optional<std::map<std::string, YAML::Node>> current;
+  std::optional<std::map<std::string, ExpectedRun>> matrix;
   if (!a.config.empty()) {
     const ExperimentConfig config = LoadExperimentConfig(a.config, MapperNames());
     spec = config.table;
-    matrix = RunHashes(config);
-    current = RunMapperOptions(config);
+    matrix = ExpectedRuns(config);
     if (name.empty()) name = config.experiment;
   }
   if (name.empty()) name = std::filesystem::path(a.folders.front()).lexically_normal().filename().string();
@@ -163,8 +160,7 @@ int RunTable(const TableArgs& a) {
   std::vector<std::string> left_out;
   const ResultsTable table =
       a.missions ? CollectMissionTable(folders)
-                 : CollectResultsTable(folders, spec, matrix ? &*matrix : nullptr, &left_out,
-                                       current ? &*current : nullptr);
+                 : CollectResultsTable(folders, spec, matrix ? &*matrix : nullptr, &left_out);
   std::fputs(DescribeLeftOutRuns(left_out).c_str(), stderr);
   NoteEmptyColumns(table);
   const std::string text = a.format == "macros" ? RenderLatexMacros(table, name)

@@ -225,13 +225,16 @@ fs::path RunSpec::ExternalTrajectory() const {
   return ExternalSpec::Substitute(method.external.trajectory, dataset.name, seed, method.name);
 }
 
-bool MethodSpec::RunsOn(const DatasetSpec& dataset) const {
-  if (datasets.empty()) return true;
+bool NamesDataset(const std::string& name, const DatasetSpec& dataset) {
   // The entry's name (every variant of its sweep) or one expanded name. Not a prefix match:
   // entry names may contain '+' themselves (entries "room" and "room+dark").
-  return std::any_of(datasets.begin(), datasets.end(), [&](const std::string& name) {
-    return dataset.name == name || dataset.entry == name;
-  });
+  return dataset.name == name || dataset.entry == name;
+}
+
+bool MethodSpec::RunsOn(const DatasetSpec& dataset) const {
+  return datasets.empty() ||
+         std::any_of(datasets.begin(), datasets.end(),
+                     [&](const std::string& name) { return NamesDataset(name, dataset); });
 }
 
 std::vector<RunSpec> ExperimentConfig::Runs() const {

@@ -316,10 +316,8 @@ ExperimentConfig ParseExperimentConfig(const fs::path& file_in,
                        "' (give each a distinct name)");
     }
     for (const std::string& only : m.datasets) {
-      MethodSpec probe;
-      probe.datasets = {only};
       if (std::none_of(c.datasets.begin(), c.datasets.end(),
-                       [&](const DatasetSpec& d) { return probe.RunsOn(d); })) {
+                       [&](const DatasetSpec& d) { return NamesDataset(only, d); })) {
         std::string known;
         for (const auto& d : c.datasets) known += (known.empty() ? "" : ", ") + d.name;
         throw InputError(m.datasets_where + ": no dataset named '" + only + "' (datasets: " +

@@ -49,6 +49,22 @@ void CollectChanged(const YAML::Node& stored, const YAML::Node& current, const s
   }
 }
 
+// ChangedMapperOptions between the run folder's config.resolved.yaml and `current`, joined with
+// "; " (empty: none, or the folder has no readable resolved config: the hash decides alone).
+std::string DescribeChangedMapperOptions(const fs::path& run_folder, const YAML::Node& current) {
+  YAML::Node stored;
+  try {
+    stored = LoadRunConfig(run_folder)["method"]["options"];
+  } catch (const std::exception&) {
+    return {};
+  }
+  std::string text;
+  for (const std::string& c : ChangedMapperOptions(stored, current)) {
+    text += (text.empty() ? "" : "; ") + c;
+  }
+  return text;
+}
+
 }  // namespace
 
 std::vector<std::string> ChangedMapperOptions(const YAML::Node& stored, const YAML::Node& current) {
@@ -62,20 +78,6 @@ YAML::Node CurrentMapperOptions(const RunSpec& run) {
   if (run.method.external.enabled()) return YAML::Node(YAML::NodeType::Map);
   const OptionsSource source{run.dataset.generate, "methods[" + run.method.name + "]."};
   return ResolveMapperOptions(run.method.mapper, run.method.options, source, run.method.source_where);
-}
-
-std::string DescribeChangedMapperOptions(const fs::path& run_folder, const YAML::Node& current) {
-  YAML::Node stored;
-  try {
-    stored = LoadRunConfig(run_folder)["method"]["options"];
-  } catch (const std::exception&) {
-    return {};  // no resolved config to compare with: the hash decides alone
-  }
-  std::string text;
-  for (const std::string& c : ChangedMapperOptions(stored, current)) {
-    text += (text.empty() ? "" : "; ") + c;
-  }
-  return text;
 }
 
 RunState InspectRun(const fs::path& root, const RunSpec& run, std::string* hash_on_disk,

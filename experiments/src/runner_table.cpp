@@ -13,25 +13,17 @@
 namespace reefmap {
 namespace fs = std::filesystem;
 
-std::map<std::string, std::string> RunHashes(const ExperimentConfig& config) {
+std::map<std::string, ExpectedRun> ExpectedRuns(const ExperimentConfig& config) {
   std::vector<RunSpec> runs = config.Runs();
   // External methods' hashes include their input files; without the files, any hash goes.
   std::set<std::string> unreadable;
   PrepareExternalInputs(&runs, &unreadable);
-  std::map<std::string, std::string> hashes;
+  std::map<std::string, ExpectedRun> expected;
   for (const RunSpec& run : runs) {
     const std::string id = run.RelativeFolder().generic_string();
-    hashes[id] = unreadable.count(id) ? std::string() : run.Hash();
+    expected[id] = {unreadable.count(id) ? std::string() : run.Hash(), CurrentMapperOptions(run)};
   }
-  return hashes;
-}
-
-std::map<std::string, YAML::Node> RunMapperOptions(const ExperimentConfig& config) {
-  std::map<std::string, YAML::Node> options;
-  for (const RunSpec& run : config.Runs()) {
-    options[run.RelativeFolder().generic_string()] = CurrentMapperOptions(run);
-  }
-  return options;
+  return expected;
 }
 
 std::string DescribeLeftOutRuns(const std::vector<std::string>& left_out) {
@@ -42,9 +34,8 @@ std::string DescribeLeftOutRuns(const std::vector<std::string>& left_out) {
 }
 
 ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const TableSpec& spec,
-                                 const std::map<std::string, std::string>* only_runs,
-                                 std::vector<std::string>* left_out,
-                                 const std::map<std::string, YAML::Node>* current_options) {
+                                 const std::map<std::string, ExpectedRun>* only_runs,
+                                 std::vector<std::string>* left_out) {
   const bool per_dataset = spec.rows != "method";
   std::map<std::pair<std::string, std::string>, RunGroup> groups;  // rows: dataset/method
   std::map<std::string, std::vector<DatasetSeedRun>> method_runs;  // rows: method
@@ -60,17 +51,14 @@ ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const
       if (only_runs) {
         const auto expected = only_runs->find(id);
         if (expected == only_runs->end()) continue;  // not in the config's matrix
-        if (!expected->second.empty() && ReadRunHash(folder) != expected->second) {
+        const ExpectedRun& want = expected->second;
+        const bool other_hash = !want.hash.empty() && ReadRunHash(folder) != want.hash;
+        const bool other_defaults =
+            want.mapper_options &&
+            !ChangedMapperOptions(config["method"]["options"], want.mapper_options).empty();
+        if (other_hash || other_defaults) {
           if (left_out) left_out->push_back(id);
           continue;
-        }
-        if (current_options) {
-          const auto now = current_options->find(id);
-          if (now != current_options->end() &&
-              !DescribeChangedMapperOptions(folder, now->second).empty()) {
-            if (left_out) left_out->push_back(id);
-            continue;
-          }
         }
       }
       if (!seen.insert(id).second) continue;  // the same run merged from two shard copies

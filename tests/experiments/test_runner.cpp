@@ -144,7 +144,7 @@ TEST(Runner, TableOfAConfigLeavesOutRunsOfAnotherConfig) {
   ASSERT_TRUE(RunExperiment(before, Quiet(dir / "runs")).failures.empty());
   const ExperimentConfig after =
       LoadExperimentConfig(WriteTinyExperiment(dir, 0.2), MapperNames());  // voxel size changed
-  const auto hashes = RunHashes(after);
+  const auto hashes = ExpectedRuns(after);
   ASSERT_EQ(hashes.size(), 4u);
   std::vector<std::string> left_out;
   const ResultsTable table = CollectResultsTable({dir / "runs"}, after.table, &hashes, &left_out);
@@ -155,7 +155,7 @@ TEST(Runner, TableOfAConfigLeavesOutRunsOfAnotherConfig) {
   ExpectContains(DescribeLeftOutRuns(left_out), "--replace-changed");
   EXPECT_EQ(DescribeLeftOutRuns({}), "");
   // The config they ran with tables all four.
-  const auto hashes_before = RunHashes(before);
+  const auto hashes_before = ExpectedRuns(before);
   left_out.clear();
   EXPECT_EQ(CollectResultsTable({dir / "runs"}, before.table, &hashes_before, &left_out).rows.size(),
             2u);
@@ -194,16 +194,15 @@ TEST(Runner, RunsMadeWithOtherMapperDefaultsCountAsAnotherConfig) {
   EXPECT_EQ(hash, surfel_1->Hash()) << "the config as written is the same";
   ExpectContains(changed, "fusion.max_normal_angle_deg");
   ExpectContains(changed, "→");
-  const auto hashes = RunHashes(config);
-  const auto current = RunMapperOptions(config);
+  auto expected = ExpectedRuns(config);
   std::vector<std::string> left_out;
-  const ResultsTable table =
-      CollectResultsTable({dir / "runs"}, config.table, &hashes, &left_out, &current);
+  const ResultsTable table = CollectResultsTable({dir / "runs"}, config.table, &expected, &left_out);
   EXPECT_EQ(left_out, (std::vector<std::string>{"tiny/room/surfel/1"}));
   ASSERT_EQ(table.rows.size(), 2u);  // surfel keeps seed 2, voxel both
-  // Without the options the table goes by the hash alone, as before.
+  // Without the options to compare the table goes by the hash alone.
+  for (auto& entry : expected) entry.second.mapper_options = YAML::Node();
   left_out.clear();
-  CollectResultsTable({dir / "runs"}, config.table, &hashes, &left_out);
+  CollectResultsTable({dir / "runs"}, config.table, &expected, &left_out);
   EXPECT_TRUE(left_out.empty());
   // The sweep refuses it, naming the option, unless told to replace it.
   ExpectInputError([&] { RunExperiment(config, Quiet(dir / "runs")); },

@@ -109,6 +109,9 @@ struct MethodSpec {
   bool RunsOn(const DatasetSpec& dataset) const;
 };
 
+// Whether a `datasets:` name means `dataset`: its entry's name or its expanded name.
+bool NamesDataset(const std::string& name, const DatasetSpec& dataset);
+
 struct RunSpec {
   std::string experiment;
   DatasetSpec dataset;

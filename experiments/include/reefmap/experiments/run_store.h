@@ -39,10 +39,6 @@ std::vector<std::string> ChangedMapperOptions(const YAML::Node& stored, const YA
 // The run's mapper options resolved with today's defaults (an empty map for an external run).
 YAML::Node CurrentMapperOptions(const RunSpec& run);
 
-// ChangedMapperOptions between the run folder's config.resolved.yaml and `current`, joined with
-// "; " (empty: none, or the folder has no readable resolved config).
-std::string DescribeChangedMapperOptions(const std::filesystem::path& run_folder,
-                                         const YAML::Node& current);
 
 // How long a run took, recorded in its run.json so later sweeps can estimate their cost.
 struct RunTiming {

@@ -115,13 +115,12 @@ void PrepareExternalInputs(std::vector<RunSpec>* runs, std::set<std::string>* un
 // method whose value per seed is the mean over the datasets (AverageSeedsOverDatasets), so its
 // ± is the spread over seeds; methods must cover the same datasets and every seed every dataset
 // (InputError otherwise). Columns: spec.columns, or DefaultTableColumns().
-// With `only_runs` (RunHashes(config): run id "<experiment>/<dataset>/<method>/<seed>" → the
-// hash of its resolved config), runs not in the map are left out (a config's current matrix, not
-// folders of an earlier sweep), and so are runs of a matrix id whose run.json records another
-// hash: an option or a default changed since they ran, and averaging them with current runs
-// would mix two configs in one cell. With `current_options` (RunMapperOptions(config)) a run
-// whose hash matches is left out too when its mapper defaults moved since it ran
-// (DescribeChangedMapperOptions). Their ids go to `left_out` when it is not null.
+// With `only_runs` (ExpectedRuns(config), by run id "<experiment>/<dataset>/<method>/<seed>"),
+// runs not in the map are left out (a config's current matrix, not folders of an earlier
+// sweep), and so are runs of a matrix id that are of another config: their run.json records
+// another hash (an option changed since they ran), or their config.resolved.yaml holds a mapper
+// option that today's defaults resolve differently (ChangedMapperOptions). Averaging them with
+// current runs would mix two configs in one cell. Their ids go to `left_out` when it is not null.
 // Thrown by CollectResultsTable when a method table (rows: method) of a config's matrix lacks
 // some of its runs (another shard, or a failed run): the table waits, nothing is wrong.
 class IncompleteTableError : public InputError {
@@ -129,17 +128,19 @@ class IncompleteTableError : public InputError {
   using InputError::InputError;
 };
 
+// What a config expects of one of its runs.
+struct ExpectedRun {
+  std::string hash;            // of its resolved config; empty: any (an external run's files are missing)
+  YAML::Node mapper_options;   // resolved with today's defaults (CurrentMapperOptions); null: not compared
+};
+
 ResultsTable CollectResultsTable(const std::vector<std::filesystem::path>& run_folders,
                                  const TableSpec& spec = {},
-                                 const std::map<std::string, std::string>* only_runs = nullptr,
-                                 std::vector<std::string>* left_out = nullptr,
-                                 const std::map<std::string, YAML::Node>* current_options = nullptr);
+                                 const std::map<std::string, ExpectedRun>* only_runs = nullptr,
+                                 std::vector<std::string>* left_out = nullptr);
 
-// The ids of `config`'s runs with their resolved-config hashes, for CollectResultsTable.
-std::map<std::string, std::string> RunHashes(const ExperimentConfig& config);
-// The ids of `config`'s runs with their mapper options resolved with today's defaults
-// (CurrentMapperOptions), for CollectResultsTable.
-std::map<std::string, YAML::Node> RunMapperOptions(const ExperimentConfig& config);
+// The ids of `config`'s runs with what each is expected to be, for CollectResultsTable.
+std::map<std::string, ExpectedRun> ExpectedRuns(const ExperimentConfig& config);
 
 // "note: …" lines for runs CollectResultsTable left out as runs of another config (empty: none).
 std::string DescribeLeftOutRuns(const std::vector<std::string>& left_out);
