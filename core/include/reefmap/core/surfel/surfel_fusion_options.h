@@ -48,7 +48,12 @@ struct SurfelFusionOptions {
   float disparity_error_px = 1.0f;      // assumed disparity error, pixels
   float baseline_m = 0.075f;            // sensor baseline, metres (Kinect-like)
   float min_depth_tolerance_m = 0.02f;  // floor of the depth gate, metres
-  float max_normal_angle_deg = 30.0f;   // normal gate: angle between surfel and observation
+  // Normal gate: the largest angle between a surfel's normal and an observation's that still
+  // fuses (the thesis asks only for a "similar" normal). 60 degrees, measured by
+  // experiments/configs/ablation_fusion.yaml: at 30 the normals of superpixels fitted to noisy
+  // depth (Kinect, ZED 2 at reef range) wander past the gate and most surfels are never fused;
+  // 89 gains more on exact poses but fuses drifted views on drifting ones (drift.yaml).
+  float max_normal_angle_deg = 60.0f;
   FusionWeight weight = FusionWeight::kInverseSquareDepth;  // S_w^n of eq. 4.3
   FreeSpacePolicy free_space = FreeSpacePolicy::kRemove;
   // A surfel is a free-space violation when it lies more than this many depth-gate tolerances
