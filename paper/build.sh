@@ -62,23 +62,8 @@ run_config() {
   local name=$1 config=$2 experiment
   experiment=$(experiment_of "$config")
   echo "== $name: $config"
-  # The runs folder belongs to this script: runs of an older config or binary are re-run. One
-  # shard process per job, each one run at a time, so that every run's peak RSS is its own (runs
-  # sharing a process record it as not measured).
-  local i pid pids=() threads=$(( $(nproc) / jobs ))
-  [ "$threads" -ge 1 ] || threads=1
-  for i in $(seq 1 "$jobs"); do
-    "$reefmap" run "$config" --runs "$runs" --shard "$i/$jobs" --threads "$threads" \
-      --replace-changed --quiet > "$gen/run_${name}_$i.log" 2>&1 &
-    pids+=("$!")
-  done
-  for pid in "${pids[@]}"; do
-    if ! wait "$pid"; then
-      cat "$gen/run_${name}"_*.log >&2
-      echo "paper/build.sh: reefmap run $config failed" >&2
-      exit 1
-    fi
-  done
+  # The runs folder belongs to this script: runs of an older config or binary are re-run.
+  bash scripts/run_shards.sh "$reefmap" "$config" "$runs" "$jobs" "$gen/run_$name" --replace-changed
   "$reefmap" table "$runs/$experiment" --config "$config" --format md --out "$gen/table_$name.md"
   "$reefmap" table "$runs/$experiment" --config "$config" --format tex --out "$gen/table_$name.tex"
   "$reefmap" table "$runs/$experiment" --config "$config" --format macros --name "$name" \

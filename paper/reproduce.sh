@@ -68,14 +68,8 @@ if [ "$full" = 1 ]; then
   echo "== Full comparison (comparison.yaml)"
   # One shard process per core, one run and one thread each, as the config's header says: then
   # every run's peak RSS is its own and its frame times have a core to themselves.
-  cores=$(nproc)
-  pids=()
-  for i in $(seq 1 "$cores"); do
-    "$reefmap" run experiments/configs/comparison.yaml --runs "$runs" --shard "$i/$cores" \
-      --threads 1 --quiet > /dev/null &
-    pids+=($!)
-  done
-  for pid in "${pids[@]}"; do wait "$pid"; done
+  bash scripts/run_shards.sh "$reefmap" experiments/configs/comparison.yaml "$runs" "$(nproc)" \
+    "$out/run_comparison"
   "$reefmap" table "$runs/comparison" --config experiments/configs/comparison.yaml --format md \
     | tee "$out/table_comparison.md"
   "$reefmap" table "$runs/comparison" --config experiments/configs/comparison.yaml --format tex \

@@ -100,6 +100,13 @@ add_test(NAME smoke_drift_experiment
 set_tests_properties(smoke_drift_experiment PROPERTIES
   TIMEOUT 900 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
+# scripts/run_shards.sh (the paper's sweeps): every shard runs with the options given, and a
+# failed shard fails the script with its log. A few seconds (no mapping: --dry-run).
+add_test(NAME smoke_run_shards
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/smoke/run_shards_test.sh $<TARGET_FILE:reefmap>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/smoke_run_shards)
+set_tests_properties(smoke_run_shards PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASS: ")
+
 # The installed package (tests/install/consumer_test.sh): `cmake --install` of this build into a
 # fresh prefix, then examples/consumer configured with find_package(reefmap) and this build's
 # compilers, built and run against that prefix alone. About 35 s on 2 cores (the consumer is one

@@ -7,7 +7,7 @@
 # does not move when the defaults do. Poses are ground truth here; drift.yaml measures the same
 # options on drifting odometry (set them in its surfel_options block). The README's "Choosing
 # the surfel defaults" section says what was chosen and why.
-#   for i in 1 2; do ./build/reefmap run experiments/configs/ablation_fusion.yaml --shard $i/2 --threads 1 & done; wait
+#   bash scripts/run_shards.sh ./build/reefmap experiments/configs/ablation_fusion.yaml runs 2 logs/ablation_fusion
 #   ./build/reefmap table runs/ablation_fusion --config experiments/configs/ablation_fusion.yaml
 experiment: ablation_fusion
 definitions:

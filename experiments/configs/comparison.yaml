@@ -8,7 +8,7 @@
 # sweep tables every row over the seeds it finished. Run one shard per core,
 # each one run at a time, so that every run's peak RSS is its own (runs sharing a process with
 # --jobs 2 record it as not measured), and merge with `reefmap table`; a stopped shard resumes:
-#   for i in 1 2; do ./build/reefmap run experiments/configs/comparison.yaml --shard $i/2 --threads 1 & done; wait
+#   bash scripts/run_shards.sh ./build/reefmap experiments/configs/comparison.yaml runs 2 logs/comparison
 #   ./build/reefmap table runs/comparison --config experiments/configs/comparison.yaml
 # The room and the reef get CNN-like label noise (segmentation_noise preset cnn_like: similar
 # classes confused in persisting patches, wandering boundaries, drifting false blobs; per-frame
