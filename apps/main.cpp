@@ -9,7 +9,7 @@
 
 #include "commands/commands.h"
 #include "reefmap/core/status.h"
-#include "reefmap/core/version.h"
+#include "reefmap/experiments/build_info.h"
 #include "reefmap/experiments/interrupt.h"
 #include "reefmap/experiments/limits.h"
 
@@ -27,7 +27,7 @@ void AddLimitOption(CLI::App* cmd, std::vector<std::string>* settings) {
 int main(int argc, char** argv) {
   CLI::App app{"reefmap: GPU-free dense semantic mapping research framework"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", reefmap::kReefmapVersion);
+  app.set_version_flag("--version", reefmap::BuildIdentity());
 
   int exit_code = reefmap::cli::kExitOk;
   reefmap::cli::RegisterInfoCommand(app, &exit_code);

@@ -117,6 +117,7 @@ int RunRun(const RunArgs& a) {
   }
   const std::map<std::string, ExpectedRun> ids = ExpectedRuns(config);
   std::vector<std::string> left_out;
+  std::map<std::string, std::size_t> builds;
   const int status = s.failures.empty() ? kExitOk : kExitInputError;
   if (FindCompleteRuns(options.runs_root / config.experiment).empty()) {
     std::fprintf(stderr, "note: no complete run of %s to tabulate\n", config.experiment.c_str());
@@ -125,7 +126,7 @@ int RunRun(const RunArgs& a) {
   ResultsTable table;
   try {
     table = CollectResultsTable({options.runs_root / config.experiment}, config.table, &ids,
-                                &left_out);
+                                &left_out, &builds);
   } catch (const IncompleteTableError& e) {
     // A method table averages over the whole matrix: one shard, or a run that failed, cannot
     // fill it. The runs themselves are fine; the table waits for the rest. Any other error
@@ -137,6 +138,7 @@ int RunRun(const RunArgs& a) {
     return status;
   }
   std::fputs(DescribeLeftOutRuns(left_out).c_str(), stderr);
+  std::fputs(DescribeBuilds(builds).c_str(), stderr);
   NoteEmptyColumns(table);
   std::cout << RenderTable(table, TableFormatFromName(a.format));
   return status;
@@ -158,10 +160,12 @@ int RunTable(const TableArgs& a) {
   if (name.empty()) name = std::filesystem::path(a.folders.front()).lexically_normal().parent_path().filename().string();
   if (a.missions && !a.config.empty()) throw InputError("--missions takes no --config");
   std::vector<std::string> left_out;
+  std::map<std::string, std::size_t> builds;
   const ResultsTable table =
       a.missions ? CollectMissionTable(folders)
-                 : CollectResultsTable(folders, spec, matrix ? &*matrix : nullptr, &left_out);
+                 : CollectResultsTable(folders, spec, matrix ? &*matrix : nullptr, &left_out, &builds);
   std::fputs(DescribeLeftOutRuns(left_out).c_str(), stderr);
+  std::fputs(DescribeBuilds(builds).c_str(), stderr);
   NoteEmptyColumns(table);
   const std::string text = a.format == "macros" ? RenderLatexMacros(table, name)
                                                 : RenderTable(table, TableFormatFromName(a.format));

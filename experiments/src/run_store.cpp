@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "reefmap/core/status.h"
+#include "reefmap/core/version.h"
 #include "reefmap/datasets/io/yaml_load.h"
+#include "reefmap/experiments/build_info.h"
 #include "reefmap/experiments/mapper_registry.h"
 
 namespace reefmap {
@@ -20,16 +22,26 @@ constexpr const char* kRunFile = "run.json";
 
 }  // namespace
 
-std::string ReadRunHash(const fs::path& folder) {
+namespace {
+
+// run.json's string field `key`; empty when absent, not a string or the file is unreadable.
+std::string ReadRunField(const fs::path& folder, const char* key) {
   std::ifstream in(folder / kRunFile);
   if (!in) return {};
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
-    return j.value("config_hash", std::string());
+    const auto it = j.find(key);
+    return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
   } catch (const nlohmann::json::exception&) {
     return {};
   }
 }
+
+}  // namespace
+
+std::string ReadRunHash(const fs::path& folder) { return ReadRunField(folder, "config_hash"); }
+
+std::string ReadRunCommit(const fs::path& folder) { return ReadRunField(folder, "reefmap_commit"); }
 
 namespace {
 
@@ -111,6 +123,8 @@ void RunStaging::Commit(const RunTiming* timing) {
   nlohmann::json j;
   j["config_hash"] = hash_;
   j["status"] = "complete";
+  j["reefmap_version"] = kReefmapVersion;
+  j["reefmap_commit"] = BuildCommit();
   if (timing != nullptr) {
     j["wall_s"] = timing->wall_s;
     j["threads"] = timing->threads;

@@ -33,9 +33,28 @@ std::string DescribeLeftOutRuns(const std::vector<std::string>& left_out) {
          "; `reefmap run <config> --replace-changed` re-runs them\n";
 }
 
+std::string DescribeBuilds(const std::map<std::string, std::size_t>& builds) {
+  bool modified = false;
+  for (const auto& [commit, count] : builds) {
+    modified = modified || commit.find("+modified") != std::string::npos;
+  }
+  if (builds.size() < 2 && !modified) return {};
+  std::string list;
+  for (const auto& [commit, count] : builds) {
+    list += (list.empty() ? "" : ", ") + (commit.empty() ? std::string("not recorded") : commit) +
+            " (" + std::to_string(count) + ")";
+  }
+  std::string text = "note: the tabled runs come from " + std::to_string(builds.size()) +
+                     (builds.size() == 1 ? " build" : " builds") + ", by commit (runs): " + list;
+  if (modified) text += "; +modified: built with uncommitted changes";
+  if (builds.count("")) text += "; not recorded: made before run.json recorded the build";
+  return text + "\n";
+}
+
 ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const TableSpec& spec,
                                  const std::map<std::string, ExpectedRun>* only_runs,
-                                 std::vector<std::string>* left_out) {
+                                 std::vector<std::string>* left_out,
+                                 std::map<std::string, std::size_t>* builds) {
   const bool per_dataset = spec.rows != "method";
   std::map<std::pair<std::string, std::string>, RunGroup> groups;  // rows: dataset/method
   std::map<std::string, std::vector<DatasetSeedRun>> method_runs;  // rows: method
@@ -62,6 +81,7 @@ ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const
         }
       }
       if (!seen.insert(id).second) continue;  // the same run merged from two shard copies
+      if (builds) ++(*builds)[ReadRunCommit(folder)];
       std::ifstream in(folder / "metrics.json");
       const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       auto metrics = FlattenMetricsJson(text, (folder / "metrics.json").string());

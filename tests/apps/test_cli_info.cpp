@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "reefmap/core/version.h"
 #include "reefmap/datasets/sequence_writer.h"
+#include "reefmap/experiments/build_info.h"
 #include "support/expect_error.h"
 #include "support/sequence_fixtures.h"
 #include "support/temp_dir.h"
@@ -14,6 +16,14 @@ namespace fs = std::filesystem;
 using testing::ExpectContains;
 using testing::RunCli;
 using testing::TempDir;
+
+// `reefmap --version` names the commit the binary was built from, as every run.json records it.
+TEST(CliInfo, VersionNamesTheBuildCommit) {
+  std::string out;
+  ASSERT_EQ(RunCli("--version", &out), 0) << out;
+  ExpectContains(out, kReefmapVersion);
+  ExpectContains(out, std::string("(commit ") + BuildCommit() + ")");
+}
 
 TEST(CliInfo, ReefmapSequence) {
   TempDir dir;

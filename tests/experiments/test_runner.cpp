@@ -1,6 +1,8 @@
 // The experiment runner end to end on a tiny generated room: resume, shards, stale folders.
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <regex>
 #include <set>
@@ -9,6 +11,7 @@
 
 #include "reefmap/eval/report/metrics_report.h"
 #include "reefmap/eval/runtime/runtime_metrics.h"
+#include "reefmap/experiments/build_info.h"
 #include "reefmap/experiments/generate/generator_spec.h"
 #include "reefmap/experiments/mapper_registry.h"
 #include "reefmap/experiments/run_store.h"
@@ -165,6 +168,53 @@ TEST(Runner, TableOfAConfigLeavesOutRunsOfAnotherConfig) {
 
 // The hash covers the config as written; a mapper default that moved since a run is found in
 // its config.resolved.yaml. Simulated here by editing what an older binary would have written.
+// A run's run.json says which build made it, and a table says when its runs come from several
+// builds (or from a build with uncommitted changes), how many each.
+TEST(Runner, RunsRecordTheirBuildAndTablesNameMixedBuilds) {
+  TempDir dir;
+  const ExperimentConfig config = LoadExperimentConfig(WriteTinyExperiment(dir), MapperNames());
+  ASSERT_TRUE(RunExperiment(config, Quiet(dir / "runs")).failures.empty());
+  const std::string commit = BuildCommit();
+  ASSERT_FALSE(commit.empty());
+  for (const fs::path& folder : FindCompleteRuns(dir / "runs")) {
+    EXPECT_EQ(ReadRunCommit(folder), commit) << folder;
+  }
+  std::map<std::string, std::size_t> builds;
+  CollectResultsTable({dir / "runs"}, TableSpec{}, nullptr, nullptr, &builds);
+  EXPECT_EQ(builds, (std::map<std::string, std::size_t>{{commit, 4}}));
+
+  // One run from another commit, one from before run.json recorded the build.
+  const fs::path older = dir / "runs" / "tiny" / "room" / "voxel" / "2";
+  const fs::path oldest = dir / "runs" / "tiny" / "room" / "surfel" / "2";
+  for (const fs::path& f : {older, oldest}) {
+    std::ifstream in(f / "run.json");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string field = "\"reefmap_commit\": \"" + commit + "\"";
+    const std::size_t at = text.find(field);
+    ASSERT_NE(at, std::string::npos) << text;
+    text.replace(at, field.size(),
+                 f == older ? "\"reefmap_commit\": \"0123456789ab\"" : "\"was_commit\": \"\"");
+    WriteTextFile(f / "run.json", text);
+  }
+  EXPECT_EQ(ReadRunCommit(older), "0123456789ab");
+  EXPECT_EQ(ReadRunCommit(oldest), "");
+  EXPECT_EQ(RunExperiment(config, Quiet(dir / "runs")).skipped, 4u)
+      << "the build is provenance, not part of the config: the runs stay complete";
+  builds.clear();
+  const ResultsTable table = CollectResultsTable({dir / "runs"}, TableSpec{}, nullptr, nullptr, &builds);
+  EXPECT_EQ(table.rows.size(), 2u);
+  EXPECT_EQ(builds, (std::map<std::string, std::size_t>{{commit, 2}, {"0123456789ab", 1}, {"", 1}}));
+  const std::string note = DescribeBuilds(builds);
+  ExpectContains(note, "3 builds");
+  ExpectContains(note, "0123456789ab (1)");
+  ExpectContains(note, commit + " (2)");
+  ExpectContains(note, "not recorded (1)");
+
+  EXPECT_EQ(DescribeBuilds({{"0123456789ab", 7}}), "") << "one clean build needs no note";
+  EXPECT_EQ(DescribeBuilds({}), "");
+  ExpectContains(DescribeBuilds({{"0123456789ab+modified", 3}}), "uncommitted changes");
+}
+
 TEST(Runner, RunsMadeWithOtherMapperDefaultsCountAsAnotherConfig) {
   TempDir dir;
   const ExperimentConfig config = LoadExperimentConfig(WriteTinyExperiment(dir), MapperNames());

@@ -11,6 +11,7 @@
 #include "reefmap/datasets/mesh_io/surface_visibility_io.h"
 #include "reefmap/datasets/render/renderer.h"
 #include "reefmap/datasets/sequence_writer.h"
+#include "reefmap/experiments/build_info.h"
 #include "reefmap/experiments/generate/observed_surface.h"
 #include "reefmap/experiments/interrupt.h"
 #include "reefmap/experiments/progress.h"
@@ -100,6 +101,7 @@ GenerateSummary GenerateSequence(const GeneratorSpec& spec, const fs::path& out,
   meta.scene_mesh = kSceneMeshFile;
   meta.provenance = {{"generator", "reefmap generate"},
                      {"reefmap_version", kReefmapVersion},
+                     {"reefmap_commit", BuildCommit()},
                      {"spec", spec.file.string()},
                      {"seed", std::to_string(spec.seed)},
                      {"scene", summary.scene},

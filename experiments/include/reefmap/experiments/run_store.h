@@ -88,6 +88,10 @@ bool ReadRunTiming(const std::filesystem::path& run_folder, RunTiming* timing);
 // file is unreadable.
 std::string ReadRunHash(const std::filesystem::path& run_folder);
 
+// The commit of the build that made a complete run (run.json's reefmap_commit, BuildCommit() of
+// that binary); empty when the run predates the field or the file is unreadable.
+std::string ReadRunCommit(const std::filesystem::path& run_folder);
+
 // Every complete run folder (one holding run.json) below `root`.
 std::vector<std::filesystem::path> FindCompleteRuns(const std::filesystem::path& root);
 

@@ -134,15 +134,23 @@ struct ExpectedRun {
   YAML::Node mapper_options;   // resolved with today's defaults (CurrentMapperOptions); null: not compared
 };
 
+// `builds`, when not null, counts the tabled runs by the build that made them (ReadRunCommit;
+// "" for runs that predate the record).
 ResultsTable CollectResultsTable(const std::vector<std::filesystem::path>& run_folders,
                                  const TableSpec& spec = {},
                                  const std::map<std::string, ExpectedRun>* only_runs = nullptr,
-                                 std::vector<std::string>* left_out = nullptr);
+                                 std::vector<std::string>* left_out = nullptr,
+                                 std::map<std::string, std::size_t>* builds = nullptr);
 
 // The ids of `config`'s runs with what each is expected to be, for CollectResultsTable.
 std::map<std::string, ExpectedRun> ExpectedRuns(const ExperimentConfig& config);
 
 // "note: …" lines for runs CollectResultsTable left out as runs of another config (empty: none).
 std::string DescribeLeftOutRuns(const std::vector<std::string>& left_out);
+
+// A "note: …" line when the tabled runs (CollectResultsTable's `builds`) come from more than one
+// build, or from a build with uncommitted changes: which builds and how many runs each, so that a
+// published table says which code made its numbers (empty otherwise).
+std::string DescribeBuilds(const std::map<std::string, std::size_t>& builds);
 
 }  // namespace reefmap
