@@ -16,11 +16,22 @@ namespace {
 // count is an error. A sequence with fewer than two classes (a label-free recording) is mapped
 // geometry only: the block is still read, so unknown keys stay errors, but nothing of it is
 // used and the resolved block is empty.
+void BindSemantics(FieldBinder& b, SemanticOptions& o) { Bind(b, o); }
+
+// The checks of a resolved block against the sequence's class count (ReadSemantics).
+void CheckClassCount(const SemanticOptions& options, int num_classes, const OptionsSource& source) {
+  if (options.num_classes != num_classes) {
+    throw InputError(source.file.string() + ": " + source.context + "semantics.num_classes is " +
+                     std::to_string(options.num_classes) + " but the sequence has " +
+                     std::to_string(num_classes) + " classes");
+  }
+}
+
 SemanticOptions ReadSemantics(const YAML::Node& block, const OptionsSource& source,
                               const ClassList& classes, YAML::Node* resolved) {
   SemanticOptions options;
   YAML::Node copy = block ? YAML::Clone(block) : YAML::Node(YAML::NodeType::Map);
-  const auto bind = [](FieldBinder& b, SemanticOptions& o) { Bind(b, o); };
+  const auto bind = BindSemantics;
   if (!HasSemanticClasses(classes)) {
     if (copy.IsMap()) copy.remove("class_of_interest");
     ReadOptions(copy, source.file, source.context + "semantics.", &options, bind);
@@ -43,11 +54,7 @@ SemanticOptions ReadSemantics(const YAML::Node& block, const OptionsSource& sour
     copy.remove("class_of_interest");
   }
   *resolved = ReadOptions(copy, source.file, source.context + "semantics.", &options, bind);
-  if (options.num_classes != static_cast<int>(classes.size())) {
-    throw InputError(source.file.string() + ": " + source.context + "semantics.num_classes is " +
-                     std::to_string(options.num_classes) + " but the sequence has " +
-                     std::to_string(classes.size()) + " classes");
-  }
+  CheckClassCount(options, static_cast<int>(classes.size()), source);
   return options;
 }
 
@@ -156,6 +163,25 @@ YAML::Node ResolveMapperOptions(const std::string& name, const YAML::Node& optio
   }
 #endif
   throw InputError(fallback_where + ": " + source.context + "mapper: unknown mapper '" + name + "'");
+}
+
+YAML::Node ResolveSemanticOptions(const YAML::Node& semantics, const YAML::Node& made_with,
+                                  const OptionsSource& source) {
+  if (!made_with || !made_with.IsMap() || !made_with["num_classes"]) return YAML::Node();
+  SemanticOptions options;
+  options.num_classes = made_with["num_classes"].as<int>();
+  YAML::Node copy = semantics ? YAML::Clone(semantics) : YAML::Node(YAML::NodeType::Map);
+  if (copy.IsMap() && copy["class_of_interest"]) {
+    // The name resolved against the sequence's classes when the run was made; the name is in
+    // the config as written (the run's hash), so its indices are the run's.
+    options.binary_class_index = made_with["binary_class_index"].as<int>();
+    options.binary_rest_index = made_with["binary_rest_index"].as<int>();
+    copy.remove("class_of_interest");
+  }
+  YAML::Node resolved = ReadOptions(copy, source.file, source.context + "semantics.", &options,
+                                    BindSemantics);
+  CheckClassCount(options, made_with["num_classes"].as<int>(), source);
+  return resolved;
 }
 
 const std::vector<MapperEntry>& MapperCatalog() {

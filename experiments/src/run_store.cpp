@@ -61,17 +61,17 @@ void CollectChanged(const YAML::Node& stored, const YAML::Node& current, const s
   }
 }
 
-// ChangedMapperOptions between the run folder's config.resolved.yaml and `current`, joined with
+// ChangedDefaults between the run folder's config.resolved.yaml and `current`, joined with
 // "; " (empty: none, or the folder has no readable resolved config: the hash decides alone).
-std::string DescribeChangedMapperOptions(const fs::path& run_folder, const YAML::Node& current) {
+std::string DescribeChangedDefaults(const fs::path& run_folder, const CurrentDefaults& current) {
   YAML::Node stored;
   try {
-    stored = LoadRunConfig(run_folder)["method"]["options"];
+    stored = LoadRunConfig(run_folder)["method"];
   } catch (const std::exception&) {
     return {};
   }
   std::string text;
-  for (const std::string& c : ChangedMapperOptions(stored, current)) {
+  for (const std::string& c : ChangedDefaults(stored, current)) {
     text += (text.empty() ? "" : "; ") + c;
   }
   return text;
@@ -86,10 +86,51 @@ std::vector<std::string> ChangedMapperOptions(const YAML::Node& stored, const YA
   return out;
 }
 
+namespace {
+
+OptionsSource SourceOf(const RunSpec& run) {
+  return {run.dataset.generate, "methods[" + run.method.name + "]."};
+}
+
+}  // namespace
+
 YAML::Node CurrentMapperOptions(const RunSpec& run) {
   if (run.method.external.enabled()) return YAML::Node(YAML::NodeType::Map);
-  const OptionsSource source{run.dataset.generate, "methods[" + run.method.name + "]."};
-  return ResolveMapperOptions(run.method.mapper, run.method.options, source, run.method.source_where);
+  return ResolveMapperOptions(run.method.mapper, run.method.options, SourceOf(run),
+                              run.method.source_where);
+}
+
+CurrentDefaults CurrentDefaultsOf(const RunSpec& run) {
+  CurrentDefaults current;
+  current.external = run.method.external.enabled();
+  current.semantics = run.method.semantics;
+  current.source = SourceOf(run);
+  try {
+    current.mapper_options = CurrentMapperOptions(run);
+  } catch (const InputError&) {
+    // Options today's mapper rejects: preflight reports them; the hash decides.
+  }
+  return current;
+}
+
+std::vector<std::string> ChangedDefaults(const YAML::Node& stored_method, const CurrentDefaults& current) {
+  std::vector<std::string> out;
+  if (current.external || !stored_method.IsMap()) return out;
+  if (current.mapper_options) out = ChangedMapperOptions(stored_method["options"], current.mapper_options);
+  YAML::Node semantics;
+  try {
+    semantics = ResolveSemanticOptions(current.semantics, stored_method["semantics"], current.source);
+  } catch (const InputError&) {
+    return out;
+  } catch (const YAML::Exception&) {
+    return out;  // a stored block this code cannot read (hand-edited): the hash decides
+  }
+  if (semantics) {
+    for (const std::string& c : ChangedMapperOptions(stored_method["semantics"], semantics)) {
+      out.push_back("semantics." + c);
+    }
+  }
+  return out;
 }
 
 RunState InspectRun(const fs::path& root, const RunSpec& run, std::string* hash_on_disk,
@@ -99,13 +140,7 @@ RunState InspectRun(const fs::path& root, const RunSpec& run, std::string* hash_
   const std::string hash = ReadRunHash(folder);
   if (hash_on_disk != nullptr) *hash_on_disk = hash;
   if (hash != run.Hash()) return RunState::kDifferentConfig;
-  YAML::Node current;
-  try {
-    current = CurrentMapperOptions(run);
-  } catch (const InputError&) {
-    return RunState::kComplete;  // options today's mapper rejects: preflight reports them; the hash decides
-  }
-  const std::string changed = DescribeChangedMapperOptions(folder, current);
+  const std::string changed = DescribeChangedDefaults(folder, CurrentDefaultsOf(run));
   if (changed_options != nullptr) *changed_options = changed;
   return changed.empty() ? RunState::kComplete : RunState::kDifferentConfig;
 }

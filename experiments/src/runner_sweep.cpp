@@ -244,7 +244,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& config, const RunnerOptions&
           const std::string what =
               changed.empty() ? "of a different config (hash " + on_disk + ", this config " +
                                     run.Hash() + ")"
-                              : "made with other mapper defaults (" + changed + ")";
+                              : "made with other defaults (" + changed + ")";
           throw InputError((options.runs_root / run.RelativeFolder()).string() +
                            ": holds a complete run " + what +
                            "; use --replace-changed to re-run it, or another runs folder");

@@ -21,7 +21,7 @@ std::map<std::string, ExpectedRun> ExpectedRuns(const ExperimentConfig& config) 
   std::map<std::string, ExpectedRun> expected;
   for (const RunSpec& run : runs) {
     const std::string id = run.RelativeFolder().generic_string();
-    expected[id] = {unreadable.count(id) ? std::string() : run.Hash(), CurrentMapperOptions(run)};
+    expected[id] = {unreadable.count(id) ? std::string() : run.Hash(), CurrentDefaultsOf(run)};
   }
   return expected;
 }
@@ -29,7 +29,7 @@ std::map<std::string, ExpectedRun> ExpectedRuns(const ExperimentConfig& config) 
 std::string DescribeLeftOutRuns(const std::vector<std::string>& left_out) {
   if (left_out.empty()) return {};
   return "note: left out " + std::to_string(left_out.size()) + " complete run(s) of another " +
-         "config (an option, or a mapper default, changed since they ran), e.g. " + left_out.front() +
+         "config (an option, or a mapper or semantics default, changed since they ran), e.g. " + left_out.front() +
          "; `reefmap run <config> --replace-changed` re-runs them\n";
 }
 
@@ -72,9 +72,7 @@ ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const
         if (expected == only_runs->end()) continue;  // not in the config's matrix
         const ExpectedRun& want = expected->second;
         const bool other_hash = !want.hash.empty() && ReadRunHash(folder) != want.hash;
-        const bool other_defaults =
-            want.mapper_options &&
-            !ChangedMapperOptions(config["method"]["options"], want.mapper_options).empty();
+        const bool other_defaults = !ChangedDefaults(config["method"], want.defaults).empty();
         if (other_hash || other_defaults) {
           if (left_out) left_out->push_back(id);
           continue;

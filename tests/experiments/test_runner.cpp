@@ -250,18 +250,66 @@ TEST(Runner, RunsMadeWithOtherMapperDefaultsCountAsAnotherConfig) {
   EXPECT_EQ(left_out, (std::vector<std::string>{"tiny/room/surfel/1"}));
   ASSERT_EQ(table.rows.size(), 2u);  // surfel keeps seed 2, voxel both
   // Without the options to compare the table goes by the hash alone.
-  for (auto& entry : expected) entry.second.mapper_options = YAML::Node();
+  for (auto& entry : expected) entry.second.defaults.mapper_options = YAML::Node();
   left_out.clear();
   CollectResultsTable({dir / "runs"}, config.table, &expected, &left_out);
   EXPECT_TRUE(left_out.empty());
   // The sweep refuses it, naming the option, unless told to replace it.
   ExpectInputError([&] { RunExperiment(config, Quiet(dir / "runs")); },
-                   {"made with other mapper defaults", "fusion.max_normal_angle_deg",
+                   {"made with other defaults", "fusion.max_normal_angle_deg",
                     "--replace-changed"});
   RunnerOptions replace = Quiet(dir / "runs");
   replace.replace_changed = true;
   EXPECT_EQ(RunExperiment(config, replace).completed, 1u);
   EXPECT_EQ(InspectRun(dir / "runs", *surfel_1), RunState::kComplete);
+}
+
+// The same for the semantics block, resolved for the classes the run had: a binary model's
+// class_of_interest (a name, resolved against the sequence's classes) is no difference, a
+// semantics default that moved is.
+TEST(Runner, RunsMadeWithOtherSemanticsDefaultsCountAsAnotherConfig) {
+  TempDir dir;
+  WriteTinyRoom(dir / "room.yaml", 4, 0.2);
+  WriteTextFile(dir / "exp.yaml", R"(
+experiment: tiny_semantics
+datasets:
+  - {name: room, generate: room.yaml}
+methods:
+  - name: binary
+    mapper: voxel
+    options: {voxel_size_m: 0.1, truncation_distance_m: 0.3}
+    semantics: {model: binary_logodds, class_of_interest: blue_object}
+seeds: [1]
+metrics: [runtime]
+)");
+  const ExperimentConfig config = LoadExperimentConfig(dir / "exp.yaml", MapperNames());
+  ASSERT_TRUE(RunExperiment(config, Quiet(dir / "runs")).failures.empty());
+  const RunSpec run = config.Runs().front();
+  const fs::path file = dir / "runs" / run.RelativeFolder() / "config.resolved.yaml";
+  YAML::Node stored = YAML::LoadFile(file.string());
+  ASSERT_EQ(stored["method"]["semantics"]["model"].as<std::string>(), "binary_logodds");
+  const int index = stored["method"]["semantics"]["binary_class_index"].as<int>();
+  ASSERT_GT(index, 0) << "blue_object is not class 0 of the room";
+  EXPECT_EQ(InspectRun(dir / "runs", run), RunState::kComplete);
+  EXPECT_TRUE(ChangedDefaults(stored["method"], CurrentDefaultsOf(run)).empty());
+
+  const double p_hit = stored["method"]["semantics"]["p_hit"].as<double>();
+  stored["method"]["semantics"]["p_hit"] = p_hit - 0.1;
+  WriteTextFile(file, YAML::Dump(stored) + "\n");
+  std::string changed;
+  EXPECT_EQ(InspectRun(dir / "runs", run, nullptr, &changed), RunState::kDifferentConfig);
+  ExpectContains(changed, "semantics.p_hit");
+  ExpectInputError([&] { RunExperiment(config, Quiet(dir / "runs")); },
+                   {"made with other defaults", "semantics.p_hit", "--replace-changed"});
+  auto expected = ExpectedRuns(config);
+  std::vector<std::string> left_out;
+  CollectResultsTable({dir / "runs"}, config.table, &expected, &left_out);
+  EXPECT_EQ(left_out.size(), 1u);
+
+  // A run without classes resolved no semantics: nothing to compare.
+  stored["method"]["semantics"] = YAML::Node(YAML::NodeType::Map);
+  WriteTextFile(file, YAML::Dump(stored) + "\n");
+  EXPECT_EQ(InspectRun(dir / "runs", run), RunState::kComplete);
 }
 
 TEST(Runner, ChangedMapperOptionsComparesTheLeavesBothSidesHave) {

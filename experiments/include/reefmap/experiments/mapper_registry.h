@@ -68,4 +68,12 @@ CreatedMapper CreateMapper(const std::string& name, const YAML::Node& options,
 YAML::Node ResolveMapperOptions(const std::string& name, const YAML::Node& options,
                                 const OptionsSource& source, const std::string& fallback_where);
 
+// A semantics block resolved with today's defaults for the classes a run was made with, as its
+// resolved semantics `made_with` records them (num_classes, and the binary class indices its
+// class_of_interest named): the block CreateMapper would resolve for that run's sequence today.
+// Null when `made_with` has no num_classes (a run without classes). Throws InputError as
+// CreateMapper does.
+YAML::Node ResolveSemanticOptions(const YAML::Node& semantics, const YAML::Node& made_with,
+                                  const OptionsSource& source);
+
 }  // namespace reefmap

@@ -13,6 +13,7 @@
 #include "reefmap/datasets/io/file_lock.h"
 #include "reefmap/datasets/io/staged_folder.h"
 #include "reefmap/experiments/experiment_config.h"
+#include "reefmap/experiments/mapper_registry.h"
 
 namespace reefmap {
 
@@ -38,6 +39,23 @@ std::vector<std::string> ChangedMapperOptions(const YAML::Node& stored, const YA
 
 // The run's mapper options resolved with today's defaults (an empty map for an external run).
 YAML::Node CurrentMapperOptions(const RunSpec& run);
+
+// What a run of `run`'s method would resolve today, to compare with what a stored run resolved.
+struct CurrentDefaults {
+  YAML::Node mapper_options;  // CurrentMapperOptions; null: not compared
+  YAML::Node semantics;       // the method's semantics block as written
+  OptionsSource source;       // for ResolveSemanticOptions' messages
+  bool external = false;      // an external method: nothing is resolved
+};
+CurrentDefaults CurrentDefaultsOf(const RunSpec& run);
+
+// The options of a run's stored method block (config.resolved.yaml's `method`) that today's
+// defaults resolve differently (ChangedMapperOptions): its mapper options against
+// `current.mapper_options`, and its semantics against the method's block resolved today for the
+// classes the run had (ResolveSemanticOptions), those prefixed "semantics.". A semantics block
+// today's code rejects is not compared (preflight reports it); nor is one of a run without
+// classes.
+std::vector<std::string> ChangedDefaults(const YAML::Node& stored_method, const CurrentDefaults& current);
 
 
 // How long a run took, recorded in its run.json so later sweeps can estimate their cost.

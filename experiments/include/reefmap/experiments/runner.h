@@ -119,7 +119,7 @@ void PrepareExternalInputs(std::vector<RunSpec>* runs, std::set<std::string>* un
 // runs not in the map are left out (a config's current matrix, not folders of an earlier
 // sweep), and so are runs of a matrix id that are of another config: their run.json records
 // another hash (an option changed since they ran), or their config.resolved.yaml holds a mapper
-// option that today's defaults resolve differently (ChangedMapperOptions). Averaging them with
+// or semantics option that today's defaults resolve differently (ChangedDefaults). Averaging them with
 // current runs would mix two configs in one cell. Their ids go to `left_out` when it is not null.
 // Thrown by CollectResultsTable when a method table (rows: method) of a config's matrix lacks
 // some of its runs (another shard, or a failed run): the table waits, nothing is wrong.
@@ -130,8 +130,8 @@ class IncompleteTableError : public InputError {
 
 // What a config expects of one of its runs.
 struct ExpectedRun {
-  std::string hash;            // of its resolved config; empty: any (an external run's files are missing)
-  YAML::Node mapper_options;   // resolved with today's defaults (CurrentMapperOptions); null: not compared
+  std::string hash;          // of its resolved config; empty: any (an external run's files are missing)
+  CurrentDefaults defaults;  // what its options resolve to today (ChangedDefaults)
 };
 
 // `builds`, when not null, counts the tabled runs by the build that made them (ReadRunCommit;
