@@ -36,10 +36,10 @@ TEST(MetricColumns, TableFromMetricsJsonOfSeveralRuns) {
       {"method"}, columns,
       {{{"surfel"}, {run(0.010, 20.0), run(0.012, 22.0)}}, {{"voxel"}, {no_geometry}}});
   EXPECT_EQ(RenderTable(table, TableFormat::kMarkdown),
-            "| method | accuracy [cm] ↓ | fps [Hz] ↑ |\n"
-            "|---|---:|---:|\n"
-            "| surfel | 1.10 ± 0.14 | 21.0 ± 1.4 |\n"
-            "| voxel | – | **30.0** |\n");
+            "| method | accuracy [cm] ↓ | fps [Hz] ↑ | seeds |\n"
+            "|---|---:|---:|---:|\n"
+            "| surfel | 1.10 ± 0.14 | 21.0 ± 1.4 | 2 |\n"
+            "| voxel | – | **30.0** | 1 |\n");
 }
 
 // The standard "fusion gain" column: metrics.json /fusion/gain, the difference of the two mIoUs

@@ -23,13 +23,15 @@ ResultsTable SmallTable() {
   return table;
 }
 
+// The rows average different numbers of seeds (2, 3 and 1 values at most), so each ends with
+// its count; BestIsBoldPerDatasetGroupNotAcrossDatasets has none, all rows having one seed.
 TEST(ResultsTable, MarkdownBoldsTheBestMeanPerColumn) {
   const std::string expected =
-      "| dataset | method | accuracy [cm] ↓ | completeness [%] ↑ |\n"
-      "|---|---|---:|---:|\n"
-      "| room | surfel | **1.10 ± 0.14** | 91.0 ± 1.4 |\n"
-      "| room | octomap | 2.00 | **96.0 ± 1.0** |\n"
-      "| room | voxel_5cm | – | 80.0 |\n";
+      "| dataset | method | accuracy [cm] ↓ | completeness [%] ↑ | seeds |\n"
+      "|---|---|---:|---:|---:|\n"
+      "| room | surfel | **1.10 ± 0.14** | 91.0 ± 1.4 | 2 |\n"
+      "| room | octomap | 2.00 | **96.0 ± 1.0** | 3 |\n"
+      "| room | voxel_5cm | – | 80.0 | 1 |\n";
   EXPECT_EQ(RenderTable(SmallTable(), TableFormat::kMarkdown), expected);
 }
 
@@ -61,13 +63,13 @@ TEST(ResultsTable, BestIsBoldPerDatasetGroupNotAcrossDatasets) {
 
 TEST(ResultsTable, LatexUsesBooktabsAndEscapes) {
   const std::string expected =
-      "\\begin{tabular}{llrr}\n"
+      "\\begin{tabular}{llrrr}\n"
       "\\toprule\n"
-      "dataset & method & accuracy [cm] $\\downarrow$ & completeness [\\%] $\\uparrow$ \\\\\n"
+      "dataset & method & accuracy [cm] $\\downarrow$ & completeness [\\%] $\\uparrow$ & seeds \\\\\n"
       "\\midrule\n"
-      "room & surfel & \\textbf{1.10 $\\pm$ 0.14} & 91.0 $\\pm$ 1.4 \\\\\n"
-      "room & octomap & 2.00 & \\textbf{96.0 $\\pm$ 1.0} \\\\\n"
-      "room & voxel\\_5cm & -- & 80.0 \\\\\n"
+      "room & surfel & \\textbf{1.10 $\\pm$ 0.14} & 91.0 $\\pm$ 1.4 & 2 \\\\\n"
+      "room & octomap & 2.00 & \\textbf{96.0 $\\pm$ 1.0} & 3 \\\\\n"
+      "room & voxel\\_5cm & -- & 80.0 & 1 \\\\\n"
       "\\bottomrule\n"
       "\\end{tabular}\n";
   EXPECT_EQ(RenderTable(SmallTable(), TableFormat::kLatex), expected);

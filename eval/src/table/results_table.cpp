@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -99,6 +100,20 @@ struct Markup {
   std::string plus_minus, missing, bold_open, bold_close;
 };
 
+// The seeds each row averages (its most values in any column), when the rows differ in it (a
+// sweep stopped part way): Markdown and LaTeX then end every row with them, as a "seeds" column.
+// Empty when every row has the same count.
+std::vector<std::size_t> MixedSeedCounts(const ResultsTable& table) {
+  std::vector<std::size_t> counts;
+  for (const TableRow& row : table.rows) {
+    std::size_t n = 0;
+    for (const std::vector<double>& values : row.values) n = std::max(n, SummariseOverSeeds(values).count);
+    counts.push_back(n);
+  }
+  const bool mixed = std::adjacent_find(counts.begin(), counts.end(), std::not_equal_to<>()) != counts.end();
+  return mixed ? counts : std::vector<std::size_t>();
+}
+
 // "mean ± std" of row r, column c, bold when it is its group's best.
 std::string FormatCell(const ResultsTable& table, std::size_t r, std::size_t c,
                        const std::vector<std::vector<bool>>& bold, const Markup& markup) {
@@ -148,6 +163,7 @@ std::string EscapeCsv(const std::string& text) {
 
 std::string RenderMarkdown(const ResultsTable& table) {
   const auto bold = BoldCells(table);
+  const std::vector<std::size_t> seeds = MixedSeedCounts(table);
   const Markup markup{" ± ", "–", "**", "**"};
   std::ostringstream out;
   out << '|';
@@ -156,9 +172,11 @@ std::string RenderMarkdown(const ResultsTable& table) {
     out << ' ' << EscapeMarkdown(Header(column))
         << (column.direction == MetricDirection::kLowerIsBetter ? " ↓" : " ↑") << " |";
   }
+  if (!seeds.empty()) out << " seeds |";
   out << "\n|";
   for (std::size_t k = 0; k < table.key_headers.size(); ++k) out << "---|";
   for (std::size_t c = 0; c < table.columns.size(); ++c) out << "---:|";
+  if (!seeds.empty()) out << "---:|";
   out << '\n';
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     out << '|';
@@ -166,6 +184,7 @@ std::string RenderMarkdown(const ResultsTable& table) {
     for (std::size_t c = 0; c < table.columns.size(); ++c) {
       out << ' ' << FormatCell(table, r, c, bold, markup) << " |";
     }
+    if (!seeds.empty()) out << ' ' << seeds[r] << " |";
     out << '\n';
   }
   return out.str();
@@ -174,10 +193,11 @@ std::string RenderMarkdown(const ResultsTable& table) {
 std::string RenderLatex(const ResultsTable& table) {
   const auto bold = BoldCells(table);
   const std::vector<std::size_t> group = RowGroups(table);
+  const std::vector<std::size_t> seeds = MixedSeedCounts(table);
   const Markup markup{" $\\pm$ ", "--", "\\textbf{", "}"};
   std::ostringstream out;
   out << "\\begin{tabular}{" << std::string(table.key_headers.size(), 'l')
-      << std::string(table.columns.size(), 'r') << "}\n\\toprule\n";
+      << std::string(table.columns.size() + (seeds.empty() ? 0 : 1), 'r') << "}\n\\toprule\n";
   std::vector<std::string> cells;
   for (const std::string& key : table.key_headers) cells.push_back(EscapeLatex(key));
   for (const TableColumn& column : table.columns) {
@@ -185,6 +205,7 @@ std::string RenderLatex(const ResultsTable& table) {
                     (column.direction == MetricDirection::kLowerIsBetter ? " $\\downarrow$"
                                                                          : " $\\uparrow$"));
   }
+  if (!seeds.empty()) cells.push_back("seeds");
   const auto emit_row = [&out](const std::vector<std::string>& row) {
     for (std::size_t i = 0; i < row.size(); ++i) out << (i ? " & " : "") << row[i];
     out << " \\\\\n";
@@ -205,6 +226,7 @@ std::string RenderLatex(const ResultsTable& table) {
     for (std::size_t c = 0; c < table.columns.size(); ++c) {
       cells.push_back(FormatCell(table, r, c, bold, markup));
     }
+    if (!seeds.empty()) cells.push_back(std::to_string(seeds[r]));
     emit_row(cells);
   }
   out << "\\bottomrule\n\\end{tabular}\n";

@@ -43,7 +43,9 @@ struct ResultsTable {
 // group's keys (e.g. the dataset) on its first row only. Markdown and LaTeX print "mean ± std" (just the mean for one seed, a dash
 // for none) rounded to the column's decimals; the best rounded mean of a column within a row
 // group (group_key_count) is bold in every row of the group that reaches it, when at least two
-// rows of the group have a value. CSV prints per metric the
+// rows of the group have a value. When the rows average different numbers of seeds (a sweep
+// stopped part way), Markdown and LaTeX end each row with a "seeds" column: its most values in
+// any column. CSV prints per metric the
 // columns "<name> [unit] mean", "… std" and "… n" at full precision, without markup.
 // Throws InputError when the table is invalid.
 std::string RenderTable(const ResultsTable& table, TableFormat format);
