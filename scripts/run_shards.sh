@@ -24,6 +24,9 @@ threads=$(( $(nproc) / shards ))
 
 mkdir -p "$(dirname "$log_prefix")"
 pids=()
+# Stopped itself (Ctrl-C, a job's time limit), the script stops its shards and waits for them:
+# each removes its run in progress and keeps its complete runs, so rerunning resumes.
+trap 'kill -INT "${pids[@]}" 2>/dev/null; wait; echo "run_shards.sh: stopped" >&2; exit 130' INT TERM
 for i in $(seq 1 "$shards"); do
   "$reefmap" run "$config" --runs "$runs" --shard "$i/$shards" --threads "$threads" --quiet "$@" \
     > "${log_prefix}_$i.log" 2>&1 &
@@ -34,7 +37,7 @@ for pid in "${pids[@]}"; do
   wait "$pid" || failed=1
 done
 if [ "$failed" = 1 ]; then
-  cat "${log_prefix}"_*.log >&2
+  for i in $(seq 1 "$shards"); do cat "${log_prefix}_$i.log" >&2; done
   echo "run_shards.sh: reefmap run $config failed" >&2
   exit 1
 fi

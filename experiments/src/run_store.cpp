@@ -47,7 +47,8 @@ namespace {
 
 void CollectChanged(const YAML::Node& stored, const YAML::Node& current, const std::string& prefix,
                     std::vector<std::string>* out) {
-  if (!stored.IsMap() || !current.IsMap()) return;
+  // A key a stored file lacks reads as an invalid node from a const parent: nothing to compare.
+  if (!stored || !current || !stored.IsMap() || !current.IsMap()) return;
   for (const auto& entry : stored) {
     const std::string key = entry.first.as<std::string>();
     const YAML::Node now = current[key];
@@ -115,7 +116,7 @@ CurrentDefaults CurrentDefaultsOf(const RunSpec& run) {
 
 std::vector<std::string> ChangedDefaults(const YAML::Node& stored_method, const CurrentDefaults& current) {
   std::vector<std::string> out;
-  if (current.external || !stored_method.IsMap()) return out;
+  if (current.external || !stored_method || !stored_method.IsMap()) return out;
   if (current.mapper_options) out = ChangedMapperOptions(stored_method["options"], current.mapper_options);
   YAML::Node semantics;
   try {

@@ -48,6 +48,7 @@ std::string DescribeBuilds(const std::map<std::string, std::size_t>& builds) {
                      (builds.size() == 1 ? " build" : " builds") + ", by commit (runs): " + list;
   if (modified) text += "; +modified: built with uncommitted changes";
   if (builds.count("")) text += "; not recorded: made before run.json recorded the build";
+  if (builds.count("unknown")) text += "; unknown: built outside a git checkout or without git";
   return text + "\n";
 }
 
@@ -72,7 +73,8 @@ ResultsTable CollectResultsTable(const std::vector<fs::path>& run_folders, const
         if (expected == only_runs->end()) continue;  // not in the config's matrix
         const ExpectedRun& want = expected->second;
         const bool other_hash = !want.hash.empty() && ReadRunHash(folder) != want.hash;
-        const bool other_defaults = !ChangedDefaults(config["method"], want.defaults).empty();
+        const bool other_defaults =
+            !other_hash && !ChangedDefaults(config["method"], want.defaults).empty();
         if (other_hash || other_defaults) {
           if (left_out) left_out->push_back(id);
           continue;

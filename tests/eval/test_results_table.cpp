@@ -54,6 +54,10 @@ TEST(ResultsTable, BestIsBoldPerDatasetGroupNotAcrossDatasets) {
             "| reef | surfel | 4.0 |\n"
             "| reef | octomap | **3.0** |\n"
             "| flat | surfel | 5.0 |\n");
+  // A row without any value (all dashes) does not make the counts mixed.
+  table.rows.push_back({{"flat", "voxel"}, {{kNaN}}});
+  EXPECT_EQ(RenderTable(table, TableFormat::kMarkdown).find("seeds"), std::string::npos);
+  table.rows.pop_back();
   // One group over the whole table: only the overall best.
   table.group_key_count = 0;
   const std::string whole = RenderTable(table, TableFormat::kMarkdown);

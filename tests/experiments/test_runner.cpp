@@ -166,8 +166,6 @@ TEST(Runner, TableOfAConfigLeavesOutRunsOfAnotherConfig) {
   EXPECT_EQ(CollectResultsTable({dir / "runs"}).rows.size(), 2u);
 }
 
-// The hash covers the config as written; a mapper default that moved since a run is found in
-// its config.resolved.yaml. Simulated here by editing what an older binary would have written.
 // A run's run.json says which build made it, and a table says when its runs come from several
 // builds (or from a build with uncommitted changes), how many each.
 TEST(Runner, RunsRecordTheirBuildAndTablesNameMixedBuilds) {
@@ -215,6 +213,8 @@ TEST(Runner, RunsRecordTheirBuildAndTablesNameMixedBuilds) {
   ExpectContains(DescribeBuilds({{"0123456789ab+modified", 3}}), "uncommitted changes");
 }
 
+// The hash covers the config as written; a mapper default that moved since a run is found in
+// its config.resolved.yaml. Simulated here by editing what an older binary would have written.
 TEST(Runner, RunsMadeWithOtherMapperDefaultsCountAsAnotherConfig) {
   TempDir dir;
   const ExperimentConfig config = LoadExperimentConfig(WriteTinyExperiment(dir), MapperNames());
@@ -289,7 +289,9 @@ metrics: [runtime]
   YAML::Node stored = YAML::LoadFile(file.string());
   ASSERT_EQ(stored["method"]["semantics"]["model"].as<std::string>(), "binary_logodds");
   const int index = stored["method"]["semantics"]["binary_class_index"].as<int>();
-  ASSERT_GT(index, 0) << "blue_object is not class 0 of the room";
+  // Neither index is the default (1 and 0), so ignoring what the run resolved would show.
+  ASSERT_NE(index, 1) << "blue_object is class 1 of the room";
+  ASSERT_NE(index, 0);
   EXPECT_EQ(InspectRun(dir / "runs", run), RunState::kComplete);
   EXPECT_TRUE(ChangedDefaults(stored["method"], CurrentDefaultsOf(run)).empty());
 
@@ -310,6 +312,15 @@ metrics: [runtime]
   stored["method"]["semantics"] = YAML::Node(YAML::NodeType::Map);
   WriteTextFile(file, YAML::Dump(stored) + "\n");
   EXPECT_EQ(InspectRun(dir / "runs", run), RunState::kComplete);
+
+  // A hand-edited file without the blocks: nothing to compare, and no error from the table.
+  stored["method"].remove("options");
+  stored["method"].remove("semantics");
+  WriteTextFile(file, YAML::Dump(stored) + "\n");
+  EXPECT_EQ(InspectRun(dir / "runs", run), RunState::kComplete);
+  left_out.clear();
+  EXPECT_EQ(CollectResultsTable({dir / "runs"}, config.table, &expected, &left_out).rows.size(), 1u);
+  EXPECT_TRUE(left_out.empty());
 }
 
 TEST(Runner, ChangedMapperOptionsComparesTheLeavesBothSidesHave) {

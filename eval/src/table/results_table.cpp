@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <limits>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "reefmap/datasets/io/tum_files.h"
@@ -102,16 +102,18 @@ struct Markup {
 
 // The seeds each row averages (its most values in any column), when the rows differ in it (a
 // sweep stopped part way): Markdown and LaTeX then end every row with them, as a "seeds" column.
-// Empty when every row has the same count.
+// Empty when every row with a value has the same count (a row without any, all dashes, says
+// so itself).
 std::vector<std::size_t> MixedSeedCounts(const ResultsTable& table) {
   std::vector<std::size_t> counts;
+  std::set<std::size_t> distinct;
   for (const TableRow& row : table.rows) {
     std::size_t n = 0;
     for (const std::vector<double>& values : row.values) n = std::max(n, SummariseOverSeeds(values).count);
     counts.push_back(n);
+    if (n > 0) distinct.insert(n);
   }
-  const bool mixed = std::adjacent_find(counts.begin(), counts.end(), std::not_equal_to<>()) != counts.end();
-  return mixed ? counts : std::vector<std::size_t>();
+  return distinct.size() > 1 ? counts : std::vector<std::size_t>();
 }
 
 // "mean ± std" of row r, column c, bold when it is its group's best.

@@ -72,7 +72,8 @@ YAML::Node ResolveMapperOptions(const std::string& name, const YAML::Node& optio
 // resolved semantics `made_with` records them (num_classes, and the binary class indices its
 // class_of_interest named): the block CreateMapper would resolve for that run's sequence today.
 // Null when `made_with` has no num_classes (a run without classes). Throws InputError as
-// CreateMapper does.
+// CreateMapper does, and YAML::Exception when `made_with` holds a value of the wrong type (a
+// hand-edited file).
 YAML::Node ResolveSemanticOptions(const YAML::Node& semantics, const YAML::Node& made_with,
                                   const OptionsSource& source);
 
