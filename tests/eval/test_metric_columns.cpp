@@ -42,6 +42,26 @@ TEST(MetricColumns, TableFromMetricsJsonOfSeveralRuns) {
             "| voxel | – | **30.0** | 1 |\n");
 }
 
+// The time columns are the mean per-frame times (the total over the frames), not the median:
+// with a bimodal per-frame cost the median is one mode's.
+TEST(MetricColumns, FrameTimeColumnsAreTheMeanPerFrame) {
+  MetricsReport report;
+  RuntimeResult runtime;
+  runtime.frame_ms = ComputeDistributionStats({1.0, 1.0, 1.0, 9.0, 9.0});
+  runtime.frame_cpu_ms = ComputeDistributionStats({2.0, 2.0, 2.0, 12.0, 12.0});
+  report.runtime = runtime;
+  const auto flat = FlattenMetricsJson(MetricsToJson(report), "run");
+  std::vector<MetricColumnSpec> columns;
+  for (const MetricColumnSpec& spec : StandardMapColumns()) {
+    if (spec.column.name == "frame time" || spec.column.name == "frame CPU time") columns.push_back(spec);
+  }
+  ASSERT_EQ(columns.size(), 2u);
+  const ResultsTable table = BuildResultsTable({"method"}, columns, {{{"octomap"}, {flat}}});
+  EXPECT_EQ(RenderTable(table, TableFormat::kMarkdown),
+            "| method | frame time [ms] ↓ | frame CPU time [ms] ↓ |\n|---|---:|---:|\n"
+            "| octomap | 4.2 | 6.0 |\n");
+}
+
 // The standard "fusion gain" column: metrics.json /fusion/gain, the difference of the two mIoUs
 // written beside it, in percentage points.
 TEST(MetricColumns, FusionGainColumnReadsTheGainOfTheSamePixels) {

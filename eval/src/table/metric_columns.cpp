@@ -20,8 +20,11 @@ std::vector<MetricColumnSpec> StandardMapColumns() {
       {{"mIoU", "%", kHigher, 1}, "/map_semantics/area_weighted/mean_iou", 100.0},
       {{"fusion gain", "pp", kHigher, 1}, "/fusion/gain", 100.0},
       {{"class area error", "%", kLower, 1}, "/class_area/mean_relative_error", 100.0},
-      {{"frame time", "ms", kLower, 1}, "/runtime/frame_ms/median", 1.0},
-      {{"frame CPU time", "ms", kLower, 1}, "/runtime/frame_cpu_ms/median", 1.0},
+      // Mean per-frame times: a run's total over its frames, what a sweep spends, and stable
+      // where a mapper's per-frame cost is bimodal (OctoMap's near and far views), where the
+      // median jumps between the two modes from seed to seed.
+      {{"frame time", "ms", kLower, 1}, "/runtime/frame_ms/mean", 1.0},
+      {{"frame CPU time", "ms", kLower, 1}, "/runtime/frame_cpu_ms/mean", 1.0},
       {{"fps", "Hz", kHigher, 1}, "/runtime/frames_per_second", 1.0},
       {{"map", "MiB", kLower, 1}, "/runtime/map_bytes", kMiB},
       {{"peak RSS", "MiB", kLower, 0}, "/runtime/peak_rss_bytes", kMiB},
