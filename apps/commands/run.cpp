@@ -67,6 +67,15 @@ void NoteEmptyColumns(const ResultsTable& table) {
   }
 }
 
+// The notes beside a results table, on stderr: runs left out as another config, the builds the
+// tabled runs come from, and columns without any value.
+void PrintTableNotes(const ResultsTable& table, const std::vector<std::string>& left_out,
+                     const std::map<std::string, std::size_t>& builds) {
+  std::fputs(DescribeLeftOutRuns(left_out).c_str(), stderr);
+  std::fputs(DescribeBuilds(builds).c_str(), stderr);
+  NoteEmptyColumns(table);
+}
+
 int RunRun(const RunArgs& a) {
   SetLimitsFromCommandLine(a.limits);
   InstallInterruptHandlers();
@@ -137,9 +146,7 @@ int RunRun(const RunArgs& a) {
                  e.what(), a.config.c_str());
     return status;
   }
-  std::fputs(DescribeLeftOutRuns(left_out).c_str(), stderr);
-  std::fputs(DescribeBuilds(builds).c_str(), stderr);
-  NoteEmptyColumns(table);
+  PrintTableNotes(table, left_out, builds);
   std::cout << RenderTable(table, TableFormatFromName(a.format));
   return status;
 }
@@ -164,9 +171,7 @@ int RunTable(const TableArgs& a) {
   const ResultsTable table =
       a.missions ? CollectMissionTable(folders)
                  : CollectResultsTable(folders, spec, matrix ? &*matrix : nullptr, &left_out, &builds);
-  std::fputs(DescribeLeftOutRuns(left_out).c_str(), stderr);
-  std::fputs(DescribeBuilds(builds).c_str(), stderr);
-  NoteEmptyColumns(table);
+  PrintTableNotes(table, left_out, builds);
   const std::string text = a.format == "macros" ? RenderLatexMacros(table, name)
                                                 : RenderTable(table, TableFormatFromName(a.format));
   if (a.out.empty()) {

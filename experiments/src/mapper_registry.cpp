@@ -1,5 +1,9 @@
 #include "reefmap/experiments/mapper_registry.h"
 
+#include <functional>
+#include <tuple>
+#include <utility>
+
 #include "options/option_bindings.h"
 #include "reefmap/core/baselines/octomap_mapper.h"
 #include "reefmap/core/baselines/pixel_surfel_mapper.h"
@@ -11,36 +15,47 @@
 namespace reefmap {
 namespace {
 
-// The semantics block binds to SemanticOptions, plus `class_of_interest: <class name>` for the
-// binary model. The class count always comes from the sequence; a config that states another
-// count is an error. A sequence with fewer than two classes (a label-free recording) is mapped
-// geometry only: the block is still read, so unknown keys stay errors, but nothing of it is
-// used and the resolved block is empty.
 void BindSemantics(FieldBinder& b, SemanticOptions& o) { Bind(b, o); }
 
-// The checks of a resolved block against the sequence's class count (ReadSemantics).
-void CheckClassCount(const SemanticOptions& options, int num_classes, const OptionsSource& source) {
+// A semantics block for `num_classes` classes: it binds to SemanticOptions, plus
+// `class_of_interest: <class name>` for the binary model, which `binary_indices` turns into the
+// (class, rest) indices. The class count always comes from the sequence; a config that states
+// another count is an error.
+SemanticOptions ResolveSemantics(
+    const YAML::Node& block, int num_classes,
+    const std::function<std::pair<int, int>(const std::string&)>& binary_indices,
+    const OptionsSource& source, YAML::Node* resolved) {
+  SemanticOptions options;
+  options.num_classes = num_classes;
+  YAML::Node copy = block ? YAML::Clone(block) : YAML::Node(YAML::NodeType::Map);
+  if (copy.IsMap() && copy["class_of_interest"]) {
+    std::tie(options.binary_class_index, options.binary_rest_index) =
+        binary_indices(copy["class_of_interest"].as<std::string>());
+    copy.remove("class_of_interest");
+  }
+  *resolved = ReadOptions(copy, source.file, source.context + "semantics.", &options, BindSemantics);
   if (options.num_classes != num_classes) {
     throw InputError(source.file.string() + ": " + source.context + "semantics.num_classes is " +
                      std::to_string(options.num_classes) + " but the sequence has " +
                      std::to_string(num_classes) + " classes");
   }
+  return options;
 }
 
+// The semantics of a run on a sequence with `classes`. A sequence with fewer than two classes (a
+// label-free recording) is mapped geometry only: the block is still read, so unknown keys stay
+// errors, but nothing of it is used and the resolved block is empty.
 SemanticOptions ReadSemantics(const YAML::Node& block, const OptionsSource& source,
                               const ClassList& classes, YAML::Node* resolved) {
-  SemanticOptions options;
-  YAML::Node copy = block ? YAML::Clone(block) : YAML::Node(YAML::NodeType::Map);
-  const auto bind = BindSemantics;
   if (!HasSemanticClasses(classes)) {
+    YAML::Node copy = block ? YAML::Clone(block) : YAML::Node(YAML::NodeType::Map);
     if (copy.IsMap()) copy.remove("class_of_interest");
-    ReadOptions(copy, source.file, source.context + "semantics.", &options, bind);
+    SemanticOptions unused;
+    ReadOptions(copy, source.file, source.context + "semantics.", &unused, BindSemantics);
     *resolved = YAML::Node(YAML::NodeType::Map);
     return SemanticOptions{};
   }
-  options.num_classes = static_cast<int>(classes.size());
-  if (copy.IsMap() && copy["class_of_interest"]) {
-    const std::string name = copy["class_of_interest"].as<std::string>();
+  const auto by_name = [&](const std::string& name) {
     const auto index = classes.IndexOfName(name);
     if (!index) {
       std::string known;
@@ -49,13 +64,9 @@ SemanticOptions ReadSemantics(const YAML::Node& block, const OptionsSource& sour
                        "semantics.class_of_interest: no class '" + name + "' in the sequence (" +
                        known + ")");
     }
-    options.binary_class_index = static_cast<int>(*index);
-    options.binary_rest_index = *index == 0 ? 1 : 0;
-    copy.remove("class_of_interest");
-  }
-  *resolved = ReadOptions(copy, source.file, source.context + "semantics.", &options, bind);
-  CheckClassCount(options, static_cast<int>(classes.size()), source);
-  return options;
+    return std::make_pair(static_cast<int>(*index), *index == 0 ? 1 : 0);
+  };
+  return ResolveSemantics(block, static_cast<int>(classes.size()), by_name, source, resolved);
 }
 
 template <typename Options>
@@ -168,19 +179,14 @@ YAML::Node ResolveMapperOptions(const std::string& name, const YAML::Node& optio
 YAML::Node ResolveSemanticOptions(const YAML::Node& semantics, const YAML::Node& made_with,
                                   const OptionsSource& source) {
   if (!made_with || !made_with.IsMap() || !made_with["num_classes"]) return YAML::Node();
-  SemanticOptions options;
-  options.num_classes = made_with["num_classes"].as<int>();
-  YAML::Node copy = semantics ? YAML::Clone(semantics) : YAML::Node(YAML::NodeType::Map);
-  if (copy.IsMap() && copy["class_of_interest"]) {
-    // The name resolved against the sequence's classes when the run was made; the name is in
-    // the config as written (the run's hash), so its indices are the run's.
-    options.binary_class_index = made_with["binary_class_index"].as<int>();
-    options.binary_rest_index = made_with["binary_rest_index"].as<int>();
-    copy.remove("class_of_interest");
-  }
-  YAML::Node resolved = ReadOptions(copy, source.file, source.context + "semantics.", &options,
-                                    BindSemantics);
-  CheckClassCount(options, made_with["num_classes"].as<int>(), source);
+  // A class_of_interest name resolved against the sequence's classes when the run was made; the
+  // name is in the config as written (the run's hash), so its indices are the run's.
+  const auto as_made = [&](const std::string&) {
+    return std::make_pair(made_with["binary_class_index"].as<int>(),
+                          made_with["binary_rest_index"].as<int>());
+  };
+  YAML::Node resolved;
+  ResolveSemantics(semantics, made_with["num_classes"].as<int>(), as_made, source, &resolved);
   return resolved;
 }
 

@@ -20,10 +20,6 @@ namespace {
 
 constexpr const char* kRunFile = "run.json";
 
-}  // namespace
-
-namespace {
-
 // run.json's string field `key`; empty when absent, not a string or the file is unreadable.
 std::string ReadRunField(const fs::path& folder, const char* key) {
   std::ifstream in(folder / kRunFile);
@@ -36,14 +32,6 @@ std::string ReadRunField(const fs::path& folder, const char* key) {
     return {};
   }
 }
-
-}  // namespace
-
-std::string ReadRunHash(const fs::path& folder) { return ReadRunField(folder, "config_hash"); }
-
-std::string ReadRunCommit(const fs::path& folder) { return ReadRunField(folder, "reefmap_commit"); }
-
-namespace {
 
 void CollectChanged(const YAML::Node& stored, const YAML::Node& current, const std::string& prefix,
                     std::vector<std::string>* out) {
@@ -78,7 +66,15 @@ std::string DescribeChangedDefaults(const fs::path& run_folder, const CurrentDef
   return text;
 }
 
+OptionsSource SourceOf(const RunSpec& run) {
+  return {run.dataset.generate, "methods[" + run.method.name + "]."};
+}
+
 }  // namespace
+
+std::string ReadRunHash(const fs::path& folder) { return ReadRunField(folder, "config_hash"); }
+
+std::string ReadRunCommit(const fs::path& folder) { return ReadRunField(folder, "reefmap_commit"); }
 
 std::vector<std::string> ChangedMapperOptions(const YAML::Node& stored, const YAML::Node& current) {
   std::vector<std::string> out;
@@ -86,14 +82,6 @@ std::vector<std::string> ChangedMapperOptions(const YAML::Node& stored, const YA
   std::sort(out.begin(), out.end());
   return out;
 }
-
-namespace {
-
-OptionsSource SourceOf(const RunSpec& run) {
-  return {run.dataset.generate, "methods[" + run.method.name + "]."};
-}
-
-}  // namespace
 
 YAML::Node CurrentMapperOptions(const RunSpec& run) {
   if (run.method.external.enabled()) return YAML::Node(YAML::NodeType::Map);

@@ -7,8 +7,9 @@
 
 namespace reefmap {
 
-// The commit of the source tree at build time: 12 hex digits, "+modified" appended when tracked
-// files differed from it, or "unknown" outside a git checkout (generated at build time).
+// The commit of the source tree at build time (cmake/ReefmapBuildCommit.cmake): 12 hex digits,
+// "+modified" appended when files other than Markdown, docs/ and paper/ differed from it or were
+// new, or "unknown" when the source folder is not the top of a git checkout.
 const char* BuildCommit();
 
 // "reefmap <version> (commit <BuildCommit()>)".
